@@ -1,0 +1,52 @@
+/* cli.c: helpers shared by the command-line jobs. */
+#include <errno.h>
+#include <stdlib.h>
+#include "cli.h"
+
+int cli_long(long * v, const char * opt, const char * text, long lo,
+             long hi)
+{
+    char * end;
+    long x;
+    errno = 0;
+    x = strtol(text, &end, 10);
+    if (errno != 0 || end == text || *end != '\0')
+    {
+        fprintf(stderr, "orbital: %s: '%s' is not an integer\n", opt, text);
+        return 1;
+    }
+    if (x < lo || x > hi)
+    {
+        fprintf(stderr, "orbital: %s: %ld is outside [%ld, %ld]\n", opt, x,
+                lo, hi);
+        return 1;
+    }
+    *v = x;
+    return 0;
+}
+
+int cli_model(orb_model_t m, const char * file, const char * set)
+{
+    orb_err_t err;
+    if (file != NULL && orb_model_read_file(m, file, err))
+    {
+        fprintf(stderr, "orbital: %s\n", err->msg);
+        return 1;
+    }
+    if (set != NULL && orb_model_set_list(m, set, err))
+    {
+        fprintf(stderr, "orbital: %s\n", err->msg);
+        return 1;
+    }
+    return 0;
+}
+
+const char * cli_arg(int argc, char ** argv, int * i)
+{
+    if (*i + 1 >= argc)
+    {
+        fprintf(stderr, "orbital: option %s needs an argument\n", argv[*i]);
+        return NULL;
+    }
+    return argv[++*i];
+}

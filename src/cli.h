@@ -1,0 +1,18 @@
+/* cli.h: small helpers shared by the command-line jobs. */
+#ifndef CLI_H
+#define CLI_H
+
+#include "orbital.h"
+
+/* Parses text as a decimal integer in [lo, hi] into *v; on failure prints
+   "orbital: OPTION: reason" and returns 1. */
+int cli_long(long * v, const char * opt, const char * text, long lo,
+             long hi);
+/* Applies --model FILE and --set LIST (either may be NULL) to m, in that
+   order; on failure prints the error and returns 1. */
+int cli_model(orb_model_t m, const char * file, const char * set);
+/* Returns the argument of option argv[*i] (advancing *i), or NULL after
+   printing an error when it is missing. */
+const char * cli_arg(int argc, char ** argv, int * i);
+
+#endif

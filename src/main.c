@@ -1,0 +1,44 @@
+/* main.c: the orbital command-line tool. */
+#include <string.h>
+#include "orbital.h"
+
+static void usage(FILE * fp)
+{
+    fprintf(fp,
+"orbital " ORB_VERSION ": Yehia's orbital equation for a gyrostat under\n"
+"potential and gyroscopic forces (a rigid body in an ideal fluid).\n"
+"\n"
+"usage: orbital COMMAND [OPTIONS]   (orbital COMMAND --help for more)\n"
+"  run             the main job on the paper's case\n"
+"  check-reduced   test (5) along integrated motions of (1)\n"
+"  equation        print (5)-(6) for a model\n"
+"  version         print the version\n");
+}
+
+int main(int argc, char ** argv)
+{
+    if (argc < 2)
+    {
+        usage(stderr);
+        return 2;
+    }
+    if (strcmp(argv[1], "run") == 0)
+        return orb_cmd_run(argc - 1, argv + 1);
+    if (strcmp(argv[1], "check-reduced") == 0)
+        return orb_cmd_check_reduced(argc - 1, argv + 1);
+    if (strcmp(argv[1], "equation") == 0)
+        return orb_cmd_equation(argc - 1, argv + 1);
+    if (strcmp(argv[1], "version") == 0 || strcmp(argv[1], "--version") == 0)
+    {
+        printf("orbital %s\n", ORB_VERSION);
+        return 0;
+    }
+    if (strcmp(argv[1], "help") == 0 || strcmp(argv[1], "--help") == 0)
+    {
+        usage(stdout);
+        return 0;
+    }
+    fprintf(stderr, "orbital: unknown command '%s'\n", argv[1]);
+    usage(stderr);
+    return 2;
+}

@@ -1,0 +1,143 @@
+/* model_file.c: reading a model from a text file (doc/models.md). */
+#include <ctype.h>
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include "orbital.h"
+
+/* Replaces *slot by a copy of s. */
+static void replace(char ** slot, const char * s)
+{
+    size_t n = strlen(s) + 1;
+    free(*slot);
+    *slot = malloc(n);
+    memcpy(*slot, s, n);
+}
+
+/* Handles one "key = value" line; key and value are trimmed, vcol is the
+   1-based column where value starts.  Returns 0 or 1 with err set to
+   "path:line:col: reason". */
+static int model_line(orb_model_t m, const char * key, const char * value,
+                      const char * path, int line, size_t kcol, size_t vcol,
+                      orb_err_t err)
+{
+    orb_err_t sub;
+    size_t col = 0;
+    int which = -1;
+
+    if (strcmp(key, "model") == 0)
+    {
+        size_t i;
+        for (i = 0; value[i] != '\0'; i++)
+            if (!isalnum((unsigned char) value[i]) && value[i] != '-'
+                && value[i] != '_')
+                return orb_err_set(err, "%s:%d:%zu: model name may hold"
+                       " letters, digits, '-' and '_' only", path, line,
+                       vcol + i);
+        replace(&m->name, value);
+        return 0;
+    }
+    if (strcmp(key, "V") == 0)
+        which = 3;
+    else if (strcmp(key, "l1") == 0)
+        which = 0;
+    else if (strcmp(key, "l2") == 0)
+        which = 1;
+    else if (strcmp(key, "l3") == 0)
+        which = 2;
+    if (which >= 0)
+    {
+        if (value[0] == '\0')
+            return orb_err_set(err, "%s:%d:%zu: empty expression", path,
+                               line, vcol);
+        if (orb_model_check_expr(key, value, which != 3, &col, sub))
+        {
+            if (col > 0)
+                return orb_err_set(err, "%s:%d:%zu: %s", path, line,
+                                   vcol + col - 1, sub->msg);
+            return orb_err_set(err, "%s:%d: %s", path, line, sub->msg);
+        }
+        replace(which == 3 ? &m->V : &m->l[which], value);
+        return 0;
+    }
+    if (orb_param_index(key) < 0)
+        return orb_err_set(err, "%s:%d:%zu: unknown key '%s' (expected"
+               " model, V, l1, l2, l3 or a parameter name)", path, line,
+               kcol, key);
+    if (orb_model_set(m, key, value, sub))
+    {
+        const char * c = strstr(sub->msg, "column ");
+        if (c != NULL)
+            col = strtoul(c + 7, NULL, 10);
+        return orb_err_set(err, "%s:%d:%zu: %s", path, line,
+                           vcol + (col ? col - 1 : 0), sub->msg);
+    }
+    return 0;
+}
+
+int orb_model_read_file(orb_model_t m, const char * path, orb_err_t err)
+{
+    FILE * fp = fopen(path, "r");
+    char buf[8192];
+    int line = 0, bad = 0;
+    orb_model_t tmp;
+
+    if (fp == NULL)
+        return orb_err_set(err, "%s: cannot open: %s", path,
+                           strerror(errno));
+    orb_model_init(tmp);
+    while (!bad && fgets(buf, sizeof(buf), fp) != NULL)
+    {
+        char * hash, * eq, * key, * val, * end;
+        size_t len = strlen(buf);
+        line++;
+        if (len == sizeof(buf) - 1 && buf[len - 1] != '\n')
+        {
+            bad = orb_err_set(err, "%s:%d: line too long", path, line);
+            break;
+        }
+        hash = strchr(buf, '#');
+        if (hash != NULL)
+            *hash = '\0';
+        for (key = buf; isspace((unsigned char) *key); key++)
+            ;
+        if (*key == '\0')
+            continue;
+        eq = strchr(key, '=');
+        if (eq == NULL)
+        {
+            bad = orb_err_set(err, "%s:%d:%zu: expected 'key = value'",
+                              path, line, (size_t) (key - buf) + 1);
+            break;
+        }
+        for (end = eq; end > key && isspace((unsigned char) end[-1]); end--)
+            ;
+        *end = '\0';
+        for (val = eq + 1; isspace((unsigned char) *val); val++)
+            ;
+        for (end = val + strlen(val);
+             end > val && isspace((unsigned char) end[-1]); end--)
+            ;
+        *end = '\0';
+        if (*key == '\0')
+        {
+            bad = orb_err_set(err, "%s:%d:%zu: missing key before '='",
+                              path, line, (size_t) (eq - buf) + 1);
+            break;
+        }
+        bad = model_line(tmp, key, val, path, line,
+                         (size_t) (key - buf) + 1, (size_t) (val - buf) + 1,
+                         err);
+    }
+    if (!bad && ferror(fp))
+        bad = orb_err_set(err, "%s: read error", path);
+    fclose(fp);
+    if (!bad)
+    {
+        orb_model_struct t = *m;
+        *m = *tmp;
+        *tmp = t;
+    }
+    orb_model_clear(tmp);
+    return bad;
+}

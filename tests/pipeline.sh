@@ -1,0 +1,87 @@
+#!/bin/sh
+# Whole-pipeline tests of the command-line tool: the verification runs the
+# foundation promises, bad input refused with file, line and reason, and
+# outputs compared with checked-in expected files.
+#   usage: sh tests/pipeline.sh path/to/orbital
+set -u
+tool=${1:?usage: pipeline.sh ORBITAL}
+tmp=$(mktemp -d /tmp/orbital-pipeline-XXXXXX)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+n=0
+
+pass() { n=$((n + 1)); echo "PASS  pipeline: $1"; }
+fail() { n=$((n + 1)); fails=$((fails + 1)); echo "FAIL  pipeline: $1"; }
+
+# expect_status WANT NAME CMD...: runs CMD, output in $tmp/out
+expect_status() {
+    want=$1; name=$2; shift 2
+    "$@" >"$tmp/out" 2>&1
+    got=$?
+    if [ "$got" -eq "$want" ]; then pass "$name"; else
+        fail "$name (exit $got, expected $want)"; tail -n 5 "$tmp/out" | sed 's/^/    /'
+    fi
+}
+# expect_text TEXT NAME: the last command's output contains TEXT
+expect_text() {
+    if grep -qF -- "$1" "$tmp/out"; then pass "$2"; else
+        fail "$2 (output lacks '$1')"; tail -n 5 "$tmp/out" | sed 's/^/    /'
+    fi
+}
+
+# (5) against motions of (1)
+expect_status 0 "check-reduced, 100 trials in double" \
+    "$tool" check-reduced --trials 100
+expect_text "100 of 100 trials pass" "check-reduced double summary"
+expect_status 0 "check-reduced, 10 trials at 40 digits" \
+    "$tool" check-reduced --trials 10 --digits 40
+expect_text "10 of 10 trials pass" "check-reduced 40 digits summary"
+expect_status 1 "check-reduced with the printed U fails" \
+    "$tool" check-reduced --trials 10 --printed-U
+expect_text "0 of 10 trials pass" "printed U: no trial passes"
+# every trial that could be evaluated has a residual of order one
+if awk '/^trial/ && /residual/ { if ($4 + 0 < 1e-2) bad = 1 } END { exit bad }' "$tmp/out"
+then pass "printed U: residuals of order one"; else fail "printed U: a small residual"; fi
+expect_status 0 "check-reduced on the heavy-gyrostat model" \
+    "$tool" check-reduced --trials 10 --model data/models/heavy-gyrostat.model
+expect_status 0 "check-reduced with a quartic potential" \
+    "$tool" check-reduced --trials 10 --set s1=1/3 \
+    --model tests/data/quartic.model
+
+# bad input: file, line, column and reason; non-zero exit
+expect_status 2 "zero denominator in a model file" \
+    "$tool" equation --model tests/data/bad/zero-denominator.model
+expect_text "tests/data/bad/zero-denominator.model:3:7: value of C, column 3: zero denominator" \
+    "zero denominator message"
+expect_status 2 "syntax error in a model file" \
+    "$tool" equation --model tests/data/bad/syntax.model
+expect_text "tests/data/bad/syntax.model:1:" "syntax error names the line"
+expect_status 2 "l not affine" "$tool" equation --model tests/data/bad/not-affine.model
+expect_text "not-affine.model:2: l2 must be affine in gamma" "not affine message"
+expect_status 2 "unknown name in V" "$tool" equation --model tests/data/bad/unknown-name.model
+expect_text "unknown name 'w'" "unknown name message"
+expect_status 2 "missing model file" "$tool" equation --model "$tmp/none.model"
+expect_text "cannot open" "missing file message"
+expect_status 2 "--set with a zero denominator" "$tool" check-reduced --set A=1/0
+expect_text "zero denominator" "--set zero denominator message"
+expect_status 2 "--trials not a number" "$tool" check-reduced --trials x
+expect_text "--trials: 'x' is not an integer" "--trials message"
+expect_status 2 "unknown command" "$tool" frobnicate
+expect_status 2 "unknown option" "$tool" equation --frobnicate
+
+# (5) printed for a numeric model: against the checked-in expected output
+expect_status 0 "equation for the Lagrange example" \
+    "$tool" equation --format canonical \
+    --model data/models/lagrange-example.model
+if diff -u tests/expected/equation-lagrange.txt "$tmp/out" >"$tmp/diff"; then
+    pass "equation output matches tests/expected/equation-lagrange.txt"
+else
+    fail "equation output differs from tests/expected/equation-lagrange.txt"
+    head -n 20 "$tmp/diff" | sed 's/^/    /'
+fi
+expect_status 0 "equation in C" "$tool" equation --format c \
+    --model data/models/lagrange-example.model
+if grep -q "std::" "$tmp/out"; then fail "C output mentions std::"; else pass "C output is C"; fi
+
+echo "pipeline: $((n - fails)) of $n checks pass"
+[ "$fails" -eq 0 ]
