@@ -15,6 +15,9 @@
 #include <flint/fmpq.h>
 #include <flint/fmpz_mpoly.h>
 #include <flint/fmpq_mpoly.h>
+#include <flint/fmpz_mpoly_factor.h>
+#include <flint/fmpq_mpoly_factor.h>
+#include <flint/nmod_mpoly.h>
 #include <arb.h>
 #include <acb.h>
 

@@ -12,6 +12,7 @@ static void usage(FILE * fp)
 "  run             the main job on the paper's case\n"
 "  check-reduced   test (5) along integrated motions of (1)\n"
 "  equation        print (5)-(6) for a model\n"
+"  derive          the coefficient system of an ansatz\n"
 "  version         print the version\n");
 }
 
@@ -26,6 +27,8 @@ int main(int argc, char ** argv)
         return orb_cmd_run(argc - 1, argv + 1);
     if (strcmp(argv[1], "check-reduced") == 0)
         return orb_cmd_check_reduced(argc - 1, argv + 1);
+    if (strcmp(argv[1], "derive") == 0)
+        return orb_cmd_derive(argc - 1, argv + 1);
     if (strcmp(argv[1], "equation") == 0)
         return orb_cmd_equation(argc - 1, argv + 1);
     if (strcmp(argv[1], "version") == 0 || strcmp(argv[1], "--version") == 0)

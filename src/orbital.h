@@ -254,6 +254,7 @@ void orb_check_reduced_run(orb_cr_summary_t s, const orb_model_t base,
 int orb_cmd_check_reduced(int argc, char ** argv);
 int orb_cmd_equation(int argc, char ** argv);
 int orb_cmd_run(int argc, char ** argv);
+int orb_cmd_derive(int argc, char ** argv);
 
 #ifdef __cplusplus
 }

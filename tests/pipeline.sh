@@ -69,6 +69,23 @@ expect_text "--trials: 'x' is not an integer" "--trials message"
 expect_status 2 "unknown command" "$tool" frobnicate
 expect_status 2 "unknown option" "$tool" equation --frobnicate
 
+# the coefficient system of gamma3 = c
+expect_status 0 "derive, all 24 parameters symbolic" \
+    "$tool" derive --ansatz 'gamma3 = c'
+expect_text "30 equations (P0: 11, P1: 10, F0: 5, F1: 4)" "derive: the full system"
+expect_text "nonzero: A, B, C, 1 - c^2" "derive: parameter conditions"
+expect_status 0 "derive, A = B, C, c fixed, JSON" \
+    "$tool" derive --ansatz 'gamma3 = 1/3' --set A=1,B=1,C=17/10 --json
+expect_text '"origin": "F1, gamma1^1", "degree": 1' "derive JSON"
+expect_status 1 "derive refuses c = 1" "$tool" derive --ansatz 'gamma3 = 1'
+expect_text "degenerate" "c = 1 message"
+expect_status 2 "derive refuses a zero denominator in c" \
+    "$tool" derive --ansatz 'gamma3 = 1/0'
+expect_text "zero denominator" "c = 1/0 message"
+expect_status 2 "derive refuses another ansatz" \
+    "$tool" derive --ansatz 'gamma2 = c'
+expect_text "column 1: expected 'gamma3 = ...'" "ansatz message"
+
 # (5) printed for a numeric model: against the checked-in expected output
 expect_status 0 "equation for the Lagrange example" \
     "$tool" equation --format canonical \

@@ -1,0 +1,100 @@
+/* derive_reduce.c: reduction modulo the circle and ansatz parsing. */
+#include <ctype.h>
+#include <stdlib.h>
+#include <string.h>
+#include "derive.h"
+
+void orb_reduce_circle(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
+                       const fmpq_mpoly_t p, slong cvar, const fmpq_t cval,
+                       const fmpq_mpoly_ctx_t ctx)
+{
+    slong nv = ctx->zctx->minfo->nvars, g1 = nv - 2, g2 = nv - 1, i, len;
+    ulong * e = malloc(sizeof(ulong) * nv);
+    fmpq_mpoly_t r, term, rp;
+    fmpq_t co;
+
+    fmpq_mpoly_init(r, ctx);
+    fmpq_mpoly_init(term, ctx);
+    fmpq_mpoly_init(rp, ctx);
+    fmpq_init(co);
+    /* r = 1 - gamma1^2 - c^2 */
+    fmpq_mpoly_gen(r, g1, ctx);
+    fmpq_mpoly_mul(r, r, r, ctx);
+    if (cvar >= 0)
+    {
+        fmpq_mpoly_gen(term, cvar, ctx);
+        fmpq_mpoly_mul(term, term, term, ctx);
+        fmpq_mpoly_add(r, r, term, ctx);
+    }
+    else
+    {
+        fmpq_mul(co, cval, cval);
+        fmpq_mpoly_add_fmpq(r, r, co, ctx);
+    }
+    fmpq_mpoly_neg(r, r, ctx);
+    fmpq_mpoly_add_si(r, r, 1, ctx);
+
+    fmpq_mpoly_zero(p0, ctx);
+    fmpq_mpoly_zero(p1, ctx);
+    len = fmpq_mpoly_length(p, ctx);
+    for (i = 0; i < len; i++)
+    {
+        ulong k;
+        fmpq_mpoly_get_term_coeff_fmpq(co, p, i, ctx);
+        fmpq_mpoly_get_term_exp_ui(e, p, i, ctx);
+        k = e[g2];
+        e[g2] = 0;
+        fmpq_mpoly_zero(term, ctx);
+        fmpq_mpoly_set_coeff_fmpq_ui(term, co, e, ctx);
+        /* gamma2^k = gamma2^(k mod 2) r^(k div 2) */
+        fmpq_mpoly_pow_ui(rp, r, k / 2, ctx);
+        fmpq_mpoly_mul(term, term, rp, ctx);
+        if (k % 2 == 0)
+            fmpq_mpoly_add(p0, p0, term, ctx);
+        else
+            fmpq_mpoly_add(p1, p1, term, ctx);
+    }
+    fmpq_clear(co);
+    fmpq_mpoly_clear(r, ctx);
+    fmpq_mpoly_clear(term, ctx);
+    fmpq_mpoly_clear(rp, ctx);
+    free(e);
+}
+
+int orb_ansatz_parse(orb_model_t m, const char * text, orb_err_t err)
+{
+    const char * p = text, * rhs;
+    size_t len;
+    char buf[256];
+    orb_err_t sub;
+
+    while (isspace((unsigned char) *p))
+        p++;
+    if (strncmp(p, "gamma3", 6) != 0)
+        return orb_err_set(err, "--ansatz, column %zu: expected 'gamma3 ="
+                           " ...'", (size_t) (p - text) + 1);
+    p += 6;
+    while (isspace((unsigned char) *p))
+        p++;
+    if (*p != '=')
+        return orb_err_set(err, "--ansatz, column %zu: expected '='",
+                           (size_t) (p - text) + 1);
+    rhs = p + 1;
+    while (isspace((unsigned char) *rhs))
+        rhs++;
+    len = strlen(rhs);
+    while (len > 0 && isspace((unsigned char) rhs[len - 1]))
+        len--;
+    if (len == 0 || len >= sizeof(buf))
+        return orb_err_set(err, "--ansatz, column %zu: expected a constant",
+                           (size_t) (rhs - text) + 1);
+    memcpy(buf, rhs, len);
+    buf[len] = '\0';
+    if (strcmp(buf, "c") == 0)
+        return 0;
+    if (orb_model_set(m, "c", buf, sub))
+        return orb_err_set(err, "--ansatz, column %zu: only gamma3 = c or"
+                           " gamma3 = a number is supported (%s)",
+                           (size_t) (rhs - text) + 1, sub->msg);
+    return 0;
+}
