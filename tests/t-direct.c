@@ -1,0 +1,141 @@
+/*
+    t-direct.c: the two routes to the conditions of gamma3 = c agree.
+    Route 1 (src/derive_circle.c) goes through the orbital equation (5);
+    route 2 (verify/direct_circle.c) uses (1), (9) and the integrals only.
+    For models where only f and h are unknown, each system has a single
+    solution (f, h) (whether the motion is real is checked elsewhere): the
+    two must be equal, and every equation of either system vanish there.
+*/
+#include <string.h>
+#include "derive.h"
+#include "direct.h"
+#include "testutil.h"
+
+/* Sets x to the root of the polynomial p of degree 1 in variable v of
+   ctx (and free of the others); returns 0 if p is not of that form. */
+static int linear_root(fmpq_t x, const fmpq_mpoly_t p, slong v,
+                       const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_t c;
+    fmpq_t p0, p1;
+    int ok;
+    if (fmpq_mpoly_degree_si(p, v, ctx) != 1)
+        return 0;
+    fmpq_mpoly_init(c, ctx);
+    fmpq_init(p0);
+    fmpq_init(p1);
+    fmpq_mpoly_evaluate_one_fmpq(c, p, v, p0, ctx);
+    ok = fmpq_mpoly_is_fmpq(c, ctx);
+    if (ok)
+    {
+        fmpq_mpoly_get_fmpq(p0, c, ctx);
+        fmpq_one(p1);
+        fmpq_mpoly_evaluate_one_fmpq(c, p, v, p1, ctx);
+        fmpq_mpoly_get_fmpq(p1, c, ctx);
+        fmpq_sub(p1, p1, p0);
+        fmpq_div(x, p0, p1);
+        fmpq_neg(x, x);
+    }
+    fmpq_clear(p0);
+    fmpq_clear(p1);
+    fmpq_mpoly_clear(c, ctx);
+    return ok;
+}
+
+/* Solves S in the unknowns (f, h) when, as here, some equation is linear
+   in f alone and, f substituted, some equation is linear in h; checks that
+   every equation vanishes at the point.  Returns 1 with (f, h) set. */
+static int solve_fh(fmpq_t f, fmpq_t h, const orb_polysys_t S)
+{
+    slong i, fi = orb_polysys_var(S, "f"), hi = orb_polysys_var(S, "h");
+    fmpq_mpoly_t p;
+    fmpq * q[2];
+    fmpq_t v;
+    int gotf = 0, goth = 0, ok = 1;
+
+    TEST_ASSERT(fi >= 0 && hi >= 0 && S->nvars == 2, "unknowns");
+    fmpq_mpoly_init(p, S->ctx);
+    fmpq_init(v);
+    for (i = 0; i < S->neqs && !gotf; i++)
+        if (fmpq_mpoly_degree_si(S->eqs + i, hi, S->ctx) <= 0)
+            gotf = linear_root(f, S->eqs + i, fi, S->ctx);
+    for (i = 0; i < S->neqs && gotf && !goth; i++)
+    {
+        fmpq_mpoly_evaluate_one_fmpq(p, S->eqs + i, fi, f, S->ctx);
+        goth = linear_root(h, p, hi, S->ctx);
+    }
+    q[fi] = f;
+    q[hi] = h;
+    for (i = 0; i < S->neqs && gotf && goth; i++)
+    {
+        TEST_ASSERT(fmpq_mpoly_evaluate_all_fmpq(v, S->eqs + i, q, S->ctx),
+                    "eval");
+        if (!fmpq_is_zero(v))
+            ok = 0;
+    }
+    fmpq_clear(v);
+    fmpq_mpoly_clear(p, S->ctx);
+    return ok && gotf && goth;
+}
+
+static void compare(const char * set)
+{
+    orb_model_t m;
+    orb_err_t err;
+    orb_derived_t d;
+    orb_polysys_t S;
+    const char * kn[ORB_NPARAMS];
+    fmpq kv[ORB_NPARAMS];
+    slong nk = 0, i;
+    char msg[256];
+    fmpq_t f1, f2, h1, h2;
+
+    orb_model_init(m);
+    TEST_ASSERT(orb_model_set_list(m, set, err) == 0, "%s", err->msg);
+    TEST_ASSERT(orb_derive_circle(d, m, 0, err) == 0, "%s", err->msg);
+    for (i = 0; i < ORB_NPARAMS; i++)
+        if (m->known[i])
+        {
+            kn[nk] = orb_param_names[i];
+            fmpq_init(kv + nk);
+            fmpq_set(kv + nk, m->value + i);
+            nk++;
+        }
+    TEST_ASSERT(vfy_direct_circle(S, d->sys->nvars,
+                (const char * const *) d->sys->names, m->V,
+                (const char * const *) m->l, nk, kn, kv, msg,
+                sizeof(msg)) == 0, "%s", msg);
+    fmpq_init(f1); fmpq_init(f2);
+    fmpq_init(h1); fmpq_init(h2);
+    TEST_ASSERT(solve_fh(f1, h1, d->sys), "%s: route 1: no solution", set);
+    TEST_ASSERT(solve_fh(f2, h2, S), "%s: route 2: no solution", set);
+    TEST_ASSERT(fmpq_equal(f1, f2) && fmpq_equal(h1, h2),
+                "%s: the routes disagree", set);
+    printf("t-direct: both routes: f = ");
+    fmpq_print(f1);
+    printf(", h = ");
+    fmpq_print(h1);
+    printf(" (%ld and %ld equations)\n", (long) d->sys->neqs,
+           (long) S->neqs);
+    fmpq_clear(f1); fmpq_clear(f2);
+    fmpq_clear(h1); fmpq_clear(h2);
+    for (i = 0; i < nk; i++)
+        fmpq_clear(kv + i);
+    orb_polysys_clear(S);
+    orb_derived_clear(d);
+    orb_model_clear(m);
+}
+
+int main(void)
+{
+    /* the heavy symmetric top, and a symmetric gyrostat with gyroscopic
+       and quadratic terms, all but f and h fixed */
+    compare("A=1,B=1,C=17/10,c=1/3,s1=0,s2=0,s3=1/2,k1=0,k2=0,k3=0,"
+            "K11=0,K12=0,K13=0,K22=0,K23=0,K33=0,J11=0,J12=0,J13=0,"
+            "J22=0,J23=0,J33=0");
+    compare("A=3/2,B=3/2,C=1,c=-2/7,s1=0,s2=0,s3=1/3,k1=0,k2=0,k3=1/4,"
+            "K11=1/5,K12=0,K13=0,K22=1/5,K23=0,K33=-1/2,J11=1/7,J12=0,"
+            "J13=0,J22=1/7,J23=0,J33=2/9");
+    printf("t-direct: all checks pass\n");
+    return 0;
+}

@@ -1,0 +1,40 @@
+/*
+    direct.h: the second derivation of the conditions for the ansatz
+    gamma3 = c, from the equations of motion (1) themselves, without (5).
+
+    On the circle gamma3 = c the Poisson equations give, by (9),
+    omega = psidot gamma + (0, 0, gamma1dot/gamma2); the cyclic integral
+    gives psidot, the energy integral gamma1dot^2 = G(gamma1, gamma2).  The
+    Euler equations of (1) must then hold identically along the circle for
+    both signs of gamma1dot: with v = gamma1dot, each component is
+    R0 + R1 v + R2 v^2, and R0 + R2 G = 0, R1 = 0.  Each is reduced with
+    gamma2^2 = 1 - gamma1^2 - c^2 to p0 + gamma2 p1, and every coefficient of
+    every power of gamma1 is an equation.
+
+    Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
+*/
+#ifndef DIRECT_H
+#define DIRECT_H
+
+#include "polysys.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Sets S (initialised by this function with the nu unknowns names[]) to
+   the equations of the direct route for the model V(gamma), l(gamma) =
+   (l[0], l[1], l[2]) (texts in gamma1, gamma2, gamma3 and parameter
+   names), the parameters known[i] having the values values[i], and
+   gamma3 = c (c among the unknowns, or among the known).  Returns 0, or 1
+   with msg (of size msglen) set. */
+int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
+                      const char * V, const char * const * l,
+                      slong nknown, const char * const * known,
+                      const fmpq * values, char * msg, size_t msglen);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,314 @@
+/*
+    direct_circle.c: the conditions for gamma3 = c from (1) directly, as
+    direct.h describes.  It shares with the first route only the symbolic
+    layer and the reduction modulo the circle; (5), U and lambda are not
+    used.
+*/
+#include <stdio.h>
+#include <stdlib.h>
+#include "direct.h"
+#include "derive.h"
+#include "expr_build.h"
+
+static const char * const gname[3] = { "gamma1", "gamma2", "gamma3" };
+
+/* d/dt along the circle of X(gamma1, gamma2, v): v dX/dgamma1 on the
+   circle plus vdot dX/dv (X not consumed). */
+static sym_expr dt(xb_t b, const sym_expr X, const sym_expr vdot)
+{
+    sym_expr along = xb_sub(b, xb_diff(b, xb_copy(b, X), "gamma1"),
+                            xb_mul(b, xb_parse(b, "gamma1/gamma2"),
+                                   xb_diff(b, xb_copy(b, X), "gamma2")));
+    return xb_add(b, xb_mul(b, xb_sym(b, "v"), along),
+                  xb_mul(b, xb_copy(b, vdot), xb_diff(b, xb_copy(b, X),
+                                                       "v")));
+}
+
+/* Cross product r = x times y (inputs not consumed). */
+static void cross(xb_t b, sym_expr r[3], sym_expr const x[3],
+                  sym_expr const y[3])
+{
+    int i;
+    for (i = 0; i < 3; i++)
+    {
+        int j = (i + 1) % 3, k = (i + 2) % 3;
+        r[i] = xb_sub(b, xb_mul(b, xb_copy(b, x[j]), xb_copy(b, y[k])),
+                      xb_mul(b, xb_copy(b, x[k]), xb_copy(b, y[j])));
+    }
+}
+
+static void free3(sym_expr x[3])
+{
+    int i;
+    for (i = 0; i < 3; i++)
+        sym_free(x[i]);
+}
+
+/* Adds the coefficients (in gamma1) of both parts of p modulo the circle
+   to S; p is in (unknowns, gamma1, gamma2). */
+static void add_parts(orb_polysys_t S, const fmpq_mpoly_t p, slong cvar,
+                      const fmpq_t cval, const fmpq_mpoly_ctx_t fctx,
+                      const char * what)
+{
+    slong nu = S->nvars, k, part, i;
+    slong * map = malloc(sizeof(slong) * (nu + 2));
+    fmpq_mpoly_t q[2], coef, small;
+    char origin[64];
+
+    for (i = 0; i < nu; i++)
+        map[i] = i;
+    map[nu] = map[nu + 1] = -1;
+    fmpq_mpoly_init(q[0], fctx);
+    fmpq_mpoly_init(q[1], fctx);
+    fmpq_mpoly_init(coef, fctx);
+    fmpq_mpoly_init(small, S->ctx);
+    orb_reduce_circle(q[0], q[1], p, cvar, cval, fctx);
+    for (part = 0; part < 2; part++)
+    {
+        slong g1 = nu, deg = fmpq_mpoly_degree_si(q[part], nu, fctx);
+        for (k = 0; k <= deg; k++)
+        {
+            ulong e = k;
+            fmpq_mpoly_get_coeff_vars_ui(coef, q[part], &g1, &e, 1, fctx);
+            if (fmpq_mpoly_is_zero(coef, fctx))
+                continue;
+            if (nu > 0)
+                fmpq_mpoly_compose_fmpq_mpoly_gen(small, coef, map, fctx,
+                                                  S->ctx);
+            else
+            {
+                fmpq_t x;
+                fmpq_init(x);
+                fmpq_mpoly_get_fmpq(x, coef, fctx);
+                fmpq_mpoly_set_fmpq(small, x, S->ctx);
+                fmpq_clear(x);
+            }
+            snprintf(origin, sizeof(origin), "%s%d, gamma1^%ld", what,
+                     (int) part, k);
+            orb_polysys_add_eq(S, small, origin);
+        }
+    }
+    fmpq_mpoly_clear(q[0], fctx);
+    fmpq_mpoly_clear(q[1], fctx);
+    fmpq_mpoly_clear(coef, fctx);
+    fmpq_mpoly_clear(small, S->ctx);
+    free(map);
+}
+
+int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
+                      const char * V, const char * const * l,
+                      slong nknown, const char * const * known,
+                      const fmpq * values, char * msg, size_t msglen)
+{
+    xb_t b;
+    sym_expr * kv = malloc(sizeof(sym_expr) * (nknown + 1));
+    sym_expr * kx = malloc(sizeof(sym_expr) * (nknown + 1));
+    sym_expr * fv = malloc(sizeof(sym_expr) * (nu + 2));
+    sym_expr Vx, lx[3], gV[3], Lm[3][3], g[3], I[3], w[3], M[3], t1[3],
+             t2[3], t3[3], t4[3], cx, g3, D, psid, En, num, den, e[3], G,
+             vdot, vs;
+    fmpq_mpoly_ctx_t fctx;
+    fmpq_mpoly_t p;
+    fmpq_t cval;
+    slong i, j, cvar = -1;
+    int bad = 0;
+
+    fmpq_init(cval);
+    orb_polysys_init(S, nu, names);
+    for (i = 0; i < nu; i++)
+        if (names[i][0] == 'c' && names[i][1] == '\0')
+            cvar = i;
+    xb_init(b);
+    for (i = 0; i < nknown; i++)
+    {
+        kv[i] = xb_sym(b, known[i]);
+        kx[i] = NULL;
+        if (sym_set_fmpq(kx + i, values + i) != SYM_OK)
+            b->status = SYM_ERR_OTHER;
+        if (known[i][0] == 'c' && known[i][1] == '\0')
+            fmpq_set(cval, values + i);
+    }
+    cx = (cvar >= 0) ? xb_sym(b, "c") : xb_parse(b, "0");
+    if (cvar < 0)
+    {
+        sym_free(cx);
+        cx = NULL;
+        if (sym_set_fmpq(&cx, cval) != SYM_OK)
+            b->status = SYM_ERR_OTHER;
+    }
+    g3 = xb_sym(b, "gamma3");
+    /* the model in R^3, then on the circle */
+    Vx = xb_subs(b, xb_parse(b, "%s", V), nknown, kv, kx);
+    for (i = 0; i < 3; i++)
+        lx[i] = xb_subs(b, xb_parse(b, "%s", l[i]), nknown, kv, kx);
+    for (j = 0; j < 3; j++)
+    {
+        gV[j] = xb_subs(b, xb_diff(b, xb_copy(b, Vx), gname[j]), 1, &g3,
+                        &cx);
+        for (i = 0; i < 3; i++)
+            Lm[i][j] = xb_subs(b, xb_diff(b, xb_copy(b, lx[i]), gname[j]),
+                               1, &g3, &cx);
+    }
+    Vx = xb_subs(b, Vx, 1, &g3, &cx);
+    for (i = 0; i < 3; i++)
+    {
+        lx[i] = xb_subs(b, lx[i], 1, &g3, &cx);
+        I[i] = xb_subs(b, xb_parse(b, "%c", "ABC"[i]), nknown, kv, kx);
+    }
+    g[0] = xb_sym(b, "gamma1");
+    g[1] = xb_sym(b, "gamma2");
+    g[2] = xb_copy(b, cx);
+    /* omega = psidot gamma + (0, 0, v/gamma2), psidot from the cyclic
+       integral f = (I omega + l).gamma */
+    D = xb_add(b, xb_add(b, xb_mul(b, xb_copy(b, I[0]), xb_parse(b,
+               "gamma1^2")), xb_mul(b, xb_copy(b, I[1]), xb_parse(b,
+               "gamma2^2"))), xb_mul(b, xb_copy(b, I[2]),
+               xb_pow_si(b, xb_copy(b, cx), 2)));
+    psid = xb_subs(b, xb_parse(b, "f"), nknown, kv, kx);
+    for (i = 0; i < 3; i++)
+        psid = xb_sub(b, psid, xb_mul(b, xb_copy(b, lx[i]),
+                                      xb_copy(b, g[i])));
+    psid = xb_sub(b, psid, xb_mul(b, xb_mul(b, xb_copy(b, I[2]),
+                  xb_copy(b, cx)), xb_parse(b, "v/gamma2")));
+    psid = xb_div(b, psid, xb_copy(b, D));
+    for (i = 0; i < 3; i++)
+        w[i] = xb_mul(b, xb_copy(b, psid), xb_copy(b, g[i]));
+    w[2] = xb_add(b, w[2], xb_parse(b, "v/gamma2"));
+    /* gamma1dot^2 = G from the energy integral 1/2 omega.I omega + V = h */
+    En = xb_sub(b, xb_copy(b, Vx), xb_subs(b, xb_parse(b, "h"), nknown, kv,
+                                           kx));
+    for (i = 0; i < 3; i++)
+        En = xb_add(b, En, xb_mul(b, xb_parse(b, "1/2"), xb_mul(b,
+                    xb_copy(b, I[i]), xb_pow_si(b, xb_copy(b, w[i]), 2))));
+    num = den = NULL;
+    vs = xb_sym(b, "v");
+    if (b->status == SYM_OK && sym_numer_denom(&num, &den, En) != SYM_OK)
+        b->status = SYM_ERR_OTHER;
+    for (i = 0; i < 3 && b->status == SYM_OK; i++)
+        if (sym_coeff(e + i, num, vs, i) != SYM_OK)
+            b->status = SYM_ERR_OTHER;
+    if (b->status == SYM_OK)
+    {
+        int z = 0;
+        long deg = 0;
+        sym_is_zero(&z, e[1]);
+        sym_degree(&deg, num, vs);
+        if (!z || deg != 2)
+            bad = 1, snprintf(msg, msglen, "the energy is not even and"
+                              " quadratic in gamma1dot");
+        G = xb_normal(b, xb_neg(b, xb_div(b, xb_copy(b, e[0]),
+                                          xb_copy(b, e[2]))));
+        for (i = 0; i < 3; i++)
+            sym_free(e[i]);
+    }
+    else
+        G = NULL;
+    sym_free(num);
+    sym_free(den);
+    sym_free(En);
+    vdot = xb_mul(b, xb_parse(b, "1/2"),
+                  xb_sub(b, xb_diff(b, xb_copy(b, G), "gamma1"),
+                         xb_mul(b, xb_parse(b, "gamma1/gamma2"),
+                                xb_diff(b, xb_copy(b, G), "gamma2"))));
+    /* the Euler equations: I omega' = (I omega + l) x omega
+       - L (gamma x omega) + (L^T omega) x gamma + gamma x grad V */
+    for (i = 0; i < 3; i++)
+        M[i] = xb_add(b, xb_mul(b, xb_copy(b, I[i]), xb_copy(b, w[i])),
+                      xb_copy(b, lx[i]));
+    cross(b, t1, M, w);
+    cross(b, t2, g, w);
+    for (i = 0; i < 3; i++)
+    {
+        t3[i] = xb_parse(b, "0");
+        t4[i] = xb_parse(b, "0");
+        for (j = 0; j < 3; j++)
+        {
+            t3[i] = xb_add(b, t3[i], xb_mul(b, xb_copy(b, Lm[i][j]),
+                                            xb_copy(b, t2[j])));
+            t4[i] = xb_add(b, t4[i], xb_mul(b, xb_copy(b, Lm[j][i]),
+                                            xb_copy(b, w[j])));
+        }
+    }
+    free3(t2);
+    cross(b, t2, t4, g);        /* (L^T omega) x gamma */
+    free3(t4);
+    cross(b, t4, g, gV);        /* gamma x grad V */
+    for (i = 0; i < nu; i++)
+        fv[i] = xb_sym(b, names[i]);
+    fv[nu] = xb_sym(b, "gamma1");
+    fv[nu + 1] = xb_sym(b, "gamma2");
+    fmpq_mpoly_ctx_init(fctx, nu + 2, ORD_LEX);
+    fmpq_mpoly_init(p, fctx);
+    for (i = 0; i < 3 && !bad; i++)
+    {
+        sym_expr res = xb_sub(b, xb_mul(b, xb_copy(b, I[i]),
+                                        dt(b, w[i], vdot)),
+            xb_add(b, xb_add(b, xb_sub(b, xb_copy(b, t1[i]),
+                   xb_copy(b, t3[i])), xb_copy(b, t2[i])),
+                   xb_copy(b, t4[i])));
+        sym_expr r[3], even, odd;
+        int k;
+        char what[16];
+        num = den = NULL;
+        if (b->status == SYM_OK && sym_numer_denom(&num, &den, res) != SYM_OK)
+            b->status = SYM_ERR_OTHER;
+        sym_free(res);
+        for (k = 0; k < 3; k++)
+            r[k] = NULL;
+        for (k = 0; k < 3 && b->status == SYM_OK; k++)
+            if (sym_coeff(r + k, num, vs, k) != SYM_OK)
+                b->status = SYM_ERR_OTHER;
+        even = xb_add(b, r[0], xb_mul(b, r[2], xb_copy(b, G)));
+        even = xb_normal(b, even);
+        odd = r[1];
+        sym_free(num);
+        sym_free(den);
+        for (k = 0; k < 2 && b->status == SYM_OK; k++)
+        {
+            sym_expr n2 = NULL, d2 = NULL;
+            if (sym_numer_denom(&n2, &d2, k ? odd : even) != SYM_OK
+                || sym_get_fmpq_mpoly(p, n2, fv, nu + 2, fctx) != SYM_OK)
+            {
+                bad = 1;
+                snprintf(msg, msglen, "Euler %ld: %s", i + 1,
+                         sym_last_error());
+            }
+            else
+            {
+                snprintf(what, sizeof(what), "E%ld%s/", i + 1,
+                         k ? "odd" : "even");
+                add_parts(S, p, cvar, cval, fctx, what);
+            }
+            sym_free(n2);
+            sym_free(d2);
+        }
+        sym_free(even);
+        sym_free(odd);
+    }
+    if (b->status != SYM_OK && !bad)
+    {
+        bad = 1;
+        snprintf(msg, msglen, "direct route: %s", b->msg);
+    }
+    fmpq_mpoly_clear(p, fctx);
+    fmpq_mpoly_ctx_clear(fctx);
+    for (i = 0; i < nu + 2; i++)
+        sym_free(fv[i]);
+    for (i = 0; i < nknown; i++)
+    {
+        sym_free(kv[i]);
+        sym_free(kx[i]);
+    }
+    free(kv); free(kx); free(fv);
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++)
+            sym_free(Lm[i][j]);
+    free3(lx); free3(gV); free3(g); free3(I); free3(w); free3(M);
+    free3(t1); free3(t2); free3(t3); free3(t4);
+    sym_free(cx); sym_free(g3); sym_free(D); sym_free(psid); sym_free(G);
+    sym_free(vdot); sym_free(vs); sym_free(Vx);
+    fmpq_clear(cval);
+    if (bad)
+        orb_polysys_clear(S);
+    return bad;
+}
