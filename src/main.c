@@ -13,6 +13,7 @@ static void usage(FILE * fp)
 "  check-reduced   test (5) along integrated motions of (1)\n"
 "  equation        print (5)-(6) for a model\n"
 "  derive          the coefficient system of an ansatz\n"
+"  solve           its branches, checked and classified\n"
 "  version         print the version\n");
 }
 
@@ -27,6 +28,8 @@ int main(int argc, char ** argv)
         return orb_cmd_run(argc - 1, argv + 1);
     if (strcmp(argv[1], "check-reduced") == 0)
         return orb_cmd_check_reduced(argc - 1, argv + 1);
+    if (strcmp(argv[1], "solve") == 0)
+        return orb_cmd_solve(argc - 1, argv + 1);
     if (strcmp(argv[1], "derive") == 0)
         return orb_cmd_derive(argc - 1, argv + 1);
     if (strcmp(argv[1], "equation") == 0)

@@ -86,6 +86,22 @@ expect_status 2 "derive refuses another ansatz" \
     "$tool" derive --ansatz 'gamma2 = c'
 expect_text "column 1: expected 'gamma3 = ...'" "ansatz message"
 
+# the branches of gamma3 = c
+expect_status 0 "solve, A = B = 1, C = 17/10, c = 1/3" \
+    "$tool" solve --ansatz 'gamma3 = 1/3' --set A=1,B=1,C=17/10
+expect_text "complete: 1 branches" "solve A = B: one branch"
+expect_text "genuine, dimension 10" "solve A = B: a genuine family of dimension 10"
+expect_text "the direct route from (1): all its equations vanish (exact)" \
+    "solve A = B: the direct route agrees"
+expect_status 0 "solve, A != B, JSON" \
+    "$tool" solve --ansatz 'gamma3 = 1/3' --set A=1,B=5/4,C=17/10 --json
+expect_text '"class": "equilibria"' "solve A != B: only equilibria"
+expect_status 0 "solve, all 24 parameters symbolic" \
+    "$tool" solve --ansatz 'gamma3 = c' --no-direct --samples 20
+expect_text "complete: 15 branches" "solve symbolic: 15 branches"
+if grep -q "FAILS" "$tmp/out"; then fail "solve symbolic: a check fails"
+else pass "solve symbolic: every branch passes back-substitution"; fi
+
 # (5) printed for a numeric model: against the checked-in expected output
 expect_status 0 "equation for the Lagrange example" \
     "$tool" equation --format canonical \

@@ -136,6 +136,26 @@ int vfy_ode_mpfr(mpfr_t * ys, const vfy_system_t sys, const mpfr_t * y0,
                  const double * ts, slong n, mpfr_prec_t prec,
                  vfy_stats_t stats);
 
+/* ------------------------------------------------------------------ */
+/* Motions on the circle gamma3 = c, from the integrals alone.          */
+
+/* Sets y to the state on the circle gamma3 = c at gamma1 = g1, with the
+   sign s2 (+1 or -1) of gamma2 and the sign sv of gamma1dot, that has
+   cyclic constant f and energy h: omega = psidot gamma + (0, 0,
+   gamma1dot/gamma2) (the Poisson equations on the circle), psidot from
+   f, gamma1dot^2 from h (solved numerically from the energy, a quadratic
+   in gamma1dot).  Returns 0, or 1 if gamma1dot^2 <= 0 there (no real
+   motion through that point) or the point is off the circle. */
+int vfy_circle_state(double y[6], const vfy_system_t sys, double c,
+                     double g1, int s2, int sv, double f, double h);
+/* Looks for a real motion on the circle gamma3 = c with constants f, h
+   (gamma1 scanned over the circle for the largest gamma1dot^2), integrates
+   (1) from it over [0, tmax] and sets *drift to max |gamma3(t) - c| over
+   400 sample times and *g1 to the starting gamma1.  Returns 0, or 1 if no
+   point of the circle has gamma1dot^2 > 0, 2 if the integrator failed. */
+int vfy_circle_drift(double * drift, double * g1, const vfy_system_t sys,
+                     double c, double f, double h, double tmax);
+
 #ifdef __cplusplus
 }
 #endif

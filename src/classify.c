@@ -1,0 +1,248 @@
+/* classify.c: sample points of branches and their physical meaning. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "classify.h"
+
+void orb_class_init(orb_class_t cl, slong nvars)
+{
+    cl->kind = ORB_CLASS_UNSAMPLED;
+    cl->reason[0] = '\0';
+    cl->samples = 0;
+    cl->drift = 0.0;
+    cl->g1 = 0.0;
+    cl->nvars = nvars;
+    cl->point = _fmpq_vec_init(nvars > 0 ? nvars : 1);
+}
+
+void orb_class_clear(orb_class_t cl)
+{
+    _fmpq_vec_clear(cl->point, cl->nvars > 0 ? cl->nvars : 1);
+}
+
+/* Evaluates p at vals; returns 0 if fine. */
+static int eval_point(fmpq_t x, const fmpq_mpoly_t p, const fmpq * vals,
+                      const fmpq_mpoly_ctx_t ctx)
+{
+    slong n = ctx->zctx->minfo->nvars, i;
+    fmpq ** ptr = malloc(sizeof(fmpq *) * n);
+    int ok;
+    for (i = 0; i < n; i++)
+        ptr[i] = (fmpq *) vals + i;
+    ok = fmpq_mpoly_evaluate_all_fmpq(x, p, ptr, ctx);
+    free(ptr);
+    return !ok;
+}
+
+int orb_branch_point(fmpq * vals, const int * fixed, const orb_branch_t b,
+                     const char * const * names, const fmpq_mpoly_ctx_t ctx,
+                     orb_rand_t r)
+{
+    slong n = ctx->zctx->minfo->nvars, i;
+    fmpq_t x, y;
+    int bad = 0;
+
+    if (b->tri->len > 0)
+        return 2;
+    fmpq_init(x);
+    fmpq_init(y);
+    for (i = 0; i < n; i++)
+    {
+        if (orb_branch_is_dependent(b, i) || (fixed && fixed[i]))
+            continue;
+        if (strcmp(names[i], "A") == 0 || strcmp(names[i], "B") == 0
+            || strcmp(names[i], "C") == 0)
+            orb_rand_fmpq(vals + i, r, 1, 2, 64, 1), fmpq_div_2exp(vals + i,
+                          vals + i, orb_rand_u64(r) % 2);
+        else if (strcmp(names[i], "c") == 0)
+        {
+            orb_rand_fmpq(vals + i, r, -1, 1, 50, 1);
+            fmpq_set_si(y, 9, 10);
+            fmpq_mul(vals + i, vals + i, y);
+        }
+        else
+            orb_rand_fmpq(vals + i, r, -1, 1, 64, 1);
+    }
+    for (i = 0; i < b->nz->len && !bad; i++)
+        if (eval_point(x, b->nz->p + i, vals, ctx) || fmpq_is_zero(x))
+            bad = 1;
+    for (i = 0; i < b->nrel && !bad; i++)
+    {
+        if (eval_point(y, b->rel_den->p + i, vals, ctx) || fmpq_is_zero(y))
+            bad = 1;
+        else if (eval_point(x, b->rel_num->p + i, vals, ctx))
+            bad = 1;
+        else
+            fmpq_div(vals + b->rel_var[i], x, y);
+    }
+    fmpq_clear(x);
+    fmpq_clear(y);
+    return bad;
+}
+
+int orb_model_set_point(orb_model_t m2, const orb_model_t m,
+                        const orb_derived_t d, const fmpq * vals)
+{
+    slong i;
+    orb_model_set_copy(m2, m);
+    for (i = 0; i < d->sys->nvars; i++)
+    {
+        int k = orb_param_index(d->sys->names[i]);
+        char * s = fmpq_get_str(NULL, 10, vals + i);
+        orb_err_t err;
+        orb_model_set(m2, orb_param_names[k], s, err);
+        flint_free(s);
+    }
+    return 0;
+}
+
+/* Returns 1 if every coefficient of p (in full_ctx), reduced on the
+   circle, vanishes on b: p is identically zero on the orbit there. */
+static int zero_on_orbit(const fmpq_mpoly_t p, const orb_branch_t b,
+                         const orb_derived_t d)
+{
+    orb_polysys_t S;
+    fmpq_mpoly_t p0, p1;
+    slong nu = d->sys->nvars, i, part;
+    slong * map = malloc(sizeof(slong) * (nu + 2));
+    slong cvar = d->c_known ? -1 : orb_polysys_var(d->sys, "c");
+    int z;
+
+    orb_polysys_init(S, nu, (const char * const *) d->sys->names);
+    fmpq_mpoly_init(p0, d->full_ctx);
+    fmpq_mpoly_init(p1, d->full_ctx);
+    orb_reduce_circle(p0, p1, p, cvar, d->c_value, d->full_ctx);
+    for (i = 0; i < nu; i++)
+        map[i] = i;
+    map[nu] = map[nu + 1] = -1;
+    for (part = 0; part < 2; part++)
+    {
+        fmpq_mpoly_struct * q = part ? p1 : p0;
+        slong k, deg = fmpq_mpoly_degree_si(q, nu, d->full_ctx);
+        fmpq_mpoly_t coef, small;
+        fmpq_mpoly_init(coef, d->full_ctx);
+        fmpq_mpoly_init(small, S->ctx);
+        for (k = 0; k <= deg; k++)
+        {
+            ulong e = k;
+            slong g1 = nu;
+            fmpq_mpoly_get_coeff_vars_ui(coef, q, &g1, &e, 1, d->full_ctx);
+            if (fmpq_mpoly_is_zero(coef, d->full_ctx))
+                continue;
+            if (nu > 0)
+                fmpq_mpoly_compose_fmpq_mpoly_gen(small, coef, map,
+                                                  d->full_ctx, S->ctx);
+            else
+                fmpq_mpoly_one(small, S->ctx);
+            orb_polysys_add_eq(S, small, "");
+        }
+        fmpq_mpoly_clear(coef, d->full_ctx);
+        fmpq_mpoly_clear(small, S->ctx);
+    }
+    z = orb_branch_check(b, S->eqs, S->neqs, S->ctx);
+    orb_polysys_clear(S);
+    fmpq_mpoly_clear(p0, d->full_ctx);
+    fmpq_mpoly_clear(p1, d->full_ctx);
+    free(map);
+    return z;
+}
+
+void orb_classify(orb_class_t cl, const orb_branch_t b,
+                  const orb_derived_t d, const orb_model_t m,
+                  slong nsamples, orb_rand_t r)
+{
+    slong nu = d->sys->nvars, s, positive = 0, moving = 0;
+    fmpq * vals = _fmpq_vec_init(nu > 0 ? nu : 1);
+    double worst = 0.0;
+
+    if (zero_on_orbit(d->W, b, d))
+    {
+        cl->kind = ORB_CLASS_EQUILIBRIA;
+        snprintf(cl->reason, sizeof(cl->reason), "U + h vanishes"
+                 " identically on the orbit (proven): gamma1 cannot move,"
+                 " the circle is a set of equilibria");
+        _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
+        return;
+    }
+    if (b->tri->len > 0)
+    {
+        cl->kind = ORB_CLASS_UNSAMPLED;
+        snprintf(cl->reason, sizeof(cl->reason), "triangular relations:"
+                 " no rational point constructed, not sampled");
+        _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
+        return;
+    }
+    cl->kind = ORB_CLASS_NONPHYSICAL;
+    for (s = 0; s < nsamples; s++)
+    {
+        orb_model_t m2;
+        vfy_system_t sys;
+        orb_err_t err;
+        double drift, g1, c, f, h;
+        int st;
+        if (orb_branch_point(vals, NULL, b,
+                             (const char * const *) d->sys->names,
+                             d->sys->ctx, r))
+            continue;
+        orb_model_init(m2);
+        orb_model_set_point(m2, m, d, vals);
+        cl->samples++;
+        if (fmpq_sgn(m2->value + ORB_P_A) <= 0
+            || fmpq_sgn(m2->value + ORB_P_B) <= 0
+            || fmpq_sgn(m2->value + ORB_P_C) <= 0
+            || fmpq_cmp_si(m2->value + ORB_P_CC, 1) >= 0
+            || fmpq_cmp_si(m2->value + ORB_P_CC, -1) <= 0)
+        {
+            orb_model_clear(m2);
+            continue;
+        }
+        positive++;
+        vfy_system_init(sys);
+        st = orb_model_get_system(sys, m2, err);
+        c = fmpq_get_d(m2->value + ORB_P_CC);
+        f = fmpq_get_d(m2->value + ORB_P_F);
+        h = fmpq_get_d(m2->value + ORB_P_H);
+        if (st == 0 && vfy_circle_drift(&drift, &g1, sys, c, f, h, 30.0)
+            == 0)
+        {
+            moving++;
+            worst = fmax(worst, drift);
+            if (drift <= 1e-8)
+            {
+                cl->kind = ORB_CLASS_GENUINE;
+                cl->drift = drift;
+                cl->g1 = g1;
+                for (st = 0; st < nu; st++)
+                    fmpq_set(cl->point + st, vals + st);
+                vfy_system_clear(sys);
+                orb_model_clear(m2);
+                break;
+            }
+        }
+        vfy_system_clear(sys);
+        orb_model_clear(m2);
+    }
+    if (cl->kind == ORB_CLASS_GENUINE)
+        snprintf(cl->reason, sizeof(cl->reason), "real motion at a sample"
+                 " point: (1) integrated over t in [0, 30] keeps |gamma3 -"
+                 " c| <= %.1e", cl->drift);
+    else if (moving > 0)
+    {
+        cl->kind = ORB_CLASS_DRIFT;
+        snprintf(cl->reason, sizeof(cl->reason), "real motions at %ld"
+                 " sample points, but gamma3 drifts from c (up to %.1e)",
+                 (long) moving, worst);
+    }
+    else if (positive > 0)
+    {
+        cl->kind = ORB_CLASS_NOMOTION;
+        snprintf(cl->reason, sizeof(cl->reason), "no real motion at %ld"
+                 " sample points with A, B, C > 0 (gamma1dot^2 <= 0 on the"
+                 " whole circle): evidence, not proof", (long) positive);
+    }
+    else
+        snprintf(cl->reason, sizeof(cl->reason), "A, B, C not all positive"
+                 " (or |c| >= 1) at each of %ld sample points: evidence,"
+                 " not proof", (long) cl->samples);
+    _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
+}

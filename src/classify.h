@@ -1,0 +1,69 @@
+/*
+    classify.h: what a branch of the gamma3 = c system means physically:
+    a sample point of it, and whether a real motion exists there, confirmed
+    by integrating (1).
+
+    Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
+*/
+#ifndef CLASSIFY_H
+#define CLASSIFY_H
+
+#include "derive.h"
+#include "solve.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Sets vals[0..nvars-1] to a point of b: each free unknown gets the value
+   already in vals if fixed[i] is nonzero, else a random rational (A, B, C
+   in [1/2, 2], c in (-9/10, 9/10), others in [-1, 1]); the dependent
+   unknowns follow from the relations.  Returns 0, or 1 if a recorded
+   nonzero condition or a denominator vanishes at the point, 2 if b has
+   triangular relations (no rational point is constructed then). */
+int orb_branch_point(fmpq * vals, const int * fixed, const orb_branch_t b,
+                     const char * const * names, const fmpq_mpoly_ctx_t ctx,
+                     orb_rand_t r);
+
+#define ORB_CLASS_GENUINE    0  /* a real motion found and confirmed */
+#define ORB_CLASS_EQUILIBRIA 1  /* U + h vanishes identically on the orbit */
+#define ORB_CLASS_NONPHYSICAL 2 /* no sample with A, B, C > 0 */
+#define ORB_CLASS_NOMOTION   3  /* no sample with a real motion */
+#define ORB_CLASS_DRIFT      4  /* a motion, but gamma3 drifts from c */
+#define ORB_CLASS_UNSAMPLED  5  /* triangular relations: not sampled */
+
+typedef struct
+{
+    int kind;
+    char reason[256];
+    slong samples;          /* points tried */
+    double drift;           /* max |gamma3 - c| of the confirming run */
+    double g1;              /* its starting gamma1 */
+    fmpq * point;           /* the confirming point (nvars values) */
+    slong nvars;
+}
+orb_class_struct;
+typedef orb_class_struct orb_class_t[1];
+
+void orb_class_init(orb_class_t cl, slong nvars);
+void orb_class_clear(orb_class_t cl);
+
+/* Classifies the branch b of d's generic system, for the model m (which
+   gives the values of the parameters that are not unknowns): exactly, U +
+   h vanishing identically on the orbit; then by up to nsamples random
+   points, positivity of A, B, C and a real motion on the circle, which is
+   integrated over [0, 30] and must keep |gamma3 - c| <= 1e-8.  Sampling
+   is evidence, not proof, and the reason says so. */
+void orb_classify(orb_class_t cl, const orb_branch_t b,
+                  const orb_derived_t d, const orb_model_t m,
+                  slong nsamples, orb_rand_t r);
+
+/* Sets m2 to m with the unknowns of d given the values vals; returns 0. */
+int orb_model_set_point(orb_model_t m2, const orb_model_t m,
+                        const orb_derived_t d, const fmpq * vals);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,300 @@
+/*
+    solve_branch.c: the branch data of the solver (polynomial lists,
+    nonzero conditions, relations and their substitution).
+
+    Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
+*/
+#include <stdlib.h>
+#include <string.h>
+#include <flint/fmpq_mpoly_factor.h>
+#include "solve.h"
+
+void orb_solve_pvec_init(orb_solve_pvec_t v)
+{
+    v->p = NULL;
+    v->len = v->alloc = 0;
+}
+
+void orb_solve_pvec_clear(orb_solve_pvec_t v, const fmpq_mpoly_ctx_t ctx)
+{
+    slong i;
+    for (i = 0; i < v->len; i++)
+        fmpq_mpoly_clear(v->p + i, ctx);
+    free(v->p);
+    v->p = NULL;
+    v->len = v->alloc = 0;
+}
+
+void orb_solve_pvec_push(orb_solve_pvec_t v, const fmpq_mpoly_t p,
+                         const fmpq_mpoly_ctx_t ctx)
+{
+    if (v->len == v->alloc)
+    {
+        v->alloc = v->alloc ? 2 * v->alloc : 4;
+        v->p = realloc(v->p, sizeof(fmpq_mpoly_struct) * v->alloc);
+    }
+    fmpq_mpoly_init(v->p + v->len, ctx);
+    fmpq_mpoly_set(v->p + v->len, p, ctx);
+    v->len++;
+}
+
+void orb_solve_pvec_remove(orb_solve_pvec_t v, slong i,
+                           const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_clear(v->p + i, ctx);
+    memmove(v->p + i, v->p + i + 1,
+            sizeof(fmpq_mpoly_struct) * (v->len - i - 1));
+    v->len--;
+}
+
+void orb_solve_pvec_set(orb_solve_pvec_t v, const orb_solve_pvec_t w,
+                        const fmpq_mpoly_ctx_t ctx)
+{
+    slong i;
+    orb_solve_pvec_clear(v, ctx);
+    for (i = 0; i < w->len; i++)
+        orb_solve_pvec_push(v, w->p + i, ctx);
+}
+
+void orb_branch_init(orb_branch_t b, slong nvars)
+{
+    slong n = nvars > 0 ? nvars : 1;
+    b->nvars = nvars;
+    b->nrel = 0;
+    b->rel_var = malloc(sizeof(slong) * n);
+    b->tri_var = malloc(sizeof(slong) * n);
+    orb_solve_pvec_init(b->rel_num);
+    orb_solve_pvec_init(b->rel_den);
+    orb_solve_pvec_init(b->tri);
+    orb_solve_pvec_init(b->nz);
+    orb_solve_pvec_init(b->eqs);
+    b->open = 1;
+    b->id[0] = '\0';
+}
+
+void orb_branch_clear(orb_branch_t b, const fmpq_mpoly_ctx_t ctx)
+{
+    free(b->rel_var);
+    free(b->tri_var);
+    orb_solve_pvec_clear(b->rel_num, ctx);
+    orb_solve_pvec_clear(b->rel_den, ctx);
+    orb_solve_pvec_clear(b->tri, ctx);
+    orb_solve_pvec_clear(b->nz, ctx);
+    orb_solve_pvec_clear(b->eqs, ctx);
+}
+
+void orb_branch_set(orb_branch_t b, const orb_branch_t c,
+                    const fmpq_mpoly_ctx_t ctx)
+{
+    slong n = c->nvars > 0 ? c->nvars : 1;
+    b->nvars = c->nvars;
+    b->nrel = c->nrel;
+    memcpy(b->rel_var, c->rel_var, sizeof(slong) * n);
+    memcpy(b->tri_var, c->tri_var, sizeof(slong) * n);
+    orb_solve_pvec_set(b->rel_num, c->rel_num, ctx);
+    orb_solve_pvec_set(b->rel_den, c->rel_den, ctx);
+    orb_solve_pvec_set(b->tri, c->tri, ctx);
+    orb_solve_pvec_set(b->nz, c->nz, ctx);
+    orb_solve_pvec_set(b->eqs, c->eqs, ctx);
+    b->open = c->open;
+    memcpy(b->id, c->id, sizeof(b->id));
+}
+
+slong orb_branch_rel_index(const orb_branch_t b, slong x)
+{
+    slong i;
+    for (i = 0; i < b->nrel; i++)
+        if (b->rel_var[i] == x)
+            return i;
+    return -1;
+}
+
+int orb_branch_is_dependent(const orb_branch_t b, slong x)
+{
+    return orb_branch_rel_index(b, x) >= 0;
+}
+
+slong orb_branch_dim(const orb_branch_t b)
+{
+    return b->nvars - b->nrel - b->tri->len;
+}
+
+/* Returns 1 if the monic irreducible g is a recorded nonzero factor. */
+static int is_nz_factor(const orb_branch_t b, const fmpq_mpoly_t g,
+                        const fmpq_mpoly_ctx_t ctx)
+{
+    slong i;
+    for (i = 0; i < b->nz->len; i++)
+        if (fmpq_mpoly_equal(b->nz->p + i, g, ctx))
+            return 1;
+    return 0;
+}
+
+/* p != 0 holds iff each irreducible factor of p is nonzero, so recording
+   the factors keeps exactly the same set of solutions. */
+int orb_branch_add_nonzero(orb_branch_t b, const fmpq_mpoly_t p,
+                           const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_factor_t f;
+    fmpq_mpoly_t g;
+    slong i;
+
+    if (fmpq_mpoly_is_zero(p, ctx))
+        return 0;
+    if (fmpq_mpoly_is_fmpq(p, ctx))
+        return 1;
+    fmpq_mpoly_factor_init(f, ctx);
+    fmpq_mpoly_init(g, ctx);
+    if (!fmpq_mpoly_factor(f, p, ctx))
+        flint_abort();
+    for (i = 0; i < f->num; i++)
+    {
+        fmpq_mpoly_make_monic(g, f->poly + i, ctx);
+        if (!is_nz_factor(b, g, ctx))
+            orb_solve_pvec_push(b->nz, g, ctx);
+    }
+    fmpq_mpoly_clear(g, ctx);
+    fmpq_mpoly_factor_clear(f, ctx);
+    return 1;
+}
+
+int orb_branch_known_nonzero(const orb_branch_t b, const fmpq_mpoly_t p,
+                             const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_factor_t f;
+    fmpq_mpoly_t g;
+    slong i;
+    int ok = 1;
+
+    if (fmpq_mpoly_is_zero(p, ctx))
+        return 0;
+    if (fmpq_mpoly_is_fmpq(p, ctx))
+        return 1;
+    fmpq_mpoly_init(g, ctx);
+    fmpq_mpoly_make_monic(g, p, ctx);
+    if (is_nz_factor(b, g, ctx))
+    {
+        fmpq_mpoly_clear(g, ctx);
+        return 1;
+    }
+    fmpq_mpoly_factor_init(f, ctx);
+    if (!fmpq_mpoly_factor(f, p, ctx))
+        flint_abort();
+    for (i = 0; i < f->num && ok; i++)
+    {
+        fmpq_mpoly_make_monic(g, f->poly + i, ctx);
+        ok = is_nz_factor(b, g, ctx);
+    }
+    fmpq_mpoly_clear(g, ctx);
+    fmpq_mpoly_factor_clear(f, ctx);
+    return ok;
+}
+
+/* Cancels the common factor of n/d and makes d monic. */
+static void simplify_fraction(fmpq_mpoly_t n, fmpq_mpoly_t d,
+                              const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_t g;
+    fmpq_t c;
+    fmpq_mpoly_init(g, ctx);
+    fmpq_init(c);
+    if (!fmpq_mpoly_is_fmpq(d, ctx))
+    {
+        fmpq_mpoly_gcd(g, n, d, ctx);
+        if (!fmpq_mpoly_is_fmpq(g, ctx))
+        {
+            fmpq_mpoly_divides(n, n, g, ctx);
+            fmpq_mpoly_divides(d, d, g, ctx);
+        }
+    }
+    fmpq_mpoly_get_term_coeff_fmpq(c, d, 0, ctx);
+    fmpq_mpoly_scalar_div_fmpq(n, n, c, ctx);
+    fmpq_mpoly_scalar_div_fmpq(d, d, c, ctx);
+    fmpq_clear(c);
+    fmpq_mpoly_clear(g, ctx);
+}
+
+/* On the branch x = n/d with d != 0, so f = 0 iff f(n/d) d^k = 0 and
+   f != 0 iff f(n/d) d^k != 0: substituting keeps every solution. */
+int orb_branch_substitute(orb_branch_t b, slong x, const fmpq_mpoly_t n,
+                          const fmpq_mpoly_t d, const fmpq_mpoly_ctx_t ctx)
+{
+    orb_solve_pvec_t old;
+    fmpq_mpoly_t t, u;
+    slong i, j, p, q;
+    int alive = 1;
+
+    fmpq_mpoly_init(t, ctx);
+    fmpq_mpoly_init(u, ctx);
+
+    for (i = 0; i < b->eqs->len; i++)
+    {
+        orb_solve_subst(t, b->eqs->p + i, x, n, d, ctx);
+        fmpq_mpoly_swap(t, b->eqs->p + i, ctx);
+    }
+
+    /* triangular relations in x are equations again */
+    for (i = j = 0; i < b->tri->len; i++)
+    {
+        if (fmpq_mpoly_degree_si(b->tri->p + i, x, ctx) > 0)
+        {
+            orb_solve_subst(t, b->tri->p + i, x, n, d, ctx);
+            orb_solve_pvec_push(b->eqs, t, ctx);
+        }
+        else
+        {
+            fmpq_mpoly_swap(b->tri->p + j, b->tri->p + i, ctx);
+            b->tri_var[j] = b->tri_var[i];
+            j++;
+        }
+    }
+    while (b->tri->len > j)
+        orb_solve_pvec_remove(b->tri, b->tri->len - 1, ctx);
+
+    /* x_i = N/D becomes N(n/d) d^q / (D(n/d) d^p) */
+    for (i = 0; i < b->nrel; i++)
+    {
+        fmpq_mpoly_struct * N = b->rel_num->p + i, * D = b->rel_den->p + i;
+        p = fmpq_mpoly_degree_si(N, x, ctx);
+        q = fmpq_mpoly_degree_si(D, x, ctx);
+        if (p <= 0 && q <= 0)
+            continue;
+        p = FLINT_MAX(p, 0);
+        q = FLINT_MAX(q, 0);
+        orb_solve_subst(t, N, x, n, d, ctx);
+        orb_solve_subst(u, D, x, n, d, ctx);
+        fmpq_mpoly_swap(t, N, ctx);
+        fmpq_mpoly_swap(u, D, ctx);
+        fmpq_mpoly_pow_ui(t, d, p >= q ? p - q : q - p, ctx);
+        if (p >= q)
+            fmpq_mpoly_mul(D, D, t, ctx);
+        else
+            fmpq_mpoly_mul(N, N, t, ctx);
+        simplify_fraction(N, D, ctx);
+    }
+
+    b->rel_var[b->nrel] = x;
+    fmpq_mpoly_set(t, n, ctx);
+    fmpq_mpoly_set(u, d, ctx);
+    simplify_fraction(t, u, ctx);
+    orb_solve_pvec_push(b->rel_num, t, ctx);
+    orb_solve_pvec_push(b->rel_den, u, ctx);
+    b->nrel++;
+
+    old->p = b->nz->p;
+    old->len = b->nz->len;
+    old->alloc = b->nz->alloc;
+    orb_solve_pvec_init(b->nz);
+    for (i = 0; i < old->len && alive; i++)
+    {
+        orb_solve_subst(t, old->p + i, x, n, d, ctx);
+        alive = orb_branch_add_nonzero(b, t, ctx);
+    }
+    orb_solve_pvec_clear(old, ctx);
+    if (alive)
+        alive = orb_branch_add_nonzero(b, d, ctx);
+
+    fmpq_mpoly_clear(t, ctx);
+    fmpq_mpoly_clear(u, ctx);
+    return alive;
+}

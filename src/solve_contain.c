@@ -1,0 +1,158 @@
+/*
+    solve_contain.c: exact back-substitution into a branch and the
+    redundancy check between branches.
+
+    What "contained" means.  For a closed branch Y write
+      U(Y) = { relations x_i = num_i/den_i hold, T_j = 0 for all j,
+               every den_i != 0, every initial of T_j != 0 },
+    so that Y = U(Y) minus the zeros of the other nonzero conditions.
+    A polynomial "vanishes on X" if it reduces to 0 on X (substitute the
+    relations of X, pseudo-reduce by the triangular relations of X).
+
+    X lies generically in Y (ORB_CONTAIN_SET) if every relation
+    den_i x_i - num_i and every T_j of Y vanishes on X and no nonzero
+    condition of Y vanishes on X: the generic point of X is a point of Y.
+
+    X lies in the closure of Y (ORB_CONTAIN_CLOSURE) if the relations and
+    triangular relations of Y vanish on X and no den_i and no initial of
+    Y vanishes on X: the generic point of X is in U(Y).  U(Y) lies in the
+    closure of Y because the remaining nonzero conditions of Y only remove
+    a nowhere dense subset of U(Y) (Y is parametrised by its free unknowns
+    over the open set where the denominators and initials do not vanish;
+    with triangular relations this assumes, as the solver checks by
+    pseudo-reduction, that no condition vanishes on a whole component).
+    This test is sufficient, not necessary: a branch lying in the closure
+    only where a denominator of Y vanishes (e.g. {a = 0, b = 0} next to
+    {x = -b/a}) is kept, as a special branch.
+
+    A closed branch is redundant if it is contained in a branch of larger
+    or equal dimension listed before it (branches sorted by decreasing
+    dimension, then fewer conditions, then id); equal dimension and
+    containment means both have the same closure (a duplicate).  Removing
+    it does not change the closure of the union of the branches.
+
+    Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
+*/
+#include <stdlib.h>
+#include <string.h>
+#include "solve.h"
+
+/* r = f on b: relations substituted, reduced by the triangular set. */
+static void on_branch(fmpq_mpoly_t r, const fmpq_mpoly_t f,
+                      const orb_branch_t b, const fmpq_mpoly_ctx_t ctx)
+{
+    slong i;
+    fmpq_mpoly_set(r, f, ctx);
+    for (i = 0; i < b->nrel; i++)
+        orb_solve_subst(r, r, b->rel_var[i], b->rel_num->p + i,
+                        b->rel_den->p + i, ctx);
+    orb_branch_reduce(r, r, b, ctx);
+}
+
+int orb_branch_check(const orb_branch_t b, const fmpq_mpoly_struct * p,
+                     slong n, const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_t r;
+    slong i;
+    int ok = 1;
+    fmpq_mpoly_init(r, ctx);
+    for (i = 0; i < n && ok; i++)
+    {
+        on_branch(r, p + i, b, ctx);
+        ok = fmpq_mpoly_is_zero(r, ctx);
+    }
+    fmpq_mpoly_clear(r, ctx);
+    return ok;
+}
+
+/* Returns 1 if g does not vanish on b. */
+static int nonvanishing(const orb_branch_t b, const fmpq_mpoly_t g,
+                        const fmpq_mpoly_ctx_t ctx)
+{
+    return !orb_branch_check(b, g, 1, ctx);
+}
+
+int orb_branch_contained(const orb_branch_t x, const orb_branch_t y,
+                         int mode, const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_t r, I;
+    slong i, d;
+    int ok = 1;
+
+    if (mode == ORB_CONTAIN_NONE || x->open || y->open)
+        return 0;
+    fmpq_mpoly_init(r, ctx);
+    fmpq_mpoly_init(I, ctx);
+    for (i = 0; i < y->nrel && ok; i++)
+    {
+        fmpq_mpoly_gen(r, y->rel_var[i], ctx);
+        fmpq_mpoly_mul(r, r, y->rel_den->p + i, ctx);
+        fmpq_mpoly_sub(r, r, y->rel_num->p + i, ctx);
+        ok = orb_branch_check(x, r, 1, ctx);
+    }
+    if (ok)
+        ok = orb_branch_check(x, y->tri->p, y->tri->len, ctx);
+    if (ok && mode == ORB_CONTAIN_SET)
+    {
+        for (i = 0; i < y->nz->len && ok; i++)
+            ok = nonvanishing(x, y->nz->p + i, ctx);
+    }
+    else if (ok)
+    {
+        for (i = 0; i < y->nrel && ok; i++)
+            ok = nonvanishing(x, y->rel_den->p + i, ctx);
+        for (i = 0; i < y->tri->len && ok; i++)
+        {
+            slong v = y->tri_var[i];
+            ulong e;
+            d = fmpq_mpoly_degree_si(y->tri->p + i, v, ctx);
+            e = d;
+            fmpq_mpoly_get_coeff_vars_ui(I, y->tri->p + i, &v, &e, 1, ctx);
+            ok = nonvanishing(x, I, ctx);
+        }
+    }
+    fmpq_mpoly_clear(r, ctx);
+    fmpq_mpoly_clear(I, ctx);
+    return ok;
+}
+
+static int cmp_branch(const void * a, const void * b)
+{
+    const orb_branch_struct * x = a, * y = b;
+    slong dx = orb_branch_dim(x), dy = orb_branch_dim(y);
+    if (dx != dy)
+        return dx > dy ? -1 : 1;
+    if (x->nz->len != y->nz->len)
+        return x->nz->len < y->nz->len ? -1 : 1;
+    return strcmp(x->id, y->id);
+}
+
+slong orb_solve_remove_redundant(orb_solve_result_t res, int mode)
+{
+    slong n = res->len - res->nopen, i, j, k, removed = 0;
+    char * dead;
+
+    if (n > 1)
+        qsort(res->b, n, sizeof(orb_branch_struct), cmp_branch);
+    if (mode == ORB_CONTAIN_NONE || n < 2)
+        return 0;
+    dead = calloc(n, 1);
+    for (j = 1; j < n; j++)
+        for (i = 0; i < j && !dead[j]; i++)
+            if (orb_branch_contained(res->b + j, res->b + i, mode,
+                                     res->ctx))
+                dead[j] = 1;
+    for (i = k = 0; i < res->len; i++)
+    {
+        if (i < n && dead[i])
+        {
+            orb_branch_clear(res->b + i, res->ctx);
+            removed++;
+        }
+        else
+            res->b[k++] = res->b[i];
+    }
+    res->len = k;
+    free(dead);
+    return removed;
+}

@@ -1,0 +1,133 @@
+/*
+    solve_norm.c: normalisation of the equations of a branch.
+
+    Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
+*/
+#include <stdlib.h>
+#include <flint/fmpq_mpoly_factor.h>
+#include "solve.h"
+
+static const fmpq_mpoly_ctx_struct * sort_ctx;
+
+/* Smaller equations first: fewer terms, lower degree, then FLINT order. */
+static int cmp_eq(const void * a, const void * b)
+{
+    const fmpq_mpoly_struct * p = a, * q = b;
+    slong lp = fmpq_mpoly_length(p, sort_ctx);
+    slong lq = fmpq_mpoly_length(q, sort_ctx);
+    slong dp, dq;
+    if (lp != lq)
+        return lp < lq ? -1 : 1;
+    dp = fmpq_mpoly_total_degree_si(p, sort_ctx);
+    dq = fmpq_mpoly_total_degree_si(q, sort_ctx);
+    if (dp != dq)
+        return dp < dq ? -1 : 1;
+    return fmpq_mpoly_cmp(p, q, sort_ctx);
+}
+
+static int in_list(const orb_solve_pvec_t v, const fmpq_mpoly_t p,
+                   const fmpq_mpoly_ctx_t ctx)
+{
+    slong i;
+    for (i = 0; i < v->len; i++)
+        if (fmpq_mpoly_equal(v->p + i, p, ctx))
+            return 1;
+    return 0;
+}
+
+/* Why each change keeps every solution of the branch:
+   - pseudo-reduction by the triangular relations: r = I^k e - q T with
+     I != 0 and T = 0 on the branch, so r = 0 iff e = 0;
+   - a factor that is a recorded nonzero condition, or a constant, cannot
+     vanish, so e = 0 iff the product of the other factors vanishes; if no
+     factor is left, e = 0 has no solution on the branch;
+   - repeated factors: g^k = 0 iff g = 0;
+   - a nonzero condition reducing to 0 vanishes on the whole branch. */
+int orb_solve_normalise(orb_branch_t b, orb_solve_pvec_t fac,
+                        const fmpq_mpoly_ctx_t ctx)
+{
+    orb_solve_pvec_t out;
+    fmpq_mpoly_factor_t f;
+    fmpq_mpoly_t r, g;
+    slong i, j, split = -1;
+    int status = ORB_NORM_OK;
+
+    fmpq_mpoly_init(r, ctx);
+    fmpq_mpoly_init(g, ctx);
+    fmpq_mpoly_factor_init(f, ctx);
+    orb_solve_pvec_init(out);
+
+    if (b->tri->len > 0)
+    {
+        for (i = 0; i < b->nz->len; i++)
+        {
+            orb_branch_reduce(r, b->nz->p + i, b, ctx);
+            if (fmpq_mpoly_is_zero(r, ctx))
+            {
+                status = ORB_NORM_DEAD;
+                goto cleanup;
+            }
+        }
+    }
+
+    for (i = 0; i < b->eqs->len; i++)
+    {
+        orb_branch_reduce(r, b->eqs->p + i, b, ctx);
+        if (fmpq_mpoly_is_zero(r, ctx))
+            continue;
+        if (fmpq_mpoly_is_fmpq(r, ctx))
+        {
+            status = ORB_NORM_DEAD;
+            goto cleanup;
+        }
+        if (!fmpq_mpoly_factor(f, r, ctx))
+            flint_abort();
+        orb_solve_pvec_clear(fac, ctx);
+        for (j = 0; j < f->num; j++)
+        {
+            fmpq_mpoly_make_monic(g, f->poly + j, ctx);
+            if (!orb_branch_known_nonzero(b, g, ctx) && !in_list(fac, g, ctx))
+                orb_solve_pvec_push(fac, g, ctx);
+        }
+        if (fac->len == 0)
+        {
+            status = ORB_NORM_DEAD;
+            goto cleanup;
+        }
+        if (fac->len > 1)
+        {
+            /* keep the factor list, pass the other equations on as they
+               are */
+            split = i;
+            status = ORB_NORM_SPLIT;
+            for (j = i + 1; j < b->eqs->len; j++)
+                orb_solve_pvec_push(out, b->eqs->p + j, ctx);
+            break;
+        }
+        if (!in_list(out, fac->p + 0, ctx))
+            orb_solve_pvec_push(out, fac->p + 0, ctx);
+    }
+    if (split < 0)
+        orb_solve_pvec_clear(fac, ctx);
+    else
+    {
+        /* sort the factors for a deterministic order of the cases */
+        sort_ctx = ctx;
+        qsort(fac->p, fac->len, sizeof(fmpq_mpoly_struct), cmp_eq);
+    }
+    sort_ctx = ctx;
+    if (out->len > 1)
+        qsort(out->p, out->len, sizeof(fmpq_mpoly_struct), cmp_eq);
+    orb_solve_pvec_clear(b->eqs, ctx);
+    *b->eqs = *out;
+    orb_solve_pvec_init(out);
+
+cleanup:
+    if (status == ORB_NORM_DEAD)
+        orb_solve_pvec_clear(fac, ctx);
+    orb_solve_pvec_clear(out, ctx);
+    fmpq_mpoly_factor_clear(f, ctx);
+    fmpq_mpoly_clear(r, ctx);
+    fmpq_mpoly_clear(g, ctx);
+    return status;
+}

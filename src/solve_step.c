@@ -1,0 +1,231 @@
+/*
+    solve_step.c: one elimination step on a branch: solve a linear
+    equation for an unknown, or make an equation a triangular relation.
+    The choice is deterministic (it depends only on the equations).
+
+    Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
+*/
+#include <stdlib.h>
+#include <string.h>
+#include "solve.h"
+
+#define NSCORE 7
+
+/* Lexicographic comparison of score vectors. */
+static int score_less(const slong * s, const slong * t)
+{
+    slong i;
+    for (i = 0; i < NSCORE; i++)
+        if (s[i] != t[i])
+            return s[i] < t[i];
+    return 0;
+}
+
+static void coeff_x(fmpq_mpoly_t c, const fmpq_mpoly_t f, slong x, ulong k,
+                    const fmpq_mpoly_ctx_t ctx)
+{
+    slong v = x;
+    fmpq_mpoly_get_coeff_vars_ui(c, f, &v, &k, 1, ctx);
+}
+
+/* occ[v] = number of equations of b in which v occurs. */
+static void occurrences(slong * occ, const orb_branch_t b,
+                        const fmpq_mpoly_ctx_t ctx)
+{
+    slong i, v, n = b->nvars;
+    slong * deg = malloc(sizeof(slong) * (n > 0 ? n : 1));
+    for (v = 0; v < n; v++)
+        occ[v] = 0;
+    for (i = 0; i < b->eqs->len; i++)
+    {
+        fmpq_mpoly_degrees_si(deg, b->eqs->p + i, ctx);
+        for (v = 0; v < n; v++)
+            occ[v] += (deg[v] > 0);
+    }
+    free(deg);
+}
+
+/* Finds the best (equation, unknown) with the equation linear in the
+   unknown: a nonzero constant or known-nonzero coefficient first, then
+   small coefficients, short equations, frequent unknowns. */
+static int choose_linear(slong * ei, slong * xi, int * cls,
+                         const orb_branch_t b, const slong * occ,
+                         const fmpq_mpoly_ctx_t ctx)
+{
+    slong i, v, best[NSCORE], s[NSCORE];
+    fmpq_mpoly_t a;
+    int found = 0;
+
+    fmpq_mpoly_init(a, ctx);
+    for (i = 0; i < b->eqs->len; i++)
+    {
+        const fmpq_mpoly_struct * e = b->eqs->p + i;
+        for (v = 0; v < b->nvars; v++)
+        {
+            if (fmpq_mpoly_degree_si(e, v, ctx) != 1)
+                continue;
+            coeff_x(a, e, v, 1, ctx);
+            if (fmpq_mpoly_is_fmpq(a, ctx))
+                s[0] = 0;
+            else if (found && best[0] == 0)
+                s[0] = 2;       /* cannot win on the first key anyway */
+            else
+                s[0] = orb_branch_known_nonzero(b, a, ctx) ? 1 : 2;
+            s[1] = fmpq_mpoly_length(a, ctx);
+            s[2] = fmpq_mpoly_total_degree_si(a, ctx);
+            s[3] = fmpq_mpoly_length(e, ctx);
+            s[4] = -occ[v];
+            s[5] = v;
+            s[6] = i;
+            if (!found || score_less(s, best))
+            {
+                memcpy(best, s, sizeof(best));
+                found = 1;
+            }
+        }
+    }
+    fmpq_mpoly_clear(a, ctx);
+    if (found)
+    {
+        *cls = best[0];
+        *xi = best[5];
+        *ei = best[6];
+    }
+    return found;
+}
+
+/* Returns 1 if x occurs in a triangular relation of b. */
+static int in_tri(const orb_branch_t b, slong x, const fmpq_mpoly_ctx_t ctx)
+{
+    slong j;
+    for (j = 0; j < b->tri->len; j++)
+        if (fmpq_mpoly_degree_si(b->tri->p + j, x, ctx) > 0)
+            return 1;
+    return 0;
+}
+
+/* Linear step on e = a x + c (a, c free of x).  If a is known nonzero,
+   x = -c/a.  Otherwise the cases a = 0 (then e = 0 iff c = 0: the
+   equations a = 0, c = 0 replace e, written to alt) and a != 0 (x =
+   -c/a) cover all solutions. */
+static int step_linear(orb_branch_t b, orb_branch_t alt, slong ei, slong x,
+                       int cls, const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_t a, c;
+    int ret = 0;
+
+    fmpq_mpoly_init(a, ctx);
+    fmpq_mpoly_init(c, ctx);
+    coeff_x(a, b->eqs->p + ei, x, 1, ctx);
+    coeff_x(c, b->eqs->p + ei, x, 0, ctx);
+    fmpq_mpoly_neg(c, c, ctx);
+    if (cls == 2)
+    {
+        orb_branch_set(alt, b, ctx);
+        orb_solve_pvec_remove(alt->eqs, ei, ctx);
+        orb_solve_pvec_push(alt->eqs, a, ctx);
+        orb_solve_pvec_push(alt->eqs, c, ctx);
+        ret |= ORB_STEP_ALT;
+    }
+    orb_solve_pvec_remove(b->eqs, ei, ctx);
+    if (orb_branch_add_nonzero(b, a, ctx)
+            && orb_branch_substitute(b, x, c, a, ctx))
+        ret |= ORB_STEP_ALIVE;
+    fmpq_mpoly_clear(a, ctx);
+    fmpq_mpoly_clear(c, ctx);
+    return ret;
+}
+
+/* No equation is linear in any unknown: the best (equation e, unknown x)
+   becomes the triangular relation e with main unknown x, preferring x not
+   occurring in the triangular set yet, low degree, short e.  Triangular
+   relations in x are turned back into equations (they stay equations of
+   the branch), which keeps the set proper.  Initial split: I = 0 (then
+   e = 0 iff its reductum e - I x^d = 0; written to alt) | I != 0. */
+static int step_triangular(orb_branch_t b, orb_branch_t alt,
+                           const slong * occ, const fmpq_mpoly_ctx_t ctx)
+{
+    slong i, j, k, v, d, x, ei, best[NSCORE], s[NSCORE];
+    fmpq_mpoly_t I, t;
+    int found = 0, ret = 0;
+
+    for (i = 0; i < b->eqs->len; i++)
+    {
+        for (v = 0; v < b->nvars; v++)
+        {
+            d = fmpq_mpoly_degree_si(b->eqs->p + i, v, ctx);
+            if (d <= 0)
+                continue;
+            s[0] = in_tri(b, v, ctx);
+            s[1] = d;
+            s[2] = fmpq_mpoly_length(b->eqs->p + i, ctx);
+            s[3] = fmpq_mpoly_total_degree_si(b->eqs->p + i, ctx);
+            s[4] = -occ[v];
+            s[5] = v;
+            s[6] = i;
+            if (!found || score_less(s, best))
+            {
+                memcpy(best, s, sizeof(best));
+                found = 1;
+            }
+        }
+    }
+    if (!found)
+        flint_abort();          /* normalised equations are nonconstant */
+    x = best[5];
+    ei = best[6];
+    d = best[1];
+
+    fmpq_mpoly_init(I, ctx);
+    fmpq_mpoly_init(t, ctx);
+    coeff_x(I, b->eqs->p + ei, x, d, ctx);
+    if (!orb_branch_known_nonzero(b, I, ctx))
+    {
+        orb_branch_set(alt, b, ctx);
+        fmpq_mpoly_gen(t, x, ctx);
+        fmpq_mpoly_pow_ui(t, t, d, ctx);
+        fmpq_mpoly_mul(t, t, I, ctx);
+        fmpq_mpoly_sub(alt->eqs->p + ei, alt->eqs->p + ei, t, ctx);
+        orb_solve_pvec_push(alt->eqs, I, ctx);
+        ret |= ORB_STEP_ALT;
+        orb_branch_add_nonzero(b, I, ctx);
+    }
+
+    for (j = k = 0; j < b->tri->len; j++)
+    {
+        if (fmpq_mpoly_degree_si(b->tri->p + j, x, ctx) > 0)
+            orb_solve_pvec_push(b->eqs, b->tri->p + j, ctx);
+        else
+        {
+            fmpq_mpoly_swap(b->tri->p + k, b->tri->p + j, ctx);
+            b->tri_var[k] = b->tri_var[j];
+            k++;
+        }
+    }
+    while (b->tri->len > k)
+        orb_solve_pvec_remove(b->tri, b->tri->len - 1, ctx);
+    b->tri_var[b->tri->len] = x;
+    orb_solve_pvec_push(b->tri, b->eqs->p + ei, ctx);
+    orb_solve_pvec_remove(b->eqs, ei, ctx);
+    ret |= ORB_STEP_ALIVE;
+
+    fmpq_mpoly_clear(I, ctx);
+    fmpq_mpoly_clear(t, ctx);
+    return ret;
+}
+
+int orb_solve_step(orb_branch_t b, orb_branch_t alt,
+                   const fmpq_mpoly_ctx_t ctx)
+{
+    slong ei, x, n = b->nvars > 0 ? b->nvars : 1;
+    slong * occ = malloc(sizeof(slong) * n);
+    int cls, ret;
+
+    occurrences(occ, b, ctx);
+    if (choose_linear(&ei, &x, &cls, b, occ, ctx))
+        ret = step_linear(b, alt, ei, x, cls, ctx);
+    else
+        ret = step_triangular(b, alt, occ, ctx);
+    free(occ);
+    return ret;
+}
