@@ -287,7 +287,10 @@ static int derive_circle(orb_derived_struct * d, const orb_model_t m,
     if (d->c_known)
         fmpq_set(d->c_value, m->value + ORB_P_CC);
     if (check_values(m, err) || orb_orbital_build(eq, m, ORB_U_ROUTH, err))
+    {
+        orb_derived_clear(d);
         return 1;
+    }
 
     /* on the orbit: gamma3 = c, gamma3' = gamma3'' = 0 */
     xb_init(b);

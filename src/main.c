@@ -14,6 +14,7 @@ static void usage(FILE * fp)
 "  equation        print (5)-(6) for a model\n"
 "  derive          the coefficient system of an ansatz\n"
 "  solve           its branches, checked and classified\n"
+"  compare         the paper's conditions (12)-(19) against them\n"
 "  version         print the version\n");
 }
 
@@ -28,6 +29,8 @@ int main(int argc, char ** argv)
         return orb_cmd_run(argc - 1, argv + 1);
     if (strcmp(argv[1], "check-reduced") == 0)
         return orb_cmd_check_reduced(argc - 1, argv + 1);
+    if (strcmp(argv[1], "compare") == 0)
+        return orb_cmd_compare(argc - 1, argv + 1);
     if (strcmp(argv[1], "solve") == 0)
         return orb_cmd_solve(argc - 1, argv + 1);
     if (strcmp(argv[1], "derive") == 0)

@@ -102,6 +102,22 @@ expect_text "complete: 15 branches" "solve symbolic: 15 branches"
 if grep -q "FAILS" "$tmp/out"; then fail "solve symbolic: a check fails"
 else pass "solve symbolic: every branch passes back-substitution"; fi
 
+# the paper's conditions against the derivation
+expect_status 0 "compare regenerates the comparison report" \
+    "$tool" compare -o "$tmp/comparison.md"
+if diff -u data/paper/comparison.md "$tmp/comparison.md" >"$tmp/diff"; then
+    pass "compare output matches data/paper/comparison.md"
+else
+    fail "compare output differs from data/paper/comparison.md"
+    head -n 20 "$tmp/diff" | sed 's/^/    /'
+fi
+expect_status 1 "compare refuses a bad paper file" \
+    "$tool" compare --paper tests/data/bad/syntax.model
+expect_status 1 "compare: a missing paper file" \
+    "$tool" compare --paper "$tmp/none.txt" -o "$tmp/never.md"
+if [ -e "$tmp/never.md" ]; then fail "compare left a partial output file"
+else pass "compare writes no partial output on error"; fi
+
 # (5) printed for a numeric model: against the checked-in expected output
 expect_status 0 "equation for the Lagrange example" \
     "$tool" equation --format canonical \

@@ -1,0 +1,64 @@
+/* compare_internal.h: private parts of the paper comparison. */
+#ifndef COMPARE_INTERNAL_H
+#define COMPARE_INTERNAL_H
+
+#include "compare.h"
+#include "classify.h"
+
+/* The auxiliary quantities (B1, B2, ..., a1, a2) of the paper, each
+   expressed in the parameters only. */
+typedef struct
+{
+    size_t n;
+    sym_expr * sym, * val;
+}
+orb_cmp_defs_struct;
+typedef orb_cmp_defs_struct orb_cmp_defs_t[1];
+
+/* Reads the definitions of p into D (in file order; each may use earlier
+   ones).  Returns 0, or 1 with err set. */
+int orb_cmp_defs_init(orb_cmp_defs_t D, const orb_paper_t p, orb_err_t err);
+void orb_cmp_defs_clear(orb_cmp_defs_t D);
+/* Sets *res to lhs - rhs with every auxiliary replaced by its value in
+   the parameters.  Returns 0, or 1 with err set. */
+int orb_cmp_formula(sym_expr * res, const char * lhs, const char * rhs,
+                    const orb_cmp_defs_t D, orb_err_t err);
+
+#define ORB_CMP_MAXF 64
+
+enum { ORB_CMP_AGREE, ORB_CMP_NARROW, ORB_CMP_DIFFER };
+
+/* One printed formula and what the comparison found. */
+typedef struct
+{
+    const orb_paper_entry_struct * e;
+    sym_expr F;             /* lhs - rhs in the parameters */
+    int alt;                /* 1 for the f_(4) reading of (18) */
+    long agree, narrow, differ, nogen;
+    char detail[512];       /* the witness or the freedom found */
+}
+orb_cmp_formula_struct;
+
+/* Draws one random point of the nfree printed free parameters fnames[]
+   (values in vals), fixes K23 = 0 and the nfix names fix[] to their
+   printed values there, solves the system and updates the verdict counts
+   of the nf formulas.  Returns 0, or 1 with err set. */
+int orb_cmp_at_point(orb_cmp_formula_struct * fm, size_t nf, char ** fnames,
+                     size_t nfree, fmpq * vals, const char * const * fix,
+                     size_t nfix, orb_rand_t r, orb_err_t err);
+/* Substitutes the printed relations of the form NAME = EXPR into the
+   fully symbolic coefficient system and writes what vanishes to msg[0]
+   (f as printed) and msg[1] (f read as the constant of (4)).  Returns 0,
+   or 1 with err set. */
+int orb_cmp_exact(char msg[2][1024], const orb_cmp_formula_struct * fm,
+                  size_t nf, orb_err_t err);
+/* Writes the Markdown report: fm the verdicts with the printed free
+   parameters only, fm2 those with the nfix names fix[] also given their
+   printed values. */
+void orb_cmp_report(FILE * out, const orb_paper_t p,
+                    const orb_cmp_formula_struct * fm,
+                    const orb_cmp_formula_struct * fm2, size_t nf,
+                    const char * const * fix, size_t nfix,
+                    long npoints, ulong seed, char msg[2][1024]);
+
+#endif
