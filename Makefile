@@ -8,7 +8,10 @@
 
 ifeq ($(SANITIZE),1)
 BUILD    ?= build-san
-SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+# GCC 12 gives false -Wstringop-overflow/-overread warnings on FLINT's
+# one-element array types when sanitizing; they are not errors.
+SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined \
+            -Wno-stringop-overflow -Wno-stringop-overread
 export LSAN_OPTIONS := suppressions=$(CURDIR)/scripts/lsan.supp
 export UBSAN_OPTIONS := print_stacktrace=1
 else

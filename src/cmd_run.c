@@ -4,9 +4,13 @@
     against integrated motions of (1), in double and at 40 digits, and show
     that the printed (unsquared) U fails the same test.
 */
+#include <errno.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include "cli.h"
+#include "classify.h"
+#include "compare.h"
 
 static double now_ms(void)
 {
@@ -41,6 +45,108 @@ static int series(const char * what, const orb_model_t m, long trials,
         printf("  %-34s residual >= %.1e: the sign rule matters\n",
                "  same, radical sign reversed:", s->flipped);
     return !ok;
+}
+
+/* Solves gamma3 = c with every parameter symbolic and prints a summary
+   of the branches by class; returns 1 if a branch fails its exact
+   back-substitution. */
+static int solve_summary(const orb_model_t m)
+{
+    static const char * const names[] = { "genuine", "equilibria",
+        "non-physical", "no real motion", "drifting", "not sampled" };
+    orb_derived_t d;
+    orb_solve_result_t res;
+    orb_err_t err;
+    orb_rand_t r;
+    long count[6] = { 0, 0, 0, 0, 0, 0 };
+    double t0 = now_ms();
+    slong i;
+    int bad = 0, st;
+
+    if (orb_derive_circle(d, m, 0, err))
+    {
+        fprintf(stderr, "orbital: %s\n", err->msg);
+        return 1;
+    }
+    orb_solve_result_init(res, d->sys);
+    st = orb_solve(res, d->sys, NULL);
+    printf("3. gamma3 = c, all 24 parameters symbolic: %ld equations,"
+           " solved %s into %ld branches\n   (%.1f s).  Every branch checked"
+           " by exact back-substitution: ", (long) d->sys->neqs,
+           st == ORB_SOLVE_COMPLETE ? "completely" : "INCOMPLETELY",
+           (long) res->len, (now_ms() - t0) / 1e3);
+    orb_rand_init(r, 1);
+    for (i = 0; i < res->len; i++)
+    {
+        orb_class_t cl;
+        bad |= !orb_branch_check(res->b + i, d->sys->eqs, d->sys->neqs,
+                                 d->sys->ctx);
+        orb_class_init(cl, d->sys->nvars);
+        orb_classify(cl, res->b + i, d, m, 20, r);
+        count[cl->kind]++;
+        orb_class_clear(cl);
+    }
+    printf("%s.\n   Classes:", bad ? "SOME FAIL" : "all pass");
+    for (i = 0; i < 6; i++)
+        if (count[i])
+            printf(" %ld %s;", count[i], names[i]);
+    printf(" (orbital solve --ansatz 'gamma3 = c' lists them)\n\n");
+    orb_solve_result_clear(res);
+    orb_derived_clear(d);
+    return bad || st != ORB_SOLVE_COMPLETE;
+}
+
+/* Writes out/comparison.md and prints its verdict lines. */
+static int compare_summary(void)
+{
+    const char * path = "out/comparison.md", * tmp = "out/comparison.md.tmp";
+    orb_err_t err;
+    FILE * fp;
+    char line[4096];
+    int bad;
+
+    if (mkdir("out", 0777) != 0 && errno != EEXIST)
+    {
+        fprintf(stderr, "orbital: out: %s\n", strerror(errno));
+        return 1;
+    }
+    fp = fopen(tmp, "w");
+    if (fp == NULL)
+        return 1;
+    bad = orb_compare_paper(fp, "data/paper/conditions.txt", 3, 1, err);
+    fclose(fp);
+    if (bad || rename(tmp, path) != 0)
+    {
+        fprintf(stderr, "orbital: compare: %s\n", err->msg);
+        remove(tmp);
+        return 1;
+    }
+    printf("4. The printed conditions (12)-(19) against the derivation"
+           " (%s):\n", path);
+    fp = fopen(path, "r");
+    while (fp != NULL && fgets(line, sizeof(line), fp) != NULL)
+    {
+        if (strncmp(line, "- f as in", 9) == 0)
+            printf("   family, %s", line + 2);
+        else if (strncmp(line, "### With", 8) == 0)
+            printf("   with the paper's values for what the derivation"
+                   " leaves free:\n");
+        else if (line[0] == '|' && (strstr(line, "| contradicted")
+                 || strstr(line, "| narrower")))
+        {
+            char * id = line + 2, * e = strchr(id, '|');
+            char * v = strstr(line, strstr(line, "| contradicted")
+                              ? "| contradicted" : "| narrower");
+            char * ve = strchr(v + 2, '(');
+            if (e && ve)
+                printf("   %.*s: %.*s\n", (int) (e - id - 1), id,
+                       (int) (ve - v - 3), v + 2);
+        }
+    }
+    if (fp != NULL)
+        fclose(fp);
+    printf("\n");
+    return 0;
 }
 
 int orb_cmd_run(int argc, char ** argv)
@@ -88,9 +194,14 @@ int orb_cmd_run(int argc, char ** argv)
     bad |= series("double, Routh's U:", m, 100, 0, ORB_U_ROUTH);
     bad |= series("40 digits, Routh's U:", m, 10, 40, ORB_U_ROUTH);
     bad |= series("double, the printed U:", m, 20, 0, ORB_U_PRINTED);
-    printf("\n%s\n", bad ? "orbital: SOME RESULT WAS NOT AS EXPECTED"
-           : "All results as expected: (5) holds with Routh's U, and fails"
-             " with the printed U.");
+    printf("\n");
+    bad |= solve_summary(m);
+    bad |= compare_summary();
+    printf("%s\n", bad ? "orbital: SOME RESULT WAS NOT AS EXPECTED"
+           : "All results as expected.  (5) holds with Routh's U and fails"
+             " with the printed U;\nthe branches of gamma3 = c pass exact"
+             " back-substitution; the verdicts on the\nprinted conditions"
+             " are in out/comparison.md.");
     orb_model_clear(m);
     return bad;
 }

@@ -25,6 +25,21 @@ static int eq_number(const char * id)
 }
 
 
+/* Returns 1 if name is one of the unknowns a "narrower" detail lists
+   (the words after "among"). */
+static int names_unknown(const char * detail, const char * name)
+{
+    const char * p = strstr(detail, "among");
+    size_t n = strlen(name);
+    if (p == NULL)
+        return 0;
+    for (p += 5; *p; p++)
+        if (p[-1] == ' ' && strncmp(p, name, n) == 0
+            && (p[n] == ' ' || p[n] == '\0'))
+            return 1;
+    return 0;
+}
+
 int orb_compare_paper(FILE * out, const char * paper_file, long npoints,
                       ulong seed, orb_err_t err)
 {
@@ -97,7 +112,7 @@ int orb_compare_paper(FILE * out, const char * paper_file, long npoints,
         if (fm[i].narrow == 0 || fm[i].alt)
             continue;
         for (k = 0; k < nf; k++)
-            if (strstr(fm[i].detail, fm[k].e->lhs) != NULL && !fm[k].alt
+            if (names_unknown(fm[i].detail, fm[k].e->lhs) && !fm[k].alt
                 && orb_param_index(fm[k].e->lhs) >= 0 && nfix < 8)
             {
                 size_t q, dup = 0;

@@ -90,7 +90,8 @@ static int on_branch(char * detail, size_t len, const sym_expr F,
                 size_t k, used = 0;
                 verdict = ORB_CMP_NARROW;
                 used += snprintf(detail + used, len - used,
-                                 "holds only if a relation holds among");
+                                 "holds on a sub-family only; the"
+                                 " derivation leaves free, among");
                 for (k = 0; k < nn && used < len; k++)
                     used += snprintf(detail + used, len - used, " %s",
                                      names[k]);

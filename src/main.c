@@ -15,6 +15,7 @@ static void usage(FILE * fp)
 "  derive          the coefficient system of an ansatz\n"
 "  solve           its branches, checked and classified\n"
 "  compare         the paper's conditions (12)-(19) against them\n"
+"  eval            a branch at given values of its free unknowns\n"
 "  version         print the version\n");
 }
 
@@ -29,6 +30,8 @@ int main(int argc, char ** argv)
         return orb_cmd_run(argc - 1, argv + 1);
     if (strcmp(argv[1], "check-reduced") == 0)
         return orb_cmd_check_reduced(argc - 1, argv + 1);
+    if (strcmp(argv[1], "eval") == 0)
+        return orb_cmd_eval(argc - 1, argv + 1);
     if (strcmp(argv[1], "compare") == 0)
         return orb_cmd_compare(argc - 1, argv + 1);
     if (strcmp(argv[1], "solve") == 0)

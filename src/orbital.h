@@ -257,6 +257,7 @@ int orb_cmd_run(int argc, char ** argv);
 int orb_cmd_derive(int argc, char ** argv);
 int orb_cmd_solve(int argc, char ** argv);
 int orb_cmd_compare(int argc, char ** argv);
+int orb_cmd_eval(int argc, char ** argv);
 
 #ifdef __cplusplus
 }

@@ -102,6 +102,24 @@ expect_text "complete: 15 branches" "solve symbolic: 15 branches"
 if grep -q "FAILS" "$tmp/out"; then fail "solve symbolic: a check fails"
 else pass "solve symbolic: every branch passes back-substitution"; fi
 
+# a branch evaluated at given free values
+evalargs="--fix A=1,B=1,C=17/10 --ansatz gamma3=1/3 --branch 4bcc03c18ef06ea0"
+expect_status 0 "eval the symmetric branch" "$tool" eval $evalargs \
+    --set K11=1/2,K13=1/3,K23=0,K33=1/5,J11=1/7,J13=0,J23=0,J33=1/3,f=1/2,h=2
+if diff -u tests/expected/eval-symmetric.txt "$tmp/out" >"$tmp/diff"; then
+    pass "eval output matches tests/expected/eval-symmetric.txt"
+else
+    fail "eval output differs"; head -n 20 "$tmp/diff" | sed 's/^/    /'
+fi
+expect_status 2 "eval refuses a dependent unknown" "$tool" eval $evalargs \
+    --set K11=1/2,s1=3
+expect_text "s1 is a dependent unknown" "eval: dependent unknown named"
+expect_status 2 "eval names a missing free value" "$tool" eval $evalargs \
+    --set K11=1/2
+expect_text "missing a value for the free unknown K13" "eval: missing value named"
+expect_status 2 "eval: unknown branch" "$tool" eval --branch ffff --set A=1 \
+    --fix A=1,B=1,C=17/10 --ansatz 'gamma3 = 1/3'
+
 # the paper's conditions against the derivation
 expect_status 0 "compare regenerates the comparison report" \
     "$tool" compare -o "$tmp/comparison.md"
