@@ -11,12 +11,21 @@ static void usage(FILE * fp)
     fprintf(fp,
 "usage: orbital solve --ansatz 'gamma3 = c' [--model FILE]\n"
 "                     [--set NAME=VALUE,...] [--json] [--samples N]\n"
-"                     [--seed S] [--no-direct]\n"
+"                     [--seed S] [--no-direct] [--normalise]\n"
+"                     [--circulating]\n"
 "Derives the coefficient system of the ansatz, splits it into branches\n"
 "(every family of solutions, special ones included), checks each branch\n"
 "by exact back-substitution into the system and into the equations of\n"
 "the direct route from (1), and classifies it by sampling: a real motion\n"
-"confirmed by integrating (1), or the reason why not.\n");
+"confirmed by integrating (1), or the reason why not.\n"
+"When A = B (both given, equal) the body frame may be turned about the\n"
+"axis of symmetry: --normalise solves modulo that turn, with K23 = 0 (the\n"
+"turn by theta = atan2(K23, K13) maps every member onto one with K23 = 0;\n"
+"what remains is the turn by pi, which changes the signs of K13, k1, s1,\n"
+"J13, and of K23, k2, s2, J23).\n"
+"--circulating also solves the perfect-square case of motions that go\n"
+"round the whole circle (doc/ansatz-circle.md) and lists its branches\n"
+"other than S = 0 (where U + h vanishes on the orbit).\n");
 }
 
 static double now_ms(void)
@@ -147,10 +156,58 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
     printf("}%s\n", last ? "" : ",");
 }
 
+/* Solves the circulating system of d and prints its branches with S != 0
+   (S = 0 makes lambda1 W vanish: U + h = 0 on the orbit).  Returns 1 if a
+   branch fails back-substitution or the solver did not finish. */
+static int circulating_report(const orb_derived_t d)
+{
+    orb_solve_result_t res;
+    slong i, k, shown = 0;
+    int bad = 0, st;
+
+    orb_solve_result_init(res, d->circ);
+    st = orb_solve(res, d->circ, NULL);
+    printf("circulating case (lambda1*2D(U+h) = S^2 on the orbit, motions"
+           " round the whole circle):\n  %ld equations in %ld unknowns, %s:"
+           " %ld branches\n\n", (long) d->circ->neqs, (long) d->circ->nvars,
+           st == ORB_SOLVE_COMPLETE ? "complete" : "INCOMPLETE",
+           (long) res->len);
+    bad = (st != ORB_SOLVE_COMPLETE);
+    for (i = 0; i < res->len; i++)
+    {
+        orb_branch_struct * b = res->b + i;
+        int szero = 1, exact;
+        /* S = 0: all of r0..r3, t0..t2 vanish on the branch */
+        for (k = d->sys->nvars; k < d->circ->nvars && szero; k++)
+        {
+            slong ri = orb_branch_rel_index(b, k);
+            szero = (ri >= 0
+                     && fmpq_mpoly_is_zero(b->rel_num->p + ri,
+                                           d->circ->ctx));
+        }
+        exact = orb_branch_check(b, d->circ->eqs, d->circ->neqs,
+                                 d->circ->ctx);
+        bad |= !exact;
+        if (szero)
+            continue;
+        shown++;
+        printf("circulating branch %s, dimension %ld: back-substitution %s\n",
+               b->id, (long) orb_branch_dim(b), exact ? "exact" : "FAILS");
+        orb_branch_fprint(stdout, b, (const char * const *) d->circ->names,
+                          d->circ->ctx);
+        printf("\n");
+    }
+    if (shown == 0)
+        printf("  no branch with S != 0: no motion round the circle beyond"
+               " those of the generic system\n");
+    orb_solve_result_clear(res);
+    return bad;
+}
+
 int orb_cmd_solve(int argc, char ** argv)
 {
     const char * file = NULL, * set = NULL, * ansatz = NULL;
-    int json = 0, use_direct = 1, i, bad = 0, st;
+    int json = 0, use_direct = 1, normalise = 0, circ = 0, i, bad = 0, st;
     long samples = 40, seed = 1;
     orb_model_t m;
     orb_derived_t d;
@@ -172,6 +229,10 @@ int orb_cmd_solve(int argc, char ** argv)
             json = 1;
         else if (strcmp(a, "--no-direct") == 0)
             use_direct = 0;
+        else if (strcmp(a, "--normalise") == 0)
+            normalise = 1;
+        else if (strcmp(a, "--circulating") == 0)
+            circ = 1;
         else if (strcmp(a, "--model") == 0 || strcmp(a, "--set") == 0
                  || strcmp(a, "--ansatz") == 0 || strcmp(a, "--samples") == 0
                  || strcmp(a, "--seed") == 0)
@@ -212,7 +273,26 @@ int orb_cmd_solve(int argc, char ** argv)
         orb_model_clear(m);
         return 2;
     }
-    if (orb_derive_circle(d, m, 0, err))
+    if (normalise)
+    {
+        if (!m->known[ORB_P_A] || !m->known[ORB_P_B]
+            || !fmpq_equal(m->value + ORB_P_A, m->value + ORB_P_B))
+        {
+            fprintf(stderr, "orbital: solve: --normalise needs A = B given"
+                    " (--set A=...,B=... with equal values)\n");
+            orb_model_clear(m);
+            return 2;
+        }
+        if (m->known[ORB_P_K23] && !fmpq_is_zero(m->value + ORB_P_K23))
+        {
+            fprintf(stderr, "orbital: solve: --normalise sets K23 = 0, but"
+                    " K23 is given as %s\n", m->text[ORB_P_K23]);
+            orb_model_clear(m);
+            return 2;
+        }
+        orb_model_set(m, "K23", "0", err);
+    }
+    if (orb_derive_circle(d, m, circ ? ORB_DERIVE_CIRCULATING : 0, err))
     {
         fprintf(stderr, "orbital: %s\n", err->msg);
         orb_model_clear(m);
@@ -260,6 +340,10 @@ int orb_cmd_solve(int argc, char ** argv)
                st == ORB_SOLVE_COMPLETE ? "complete" : "INCOMPLETE",
                (long) res->len, (long) res->steps, (long) res->nredundant,
                t1 - t0, t2 - t1);
+    if (!json && normalise)
+        printf("  modulo the turn about the axis of symmetry (A = B):"
+               " normalised by K23 = 0;\n  a member with (K13, K23) is"
+               " turned onto it by theta = atan2(K23, K13)\n\n");
     for (i = 0; i < res->len; i++)
     {
         orb_class_t cl;
@@ -279,6 +363,8 @@ int orb_cmd_solve(int argc, char ** argv)
     }
     if (json)
         printf("]}\n");
+    if (circ && !json)
+        bad |= circulating_report(d);
     if (D->nvars >= 0)
         orb_polysys_clear(D);
     orb_solve_result_clear(res);

@@ -215,14 +215,46 @@ static void circulating_system(orb_derived_struct * d, slong cvar)
     free(map);
 }
 
-/* Names of the 24 parameters that m leaves unknown, in the fixed order;
-   returns their number. */
+/* Sets occurs[i] to 1 for the parameters that occur in V or l of m. */
+static void occurring(int * occurs, const orb_model_t m)
+{
+    const char * texts[4];
+    int i, k;
+    texts[0] = m->V;
+    texts[1] = m->l[0];
+    texts[2] = m->l[1];
+    texts[3] = m->l[2];
+    for (i = 0; i < ORB_NPARAMS; i++)
+        occurs[i] = 0;
+    for (k = 0; k < 4; k++)
+    {
+        sym_expr e = NULL;
+        char ** nm;
+        size_t n, j;
+        if (sym_parse(&e, texts[k]) != SYM_OK)
+            continue;
+        if (sym_symbols(&nm, &n, e) == SYM_OK)
+        {
+            for (j = 0; j < n; j++)
+                if ((i = orb_param_index(nm[j])) >= 0)
+                    occurs[i] = 1;
+            sym_names_free(nm, n);
+        }
+        sym_free(e);
+    }
+}
+
+/* Names of the parameters that m leaves unknown, in the fixed order:
+   A, B, C, f, h, c, and those occurring in V or l (a parameter the model
+   does not use is not an unknown of the system); returns their number. */
 static slong unknown_names(const char ** names, const orb_model_t m)
 {
+    int occurs[ORB_NPARAMS];
     slong n = 0;
     int i;
+    occurring(occurs, m);
     for (i = 0; i < ORB_NPARAMS; i++)
-        if (!m->known[i])
+        if (!m->known[i] && (occurs[i] || i <= ORB_P_C || i >= ORB_P_F))
             names[n++] = orb_param_names[i];
     return n;
 }

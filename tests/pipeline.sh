@@ -102,6 +102,19 @@ expect_text "complete: 15 branches" "solve symbolic: 15 branches"
 if grep -q "FAILS" "$tmp/out"; then fail "solve symbolic: a check fails"
 else pass "solve symbolic: every branch passes back-substitution"; fi
 
+expect_status 0 "solve modulo the turn about the axis" \
+    "$tool" solve --ansatz 'gamma3 = 1/3' --set A=1,B=1,C=17/10 --normalise
+expect_text "genuine, dimension 9" "normalised: one dimension less"
+expect_text "s2 = 373/1209*J23" "normalised: s2 follows J23"
+expect_status 2 "--normalise needs A = B" \
+    "$tool" solve --ansatz 'gamma3 = 1/3' --set A=1,B=2,C=17/10 --normalise
+expect_status 0 "solve with the circulating case (heavy symmetric top)" \
+    "$tool" solve --ansatz 'gamma3 = 1/3' \
+    --model data/models/heavy-gyrostat.model \
+    --set A=1,B=1,C=17/10,s1=0,s2=0,s3=1/2,k1=0,k2=0,k3=0 --circulating
+expect_text "no real motion at 40 sample points" "heavy top: no generic motion"
+expect_text "h = 45/97*f^2 + 2025/6596*r0^2 + 1/6" "heavy top: regular precession"
+
 # a branch evaluated at given free values
 evalargs="--fix A=1,B=1,C=17/10 --ansatz gamma3=1/3 --branch 4bcc03c18ef06ea0"
 expect_status 0 "eval the symmetric branch" "$tool" eval $evalargs \
