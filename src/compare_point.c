@@ -192,6 +192,17 @@ int orb_cmp_at_point(orb_cmp_formula_struct * fm, size_t nf, char ** fnames,
         genuine[j] = (cl->kind != ORB_CLASS_EQUILIBRIA);
         orb_class_clear(cl);
     }
+    /* compare on the family of largest dimension at the point (the
+       generic one; special branches would hide a missing freedom) */
+    {
+        slong maxdim = -1;
+        for (j = 0; j < res->len; j++)
+            if (genuine[j] && orb_branch_dim(res->b + j) > maxdim)
+                maxdim = orb_branch_dim(res->b + j);
+        for (j = 0; j < res->len; j++)
+            if (genuine[j] && orb_branch_dim(res->b + j) < maxdim)
+                genuine[j] = 0;
+    }
     for (i = 0; i < nf && !bad; i++)
     {
         sym_expr e = NULL;
