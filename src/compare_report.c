@@ -73,8 +73,9 @@ void orb_cmp_report(FILE * out, const orb_paper_t p,
             " the derived family of largest dimension (circles of equilibria"
             " set aside).  Verdicts: *agrees* (lhs -"
             " rhs vanishes exactly at every point),"
-            " *contradicted* (a non-zero exact value: the witness point is"
-            " given), *narrower than derived* (the formula holds only on a"
+            " *contradicted* (a non-zero exact value of lhs - rhs, which"
+            " for a formula NAME = EXPR is the derived value of NAME minus"
+            " the printed one; the witness point is given), *narrower than derived* (the formula holds only on a"
             " sub-family: the derivation leaves the named unknowns"
             " free).  An agreement at random points is evidence; with the"
             " exact test above passing it is a proof for the family.\n\n");
