@@ -1,9 +1,84 @@
 #!/bin/sh
 # Runs every benchmark program of the build directory given ($1) and
-# prints their tables.  Benchmarks measure; they never fail a build.
+# prints their tables, then the peers (bench/peer_sympy.py: SymPy builds
+# the coefficient system; bench/peer_singular.sh: Singular's minAssGTZ
+# decomposes it) and a table comparing orbital with them.  Benchmarks
+# measure; they never fail a build: a missing peer is reported and skipped.
 build=${1:-build}
+here=$(dirname "$0")
+out=$(mktemp -d "${TMPDIR:-/tmp}/orbital-bench-XXXXXX") || exit 0
+trap 'rm -rf "$out"' EXIT
+
 for b in "$build"/bench/b-*; do
     [ -x "$b" ] || continue
+    case "$b" in *.o|*.d) continue ;; esac
     echo "== $(basename "$b")"
-    "$b" || echo "   (benchmark exited with status $?)"
+    "$b" > "$out/$(basename "$b").txt"
+    rc=$?
+    cat "$out/$(basename "$b").txt"
+    [ $rc -eq 0 ] || echo "   (benchmark exited with status $rc)"
 done
+
+echo "== peers"
+if command -v python3 > /dev/null 2>&1 \
+        && python3 -c 'import sympy' > /dev/null 2>&1; then
+    for spec in "b 1 1 17/10 1/3 A=1,B=1,C=17/10" \
+                "c 1 5/4 17/10 1/3 A=1,B=5/4,C=17/10"; do
+        set -- $spec
+        cmp=
+        if [ -x "$build/orbital" ] && "$build/orbital" derive --json \
+                --ansatz "gamma3 = $5" --set "$6" > "$out/$1.json"; then
+            cmp="--compare $out/$1.json"
+        fi
+        python3 "$here/peer_sympy.py" --tag "$1" "$2" "$3" "$4" "$5" \
+            $cmp > "$out/peer_sympy_$1.txt" 2>&1 \
+            || echo "   (peer_sympy.py exited with status $?)"
+        cat "$out/peer_sympy_$1.txt"
+    done
+else
+    echo "peer_sympy: python3 with sympy not found (skipped)"
+fi
+sh "$here/peer_singular.sh" "$build" > "$out/peer_singular.txt" 2>&1 \
+    || echo "   (peer_singular.sh exited with status $?)"
+cat "$out/peer_singular.txt"
+
+# the value of the line "name value unit" named $1, if any
+get()
+{
+    cat "$out"/*.txt | awk -v k="$1" '$1 == k { print $2; exit }'
+}
+
+# row TASK ORBITAL_MS PEER_MS
+row()
+{
+    awk -v t="$1" -v o="$2" -v p="$3" 'BEGIN {
+        ratio = (o != "" && p != "" && p + 0 > 0) \
+            ? sprintf("%.3g", o / p) : "-"
+        if (o == "") o = "-"
+        if (p == "") p = "-"
+        printf "%-44s %12s %12s %10s\n", t, o, p, ratio
+    }'
+}
+
+sum()
+{
+    [ -n "$1" ] && [ -n "$2" ] && awk -v a="$1" -v b="$2" \
+        'BEGIN { printf "%.2f", a + b }'
+}
+
+echo "== orbital against its peers (ms; ratio < 1: orbital is faster)"
+printf "%-44s %12s %12s %10s\n" "task" "orbital ms" "peer ms" \
+    "ratio o/p"
+for c in b c; do
+    row "derive ($c) vs SymPy" "$(get derive.$c)" "$(get sympy_derive.$c)"
+    row "solve ($c) vs Singular minAssGTZ" "$(get solve.$c)" \
+        "$(get singular_minass.$c)"
+    row "derive+solve ($c) vs SymPy+Singular" "$(get derive_solve.$c)" \
+        "$(sum "$(get sympy_derive.$c)" "$(get singular_minass.$c)")"
+done
+row "derive+solve (a), all symbolic (no peer)" "$(get derive_solve.a)" ""
+for c in b c; do
+    same=$(get sympy_same_equations.$c)
+    [ "$same" = 0 ] && echo "note: SymPy's equations ($c) differ from ours"
+done
+exit 0
