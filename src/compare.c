@@ -56,6 +56,7 @@ int orb_compare_paper(FILE * out, const char * paper_file, long npoints,
     int bad = 0;
     orb_rand_t r;
     char exact_msg[2][1024];
+    char * fix_text = NULL;
 
     orb_paper_init(p);
     if (orb_paper_read_file(p, paper_file))
@@ -127,10 +128,12 @@ int orb_compare_paper(FILE * out, const char * paper_file, long npoints,
         bad = orb_cmp_at_point(fm2, nf, fnames, nfree, vals, fix, nfix, r,
                                err);
     if (!bad)
-        bad = orb_cmp_exact(exact_msg, fm, nf, err);
+        bad = orb_cmp_exact(exact_msg, &fix_text, nfix > 0 ? fm2 : fm, nf,
+                            err);
     if (!bad)
         orb_cmp_report(out, p, fm, fm2, nf, fix, nfix, npoints, seed,
-                       exact_msg);
+                       exact_msg, fix_text);
+    free(fix_text);
     for (i = 0; i < nfree; i++)
         fmpq_clear(vals + i);
     for (i = 0; i < nf; i++)

@@ -8,8 +8,8 @@
    the unknowns of S.  Returns 0, or 1 if a relation cannot be used (msg
    says which). */
 static int printed_branch(orb_branch_t b, const orb_cmp_formula_struct * fm,
-                          size_t nf, int alt_f, const orb_polysys_t S,
-                          char * msg, size_t len)
+                          size_t nf, int alt_f, const char * skip,
+                          const orb_polysys_t S, char * msg, size_t len)
 {
     sym_expr * vars = malloc(sizeof(sym_expr) * S->nvars);
     sym_expr k22 = NULL, k11 = NULL;
@@ -31,6 +31,9 @@ static int printed_branch(orb_branch_t b, const orb_cmp_formula_struct * fm,
         slong xi;
         if (strcmp(fm[i].e->id, "18") == 0 && fm[i].alt != alt_f)
             continue;
+        if (skip != NULL && strstr(skip, fm[i].e->id) != NULL
+            && strlen(fm[i].e->id) == 2)
+            continue;           /* left to the derivation */
         if (fm[i].alt)
             x = "f";
         xi = orb_polysys_var(S, x);
@@ -73,8 +76,137 @@ static int printed_branch(orb_branch_t b, const orb_cmp_formula_struct * fm,
     return bad;
 }
 
-int orb_cmp_exact(char msg[2][1024], const orb_cmp_formula_struct * fm,
-                  size_t nf, orb_err_t err)
+/* The derived values of the contradicted NAME = EXPR formulas: every
+   other printed relation (12)-(19) is imposed, the system is reduced by
+   them and solved for what is left.  Writes the result to fix (a
+   malloc'ed text, or NULL if nothing is contradicted). */
+static void corrections(char ** fix, const orb_cmp_formula_struct * fm,
+                        size_t nf, const orb_derived_t d)
+{
+    char skip[256] = "";
+    orb_branch_t b;
+    orb_polysys_t R;
+    fmpq_mpoly_t r;
+    char msg[256];
+    size_t i, used = 0, alloc = 1 << 16;
+    slong j, k;
+
+    *fix = NULL;
+    for (i = 0; i < nf; i++)
+        if (fm[i].differ > 0 && !fm[i].alt
+            && orb_polysys_var(d->sys, fm[i].e->lhs) >= 0
+            && strlen(skip) + strlen(fm[i].e->id) + 2 < sizeof(skip))
+        {
+            strcat(skip, " ");
+            strcat(skip, fm[i].e->id);
+        }
+    if (skip[0] == '\0')
+        return;
+    orb_branch_init(b, d->sys->nvars);
+    if (printed_branch(b, fm, nf, 0, skip, d->sys, msg, sizeof(msg)))
+    {
+        orb_branch_clear(b, d->sys->ctx);
+        return;
+    }
+    orb_polysys_init(R, d->sys->nvars, (const char * const *) d->sys->names);
+    fmpq_mpoly_init(r, d->sys->ctx);
+    for (j = 0; j < d->sys->neqs; j++)
+    {
+        fmpq_mpoly_set(r, d->sys->eqs + j, d->sys->ctx);
+        for (k = 0; k < b->nrel; k++)
+            orb_solve_subst(r, r, b->rel_var[k], b->rel_num->p + k,
+                            b->rel_den->p + k, d->sys->ctx);
+        if (!fmpq_mpoly_is_zero(r, d->sys->ctx))
+            orb_polysys_add_eq(R, r, d->sys->eq_origin[j]);
+    }
+    for (k = 0; k < b->nz->len; k++)
+        orb_polysys_add_nonzero(R, b->nz->p + k, "printed denominator");
+    *fix = malloc(alloc);
+    used = snprintf(*fix, alloc, "With every other printed relation of"
+                    " (12)-(19) imposed, %ld equations of the system remain;"
+                    " solved for the contradicted unknowns:\n\n",
+                    (long) R->neqs);
+    {
+        /* eliminate each contradicted unknown x from an equation of
+           degree 1 in x and free of the others still unsolved */
+        int solved[ORB_CMP_MAXF] = { 0 };
+        size_t q, q2;
+        int progress = 1;
+        fmpq_mpoly_t a, c0;
+        fmpq_mpoly_init(a, R->ctx);
+        fmpq_mpoly_init(c0, R->ctx);
+        while (progress)
+        {
+            progress = 0;
+            for (q = 0; q < nf && !progress; q++)
+            {
+                slong x = orb_polysys_var(R, fm[q].e->lhs);
+                if (fm[q].differ == 0 || fm[q].alt || x < 0 || solved[q])
+                    continue;
+                for (j = 0; j < R->neqs && !progress; j++)
+                {
+                    int other = 0;
+                    ulong e1 = 1, e0 = 0;
+                    if (fmpq_mpoly_degree_si(R->eqs + j, x, R->ctx) != 1)
+                        continue;
+                    for (q2 = 0; q2 < nf; q2++)
+                    {
+                        slong y = orb_polysys_var(R, fm[q2].e->lhs);
+                        if (q2 != q && fm[q2].differ > 0 && !fm[q2].alt
+                            && y >= 0 && !solved[q2]
+                            && fmpq_mpoly_degree_si(R->eqs + j, y, R->ctx)
+                               > 0)
+                            other = 1;
+                    }
+                    if (other)
+                        continue;
+                    fmpq_mpoly_get_coeff_vars_ui(a, R->eqs + j, &x, &e1, 1,
+                                                 R->ctx);
+                    fmpq_mpoly_get_coeff_vars_ui(c0, R->eqs + j, &x, &e0, 1,
+                                                 R->ctx);
+                    fmpq_mpoly_neg(c0, c0, R->ctx);
+                    {
+                        orb_branch_t one;
+                        char * t;
+                        orb_branch_init(one, R->nvars);
+                        orb_branch_add_nonzero(one, a, R->ctx);
+                        orb_branch_substitute(one, x, c0, a, R->ctx);
+                        t = orb_branch_rel_str(one, 0,
+                                (const char * const *) R->names, R->ctx);
+                        used += snprintf(*fix + used, alloc - used,
+                                         "    %s\n\n", t);
+                        free(t);
+                        orb_branch_clear(one, R->ctx);
+                    }
+                    for (k = 0; k < R->neqs; k++)
+                        if (k != j)
+                            orb_solve_subst(R->eqs + k, R->eqs + k, x, c0, a,
+                                            R->ctx);
+                    fmpq_mpoly_zero(R->eqs + j, R->ctx);
+                    solved[q] = 1;
+                    progress = 1;
+                }
+            }
+        }
+        for (j = 0, k = 0; j < R->neqs; j++)
+            k += !fmpq_mpoly_is_zero(R->eqs + j, R->ctx);
+        if (used < alloc)
+            used += snprintf(*fix + used, alloc - used, "%s\n", k == 0
+                             ? "and then every equation vanishes: these are"
+                               " the derived formulas on the printed family."
+                             : "but further equations remain: the printed"
+                               " relations leave no such solution.");
+        fmpq_mpoly_clear(a, R->ctx);
+        fmpq_mpoly_clear(c0, R->ctx);
+    }
+    fmpq_mpoly_clear(r, d->sys->ctx);
+    orb_polysys_clear(R);
+    orb_branch_clear(b, d->sys->ctx);
+}
+
+int orb_cmp_exact(char msg[2][1024], char ** fix,
+                  const orb_cmp_formula_struct * fm, size_t nf,
+                  orb_err_t err)
 {
     orb_model_t m;
     orb_derived_t d;
@@ -92,7 +224,7 @@ int orb_cmp_exact(char msg[2][1024], const orb_cmp_formula_struct * fm,
         slong i, fails = 0;
         size_t used;
         orb_branch_init(b, d->sys->nvars);
-        if (printed_branch(b, fm, nf, alt, d->sys, msg[alt], 1024))
+        if (printed_branch(b, fm, nf, alt, NULL, d->sys, msg[alt], 1024))
         {
             orb_branch_clear(b, d->sys->ctx);
             continue;
@@ -122,6 +254,7 @@ int orb_cmp_exact(char msg[2][1024], const orb_cmp_formula_struct * fm,
         }
         orb_branch_clear(b, d->sys->ctx);
     }
+    corrections(fix, fm, nf, d);
     orb_derived_clear(d);
     orb_model_clear(m);
     return 0;

@@ -48,10 +48,13 @@ int orb_cmp_at_point(orb_cmp_formula_struct * fm, size_t nf, char ** fnames,
                      size_t nfix, orb_rand_t r, orb_err_t err);
 /* Substitutes the printed relations of the form NAME = EXPR into the
    fully symbolic coefficient system and writes what vanishes to msg[0]
-   (f as printed) and msg[1] (f read as the constant of (4)).  Returns 0,
-   or 1 with err set. */
-int orb_cmp_exact(char msg[2][1024], const orb_cmp_formula_struct * fm,
-                  size_t nf, orb_err_t err);
+   (f as printed) and msg[1] (f read as the constant of (4)); sets *fix
+   to the derived formulas (malloc'ed text, or NULL) of the NAME = EXPR
+   formulas fm marks contradicted, all other printed relations imposed.
+   Returns 0, or 1 with err set. */
+int orb_cmp_exact(char msg[2][1024], char ** fix,
+                  const orb_cmp_formula_struct * fm, size_t nf,
+                  orb_err_t err);
 /* Writes the Markdown report: fm the verdicts with the printed free
    parameters only, fm2 those with the nfix names fix[] also given their
    printed values. */
@@ -59,6 +62,7 @@ void orb_cmp_report(FILE * out, const orb_paper_t p,
                     const orb_cmp_formula_struct * fm,
                     const orb_cmp_formula_struct * fm2, size_t nf,
                     const char * const * fix, size_t nfix,
-                    long npoints, ulong seed, char msg[2][1024]);
+                    long npoints, ulong seed, char msg[2][1024],
+                    const char * fix_text);
 
 #endif

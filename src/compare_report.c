@@ -48,7 +48,8 @@ void orb_cmp_report(FILE * out, const orb_paper_t p,
                     const orb_cmp_formula_struct * fm,
                     const orb_cmp_formula_struct * fm2, size_t nf,
                     const char * const * fix, size_t nfix,
-                    long npoints, ulong seed, char msg[2][1024])
+                    long npoints, ulong seed, char msg[2][1024],
+                    const char * fix_text)
 {
     size_t i;
     fprintf(out, "# The printed conditions (12)-(19) against the derivation"
@@ -92,7 +93,11 @@ void orb_cmp_report(FILE * out, const orb_paper_t p,
         table(out, fm2, nf);
     }
     fprintf(out, "\nCounts are (agrees / narrower / contradicted) over the"
-            " points.\n\n## Not compared\n\n");
+            " points.\n\n");
+    if (fix_text != NULL)
+        fprintf(out, "## The derived formulas for what is contradicted\n\n"
+                "%s", fix_text);
+    fprintf(out, "## Not compared\n\n");
     for (i = 0; i < p->n; i++)
     {
         const orb_paper_entry_struct * e = p->entry + i;
