@@ -76,6 +76,41 @@ static int printed_branch(orb_branch_t b, const orb_cmp_formula_struct * fm,
     return bad;
 }
 
+/* Appends p, factored over Q, to buf (at *used, of size alloc). */
+static void put_factored(char * buf, size_t * used, size_t alloc,
+                         const fmpq_mpoly_t p, const char * const * names,
+                         const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_factor_t f;
+    slong i;
+    fmpq_mpoly_factor_init(f, ctx);
+    if (!fmpq_mpoly_factor(f, p, ctx) || f->num == 0)
+    {
+        char * t = fmpq_mpoly_get_str_pretty(p, (const char **) names, ctx);
+        *used += snprintf(buf + *used, alloc - *used, "(%s)", t);
+        flint_free(t);
+    }
+    else
+    {
+        char * c = fmpq_get_str(NULL, 10, f->constant);
+        *used += snprintf(buf + *used, alloc - *used, "%s", c);
+        flint_free(c);
+        for (i = 0; i < f->num && *used < alloc; i++)
+        {
+            char * t = fmpq_mpoly_get_str_pretty(f->poly + i,
+                                                 (const char **) names, ctx);
+            *used += snprintf(buf + *used, alloc - *used, "*(%s)", t);
+            if (fmpz_cmp_ui(f->exp + i, 1) > 0 && *used < alloc)
+                *used += snprintf(buf + *used, alloc - *used, "^%ld",
+                                  (long) fmpz_get_si(f->exp + i));
+            flint_free(t);
+        }
+    }
+    if (*used >= alloc)
+        *used = alloc - 1;
+    fmpq_mpoly_factor_clear(f, ctx);
+}
+
 /* The derived values of the contradicted NAME = EXPR formulas: every
    other printed relation (12)-(19) is imposed, the system is reduced by
    them and solved for what is left.  Writes the result to fix (a
@@ -166,22 +201,34 @@ static void corrections(char ** fix, const orb_cmp_formula_struct * fm,
                                                  R->ctx);
                     fmpq_mpoly_neg(c0, c0, R->ctx);
                     {
-                        orb_branch_t one;
-                        char * t;
-                        orb_branch_init(one, R->nvars);
-                        orb_branch_add_nonzero(one, a, R->ctx);
-                        orb_branch_substitute(one, x, c0, a, R->ctx);
-                        t = orb_branch_rel_str(one, 0,
-                                (const char * const *) R->names, R->ctx);
-                        used += snprintf(*fix + used, alloc - used,
-                                         "    %s\n\n", t);
-                        free(t);
-                        orb_branch_clear(one, R->ctx);
+                        /* lowest terms for printing */
+                        fmpq_mpoly_t g;
+                        fmpq_mpoly_init(g, R->ctx);
+                        if (fmpq_mpoly_gcd(g, c0, a, R->ctx)
+                            && !fmpq_mpoly_is_zero(g, R->ctx))
+                        {
+                            fmpq_mpoly_div(c0, c0, g, R->ctx);
+                            fmpq_mpoly_div(a, a, g, R->ctx);
+                        }
+                        fmpq_mpoly_clear(g, R->ctx);
                     }
+                    used += snprintf(*fix + used, alloc - used, "    %s = ",
+                                     R->names[x]);
+                    put_factored(*fix, &used, alloc, c0,
+                                 (const char * const *) R->names, R->ctx);
+                    used += snprintf(*fix + used, alloc - used, "\n"
+                                     "        / ");
+                    put_factored(*fix, &used, alloc, a,
+                                 (const char * const *) R->names, R->ctx);
+                    used += snprintf(*fix + used, alloc - used, "\n\n");
+                    if (used >= alloc)
+                        used = alloc - 1;
                     for (k = 0; k < R->neqs; k++)
                         if (k != j)
                             orb_solve_subst(R->eqs + k, R->eqs + k, x, c0, a,
                                             R->ctx);
+                    /* (a non-zero: the printed denominators and the
+                       parameters are non-zero on the family) */
                     fmpq_mpoly_zero(R->eqs + j, R->ctx);
                     solved[q] = 1;
                     progress = 1;
