@@ -131,8 +131,16 @@ int orb_compare_paper(FILE * out, const char * paper_file, long npoints,
         bad = orb_cmp_exact(exact_msg, &fix_text, nfix > 0 ? fm2 : fm, nf,
                             err);
     if (!bad)
-        orb_cmp_report(out, p, fm, fm2, nf, fix, nfix, npoints, seed,
-                       exact_msg, fix_text);
+    {
+        char * quartic = malloc(8192);
+        quartic[0] = '\0';
+        bad = orb_cmp_quartic(quartic, 8192, fm, nf, fnames,
+                                  nfree, vals, npoints, seed, err);
+        if (!bad)
+            orb_cmp_report(out, p, fm, fm2, nf, fix, nfix, npoints, seed,
+                           exact_msg, fix_text, quartic);
+        free(quartic);
+    }
     free(fix_text);
     for (i = 0; i < nfree; i++)
         fmpq_clear(vals + i);

@@ -31,6 +31,8 @@ static int printed_branch(orb_branch_t b, const orb_cmp_formula_struct * fm,
         slong xi;
         if (strcmp(fm[i].e->id, "18") == 0 && fm[i].alt != alt_f)
             continue;
+        if (strstr(fm[i].e->id, ".alt") != NULL)
+            continue;           /* an alternative reading */
         if (skip != NULL && strstr(skip, fm[i].e->id) != NULL
             && strlen(fm[i].e->id) == 2)
             continue;           /* left to the derivation */

@@ -74,3 +74,36 @@ int orb_cmp_formula(sym_expr * res, const char * lhs, const char * rhs,
     *res = d;
     return 0;
 }
+
+int orb_cmp_number(fmpq_t x, const sym_expr e)
+{
+    sym_expr num = NULL, den = NULL, v = NULL;
+    fmpq_mpoly_ctx_t ctx;
+    fmpq_mpoly_t a, b;
+    int bad = 1;
+    fmpq_mpoly_ctx_init(ctx, 1, ORD_LEX);
+    fmpq_mpoly_init(a, ctx);
+    fmpq_mpoly_init(b, ctx);
+    sym_symbol(&v, "orbital_none");
+    if (sym_numer_denom(&num, &den, e) == SYM_OK
+        && sym_get_fmpq_mpoly(a, num, &v, 1, ctx) == SYM_OK
+        && sym_get_fmpq_mpoly(b, den, &v, 1, ctx) == SYM_OK
+        && fmpq_mpoly_is_fmpq(a, ctx) && fmpq_mpoly_is_fmpq(b, ctx)
+        && !fmpq_mpoly_is_zero(b, ctx))
+    {
+        fmpq_t u;
+        fmpq_init(u);
+        fmpq_mpoly_get_fmpq(x, a, ctx);
+        fmpq_mpoly_get_fmpq(u, b, ctx);
+        fmpq_div(x, x, u);
+        fmpq_clear(u);
+        bad = 0;
+    }
+    sym_free(num);
+    sym_free(den);
+    sym_free(v);
+    fmpq_mpoly_clear(a, ctx);
+    fmpq_mpoly_clear(b, ctx);
+    fmpq_mpoly_ctx_clear(ctx);
+    return bad;
+}

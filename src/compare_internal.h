@@ -24,6 +24,10 @@ void orb_cmp_defs_clear(orb_cmp_defs_t D);
 int orb_cmp_formula(sym_expr * res, const char * lhs, const char * rhs,
                     const orb_cmp_defs_t D, orb_err_t err);
 
+/* Sets x to the value of the constant expression e; returns 0, or 1 if
+   e is not a rational number. */
+int orb_cmp_number(fmpq_t x, const sym_expr e);
+
 #define ORB_CMP_MAXF 64
 
 enum { ORB_CMP_AGREE, ORB_CMP_NARROW, ORB_CMP_DIFFER };
@@ -55,6 +59,20 @@ int orb_cmp_at_point(orb_cmp_formula_struct * fm, size_t nf, char ** fnames,
 int orb_cmp_exact(char msg[2][1024], char ** fix,
                   const orb_cmp_formula_struct * fm, size_t nf,
                   orb_err_t err);
+/* Draws values for the printed free parameters names[0..n-1]: A, C in
+   [1/2, 2], c in (-9/10, 9/10), the others in [-1, 1], all nonzero. */
+void orb_cmp_draw_point(fmpq * vals, char ** names, size_t n, orb_rand_t r);
+/* Sets *res to e with names[i] replaced by vals[i]; returns a SYM_
+   status. */
+int orb_cmp_subs_values(sym_expr * res, const sym_expr e, char ** names,
+                        const fmpq * vals, size_t n);
+/* Writes to out what the time-solution forms (21)-(23) need (an even
+   quartic) on the derived family at npoints random points, and whether
+   the printed J13 and J23 = 0 give it.  Returns 0, or 1 with err set. */
+int orb_cmp_quartic(char * out, size_t len, const orb_cmp_formula_struct * fm,
+                    size_t nf, char ** fnames, size_t nfree, fmpq * vals,
+                    long npoints, ulong seed, orb_err_t err);
+
 /* Writes the Markdown report: fm the verdicts with the printed free
    parameters only, fm2 those with the nfix names fix[] also given their
    printed values. */
@@ -63,6 +81,6 @@ void orb_cmp_report(FILE * out, const orb_paper_t p,
                     const orb_cmp_formula_struct * fm2, size_t nf,
                     const char * const * fix, size_t nfix,
                     long npoints, ulong seed, char msg[2][1024],
-                    const char * fix_text);
+                    const char * fix_text, const char * quartic_text);
 
 #endif

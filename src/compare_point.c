@@ -2,9 +2,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include "compare_internal.h"
-/* Draws the values of the free parameters: A, C in [1/2, 2], c in
+/* (orb_cmp_draw_point) Draws the values of the free parameters: A, C in [1/2, 2], c in
    (-9/10, 9/10), the others in [-1, 1], all nonzero. */
-static void draw_point(fmpq * vals, char ** names, size_t n, orb_rand_t r)
+void orb_cmp_draw_point(fmpq * vals, char ** names, size_t n, orb_rand_t r)
 {
     size_t i;
     for (i = 0; i < n; i++)
@@ -29,8 +29,8 @@ static void draw_point(fmpq * vals, char ** names, size_t n, orb_rand_t r)
 }
 
 /* Sets *res to e with the names[i] replaced by vals[i]. */
-static int subs_values(sym_expr * res, const sym_expr e, char ** names,
-                       const fmpq * vals, size_t n)
+int orb_cmp_subs_values(sym_expr * res, const sym_expr e, char ** names,
+                        const fmpq * vals, size_t n)
 {
     sym_expr * v = calloc(n + 1, sizeof(sym_expr));
     sym_expr * x = calloc(n + 1, sizeof(sym_expr));
@@ -134,7 +134,7 @@ int orb_cmp_at_point(orb_cmp_formula_struct * fm, size_t nf, char ** fnames,
     slong j;
     int bad = 0;
 
-    draw_point(vals, fnames, nfree, r);
+    orb_cmp_draw_point(vals, fnames, nfree, r);
     orb_model_init(m);
     for (i = 0; i < nfree; i++)
     {
@@ -148,14 +148,15 @@ int orb_cmp_at_point(orb_cmp_formula_struct * fm, size_t nf, char ** fnames,
     {
         size_t k;
         for (k = 0; k < nf; k++)
-            if (!fm[k].alt && strcmp(fm[k].e->lhs, fix[i]) == 0)
+            if (!fm[k].alt && strcmp(fm[k].e->lhs, fix[i]) == 0
+                && strstr(fm[k].e->id, ".alt") == NULL)
             {
                 sym_expr xs = NULL, v = NULL, w = NULL;
                 sym_expr q = NULL;
                 char * txt = NULL;
                 sym_symbol(&xs, fix[i]);
                 sym_sub(&v, xs, fm[k].F);
-                if (subs_values(&w, v, fnames, vals, nfree) == SYM_OK
+                if (orb_cmp_subs_values(&w, v, fnames, vals, nfree) == SYM_OK
                     && sym_normal(&q, w) == SYM_OK
                     && sym_get_str(&txt, q, SYM_FORMAT_TEXT) == SYM_OK)
                 {
@@ -208,7 +209,7 @@ int orb_cmp_at_point(orb_cmp_formula_struct * fm, size_t nf, char ** fnames,
         sym_expr e = NULL;
         int best = ORB_CMP_DIFFER, any = 0;
         char detail[512] = "", det[512];
-        if (subs_values(&e, fm[i].F, fnames, vals, nfree) != SYM_OK)
+        if (orb_cmp_subs_values(&e, fm[i].F, fnames, vals, nfree) != SYM_OK)
         {
             bad = orb_err_set(err, "%s", sym_last_error());
             break;

@@ -49,7 +49,7 @@ void orb_cmp_report(FILE * out, const orb_paper_t p,
                     const orb_cmp_formula_struct * fm2, size_t nf,
                     const char * const * fix, size_t nfix,
                     long npoints, ulong seed, char msg[2][1024],
-                    const char * fix_text)
+                    const char * fix_text, const char * quartic_text)
 {
     size_t i;
     fprintf(out, "# The printed conditions (12)-(19) against the derivation"
@@ -97,6 +97,14 @@ void orb_cmp_report(FILE * out, const orb_paper_t p,
     if (fix_text != NULL)
         fprintf(out, "## The derived formulas for what is contradicted\n\n"
                 "%s", fix_text);
+    if (quartic_text != NULL)
+        fprintf(out, "## What the time solution (21)-(23) needs\n\n"
+                "The forms (21)-(23) integrate 1/sqrt of a quartic even in"
+                " gamma1.  On the circle gamma1dot^2 = gamma2^2 W/lambda1"
+                " with lambda1 = C A (1 - c^2) constant (B = A), so they"
+                " need W = W0(gamma1) + gamma2 W1(gamma1) with W1 = 0 and"
+                " W0 even, on the derived family (largest dimension, K23 ="
+                " 0).\n\n%s\n", quartic_text);
     fprintf(out, "## Not compared\n\n");
     for (i = 0; i < p->n; i++)
     {
