@@ -3,6 +3,7 @@
 #include <string.h>
 #include "cli.h"
 #include "classify.h"
+#include "branch_find.h"
 
 static void usage(FILE * fp)
 {
@@ -18,51 +19,6 @@ static void usage(FILE * fp)
 "given for a dependent unknown is refused; missing free values are named.\n");
 }
 
-/* Parses "NAME=VALUE,..." into values of the unknowns of S: sets given[i]
-   and vals[i].  Returns 0, or 1 after printing the problem. */
-static int parse_values(fmpq * vals, int * given, const char * list,
-                        const orb_polysys_t S, const orb_branch_t b)
-{
-    orb_model_t tmp;
-    orb_err_t err;
-    slong i;
-    int k, bad = 0;
-    orb_model_init(tmp);
-    if (orb_model_set_list(tmp, list, err))
-    {
-        fprintf(stderr, "orbital: %s\n", err->msg);
-        orb_model_clear(tmp);
-        return 1;
-    }
-    for (k = 0; k < ORB_NPARAMS && !bad; k++)
-    {
-        if (!tmp->known[k])
-            continue;
-        i = orb_polysys_var(S, orb_param_names[k]);
-        if (i < 0)
-        {
-            fprintf(stderr, "orbital: eval: %s is not an unknown of this"
-                    " system (it was fixed before solving)\n",
-                    orb_param_names[k]);
-            bad = 1;
-        }
-        else if (orb_branch_is_dependent(b, i))
-        {
-            fprintf(stderr, "orbital: eval: %s is a dependent unknown of"
-                    " branch %s; give values to its free unknowns only\n",
-                    orb_param_names[k], b->id);
-            bad = 1;
-        }
-        else
-        {
-            fmpq_set(vals + i, tmp->value + k);
-            given[i] = 1;
-        }
-    }
-    orb_model_clear(tmp);
-    return bad;
-}
-
 int orb_cmd_eval(int argc, char ** argv)
 {
     const char * file = NULL, * fix = NULL, * set = NULL, * id = NULL;
@@ -70,7 +26,6 @@ int orb_cmd_eval(int argc, char ** argv)
     int json = 0, i, bad = 0;
     orb_model_t m, m2;
     orb_derived_t d;
-    orb_err_t err;
     orb_solve_result_t res;
     const orb_branch_struct * b = NULL;
     fmpq * vals;
@@ -110,42 +65,13 @@ int orb_cmd_eval(int argc, char ** argv)
         fprintf(stderr, "orbital: eval: --branch and --set are required\n");
         return 2;
     }
-    orb_model_init(m);
-    if (cli_model(m, file, fix) || orb_ansatz_parse(m, ansatz, err))
-    {
-        if (err->msg[0])
-            fprintf(stderr, "orbital: %s\n", err->msg);
-        orb_model_clear(m);
-        return 2;
-    }
-    if (orb_derive_circle(d, m, 0, err))
-    {
-        fprintf(stderr, "orbital: %s\n", err->msg);
-        orb_model_clear(m);
-        return 1;
-    }
-    orb_solve_result_init(res, d->sys);
-    orb_solve(res, d->sys, NULL);
-    for (j = 0; j < res->len && b == NULL; j++)
-        if (strcmp(res->b[j].id, id) == 0)
-            b = res->b + j;
-    if (b == NULL)
-    {
-        fprintf(stderr, "orbital: eval: no branch %s for this ansatz and"
-                " model (orbital solve lists the ids)\n", id);
-        bad = 2;
-    }
+    if ((bad = orb_branch_find(m, d, res, &b, file, fix, ansatz, id,
+                               "eval")) != 0)
+        return bad;
     vals = _fmpq_vec_init(d->sys->nvars + 1);
     given = calloc(d->sys->nvars + 1, sizeof(int));
-    if (!bad && parse_values(vals, given, set, d->sys, b))
+    if (orb_branch_values(vals, given, set, d->sys, b, "eval"))
         bad = 2;
-    for (j = 0; j < d->sys->nvars && !bad; j++)
-        if (!orb_branch_is_dependent(b, j) && !given[j])
-        {
-            fprintf(stderr, "orbital: eval: missing a value for the free"
-                    " unknown %s\n", d->sys->names[j]);
-            bad = 2;
-        }
     if (!bad && orb_branch_point(vals, given, b,
                                  (const char * const *) d->sys->names,
                                  d->sys->ctx, NULL))

@@ -16,6 +16,8 @@ static void usage(FILE * fp)
 "  solve           its branches, checked and classified\n"
 "  compare         the paper's conditions (12)-(19) against them\n"
 "  eval            a branch at given values of its free unknowns\n"
+"  certify         a certified parameter set of a branch\n"
+"  recheck         re-check a certificate by a second path\n"
 "  version         print the version\n");
 }
 
@@ -32,6 +34,10 @@ int main(int argc, char ** argv)
         return orb_cmd_check_reduced(argc - 1, argv + 1);
     if (strcmp(argv[1], "eval") == 0)
         return orb_cmd_eval(argc - 1, argv + 1);
+    if (strcmp(argv[1], "certify") == 0)
+        return orb_cmd_certify(argc - 1, argv + 1);
+    if (strcmp(argv[1], "recheck") == 0)
+        return orb_cmd_recheck(argc - 1, argv + 1);
     if (strcmp(argv[1], "compare") == 0)
         return orb_cmd_compare(argc - 1, argv + 1);
     if (strcmp(argv[1], "solve") == 0)

@@ -258,6 +258,8 @@ int orb_cmd_derive(int argc, char ** argv);
 int orb_cmd_solve(int argc, char ** argv);
 int orb_cmd_compare(int argc, char ** argv);
 int orb_cmd_eval(int argc, char ** argv);
+int orb_cmd_certify(int argc, char ** argv);
+int orb_cmd_recheck(int argc, char ** argv);
 
 #ifdef __cplusplus
 }

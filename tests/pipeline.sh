@@ -163,5 +163,52 @@ expect_status 0 "equation in C" "$tool" equation --format c \
     --model data/models/lagrange-example.model
 if grep -q "std::" "$tmp/out"; then fail "C output mentions std::"; else pass "C output is C"; fi
 
+# ------------------------------------------------------------------
+# certify and recheck (src/certify*.c, verify/recheck*.c)
+cb="--fix A=1,B=1,C=17/10 --ansatz gamma3=1/3 --branch 4bcc03c18ef06ea0"
+cs="--set K11=1/2,K13=1/3,K23=0,K33=1/5,J11=1/7,J13=0,J23=0,J33=1/3,f=1/2,h=2"
+for dg in 30 300; do
+    expect_status 0 "certify the A = B branch at $dg digits" \
+        "$tool" certify $cb $cs --digits $dg -o "$tmp/c$dg.json"
+    expect_text "6. the Euler equations of (1) hold along the orbit: proven" \
+        "all six statements proven at $dg digits"
+    expect_status 0 "recheck the $dg-digit certificate" \
+        "$tool" recheck "$tmp/c$dg.json"
+done
+expect_status 1 "certify refuses a forced dependent" \
+    "$tool" certify $cb $cs --force k3=1/3 --digits 30 -o "$tmp/bad.json"
+expect_text "refused: statement 2" "the forced dependent names statement 2"
+expect_status 1 "certify refuses a free value moved by 1e-30" \
+    "$tool" certify $cb $cs --perturb K11=1e-30 --digits 30 -o "$tmp/bad.json"
+expect_text "refused: statement 2" "the perturbed point names statement 2"
+if [ -e "$tmp/bad.json" ]; then fail "a refused point left a file"
+else pass "a refused point leaves no file"; fi
+expect_status 3 "too low a precision is not proven" \
+    "$tool" certify $cb $cs --digits 30 --prec 40
+expect_text "not proven: T is known to" "low precision says why"
+expect_status 2 "certify: unknown branch" \
+    "$tool" certify $cb --branch 0000000000000000 $cs --digits 30
+expect_text "no branch 0000000000000000" "unknown branch is named"
+expect_status 2 "certify: missing value" \
+    "$tool" certify $cb --set K11=1/2 --digits 30
+expect_text "missing a value for the free unknown" "missing value is named"
+expect_status 1 "certify: c = 1" \
+    "$tool" certify --fix A=1,B=1,C=17/10 --ansatz gamma3=1 \
+    --branch 4bcc03c18ef06ea0 $cs --digits 30
+expect_text "c = 1: degenerate" "c = 1 is refused with its reason"
+# one digit changed: the period's midpoint, then an input
+sed '/"name": "T"/s/"mid": "3\.15/"mid": "3.16/' "$tmp/c30.json" >"$tmp/t1.json"
+expect_status 1 "recheck fails a certificate with one digit of T changed" \
+    "$tool" recheck "$tmp/t1.json"
+expect_text "statement 5, 'T'" "the changed digit is named"
+sed 's/"set": "K11=1\/2/"set": "K11=1\/3/' "$tmp/c30.json" >"$tmp/t2.json"
+expect_status 1 "recheck fails a certificate with an input changed" \
+    "$tool" recheck "$tmp/t2.json"
+sed 's/"precision_bits": 129/"precision_bits": 1x9/' "$tmp/c30.json" \
+    >"$tmp/t3.json"
+expect_status 2 "recheck refuses a malformed certificate" \
+    "$tool" recheck "$tmp/t3.json"
+expect_text "t3.json: line" "the malformed certificate names its line"
+
 echo "pipeline: $((n - fails)) of $n checks pass"
 [ "$fails" -eq 0 ]

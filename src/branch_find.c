@@ -1,0 +1,97 @@
+/* branch_find.c: a branch by id, and its free values (branch_find.h). */
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+#include "branch_find.h"
+
+int orb_branch_find(orb_model_t m, orb_derived_t d, orb_solve_result_t res,
+                    const orb_branch_struct ** b, const char * file,
+                    const char * fix, const char * ansatz, const char * id,
+                    const char * job)
+{
+    orb_err_t err;
+    slong j;
+
+    err->msg[0] = '\0';
+    *b = NULL;
+    orb_model_init(m);
+    if (cli_model(m, file, fix) || orb_ansatz_parse(m, ansatz, err))
+    {
+        if (err->msg[0])
+            fprintf(stderr, "orbital: %s\n", err->msg);
+        orb_model_clear(m);
+        return 2;
+    }
+    if (orb_derive_circle(d, m, 0, err))
+    {
+        fprintf(stderr, "orbital: %s\n", err->msg);
+        orb_model_clear(m);
+        return 1;
+    }
+    orb_solve_result_init(res, d->sys);
+    orb_solve(res, d->sys, NULL);
+    for (j = 0; j < res->len && *b == NULL; j++)
+        if (strcmp(res->b[j].id, id) == 0)
+            *b = res->b + j;
+    if (*b == NULL)
+    {
+        fprintf(stderr, "orbital: %s: no branch %s for this ansatz and"
+                " model (orbital solve lists the ids)\n", job, id);
+        orb_solve_result_clear(res);
+        orb_derived_clear(d);
+        orb_model_clear(m);
+        return 2;
+    }
+    return 0;
+}
+
+int orb_branch_values(fmpq * vals, int * given, const char * list,
+                      const orb_polysys_t S, const orb_branch_t b,
+                      const char * job)
+{
+    orb_model_t tmp;
+    orb_err_t err;
+    slong i;
+    int k, bad = 0;
+    orb_model_init(tmp);
+    if (orb_model_set_list(tmp, list, err))
+    {
+        fprintf(stderr, "orbital: %s\n", err->msg);
+        orb_model_clear(tmp);
+        return 1;
+    }
+    for (k = 0; k < ORB_NPARAMS && !bad; k++)
+    {
+        if (!tmp->known[k])
+            continue;
+        i = orb_polysys_var(S, orb_param_names[k]);
+        if (i < 0)
+        {
+            fprintf(stderr, "orbital: %s: %s is not an unknown of this"
+                    " system (it was fixed before solving)\n", job,
+                    orb_param_names[k]);
+            bad = 1;
+        }
+        else if (orb_branch_is_dependent(b, i))
+        {
+            fprintf(stderr, "orbital: %s: %s is a dependent unknown of"
+                    " branch %s; give values to its free unknowns only\n",
+                    job, orb_param_names[k], b->id);
+            bad = 1;
+        }
+        else
+        {
+            fmpq_set(vals + i, tmp->value + k);
+            given[i] = 1;
+        }
+    }
+    orb_model_clear(tmp);
+    for (i = 0; i < S->nvars && !bad; i++)
+        if (!orb_branch_is_dependent(b, i) && !given[i])
+        {
+            fprintf(stderr, "orbital: %s: missing a value for the free"
+                    " unknown %s\n", job, S->names[i]);
+            bad = 1;
+        }
+    return bad;
+}

@@ -1,0 +1,189 @@
+/* certify_json.c: the certificate as JSON (doc/certificate.md). */
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include "certify.h"
+
+void orb_cert_ball_strs(char ** mid, char ** rad, const arb_t x, slong n)
+{
+    char * s = arb_get_str(x, n, 0), * p;
+    size_t len = strlen(s);
+    if (s[0] == '[' && len > 2)
+    {
+        s[len - 1] = '\0';
+        p = strstr(s, "+/-");
+        if (p == s + 1)
+        {
+            *mid = strdup("0");
+            *rad = strdup(p + 4);
+        }
+        else
+        {
+            p[-1] = '\0';
+            *mid = strdup(s + 1);
+            *rad = strdup(p + 4);
+        }
+    }
+    else
+    {
+        *mid = strdup(s);
+        *rad = strdup("0");
+    }
+    flint_free(s);
+}
+
+static void json_str(FILE * fp, const char * s)
+{
+    if (s == NULL)
+    {
+        fputs("null", fp);
+        return;
+    }
+    fputc('"', fp);
+    for (; *s; s++)
+    {
+        if (*s == '"' || *s == '\\')
+            fputc('\\', fp);
+        if ((unsigned char) *s < 0x20)
+            fprintf(fp, "\\u%04x", (unsigned) *s);
+        else
+            fputc(*s, fp);
+    }
+    fputc('"', fp);
+}
+
+/* The number of midpoint digits printed for d requested digits. */
+static slong ndig(slong digits)
+{
+    return digits + 5;
+}
+
+void orb_cert_fprint_json(FILE * fp, const orb_cert_t c)
+{
+    slong i, k;
+    char dig[32], prec[32];
+    const char * const keys[9] =
+    {
+        "branch", "fix", "ansatz", "model", "set", "force", "perturb",
+        "digits", "prec"
+    };
+    const char * vals[9];
+    vals[0] = c->in.branch;
+    vals[1] = c->in.fix;
+    vals[2] = c->in.ansatz;
+    vals[3] = c->in.model;
+    vals[4] = c->in.set;
+    vals[5] = c->in.force;
+    vals[6] = c->in.perturb;
+    snprintf(dig, sizeof(dig), "%ld", (long) c->in.digits);
+    snprintf(prec, sizeof(prec), "%ld", (long) c->in.prec);
+    vals[7] = dig;
+    vals[8] = c->in.prec > 0 ? prec : NULL;
+    fprintf(fp, "{\n  \"schema\": \"orbital-certificate\",\n"
+            "  \"version\": %d,\n  \"tool\": \"orbital %s\",\n"
+            "  \"inputs\": {\n", ORB_CERT_SCHEMA, ORB_VERSION);
+    for (i = 0; i < 9; i++)
+    {
+        fprintf(fp, "    \"%s\": ", keys[i]);
+        json_str(fp, vals[i]);
+        fprintf(fp, "%s\n", i < 8 ? "," : "");
+    }
+    fprintf(fp, "  },\n  \"precision_bits\": %ld,\n", (long) c->prec);
+    fprintf(fp, "  \"system\": {\"hash\": \"fnv1a64:%s\", \"equations\":"
+            " %ld, \"unknowns\": %ld},\n", c->hash, (long) c->neqs,
+            (long) c->nvars);
+    fprintf(fp, "  \"point_defined\": %s,\n  \"point\": {\n",
+            c->point_ok ? "true" : "false");
+    for (i = 0; i < c->nvars; i++)
+    {
+        char * s = fmpq_get_str(NULL, 10, c->point + i);
+        fprintf(fp, "    \"%s\": \"%s\"%s\n", c->names[i], s,
+                i + 1 < c->nvars ? "," : "");
+        flint_free(s);
+    }
+    fprintf(fp, "  },\n  \"statements\": [\n");
+    for (k = 0; k < ORB_CERT_NSTMT; k++)
+    {
+        const orb_cert_stmt_struct * st = c->st + k;
+        fprintf(fp, "    {\n      \"id\": %ld,\n      \"title\": ",
+                (long) k + 1);
+        json_str(fp, orb_cert_titles[k]);
+        fprintf(fp, ",\n      \"status\": \"%s\",\n      \"reason\": ",
+                orb_cert_status_names[st->status]);
+        json_str(fp, st->reason);
+        fprintf(fp, ",\n      \"balls\": [%s", st->nballs ? "\n" : "");
+        for (i = 0; i < st->nballs; i++)
+        {
+            const orb_cert_ball_struct * e = st->balls + i;
+            char * mid, * rad, * dump = arb_dump_str(e->ball);
+            orb_cert_ball_strs(&mid, &rad, e->ball, ndig(c->in.digits));
+            fprintf(fp, "        {\"name\": ");
+            json_str(fp, e->name);
+            fprintf(fp, ", \"exact\": ");
+            json_str(fp, e->exact);
+            fprintf(fp, ", \"mid\": \"%s\", \"rad\": \"%s\", \"arb\":"
+                    " \"%s\"}%s\n", mid, rad, dump,
+                    i + 1 < st->nballs ? "," : "");
+            free(mid);
+            free(rad);
+            flint_free(dump);
+        }
+        fprintf(fp, "%s]\n    }%s\n", st->nballs ? "      " : "",
+                k + 1 < ORB_CERT_NSTMT ? "," : "");
+    }
+    fprintf(fp, "  ]\n}\n");
+}
+
+int orb_cert_write(const orb_cert_t c, const char * path)
+{
+    size_t n = strlen(path) + 32;
+    char * tmp = malloc(n);
+    FILE * fp;
+    int bad;
+    snprintf(tmp, n, "%s.tmp.%ld", path, (long) getpid());
+    fp = fopen(tmp, "w");
+    if (fp == NULL)
+    {
+        fprintf(stderr, "orbital: certify: cannot write %s\n", tmp);
+        free(tmp);
+        return 1;
+    }
+    orb_cert_fprint_json(fp, c);
+    bad = ferror(fp) != 0;
+    bad |= fclose(fp) != 0;
+    if (!bad && rename(tmp, path) != 0)
+        bad = 1;
+    if (bad)
+    {
+        fprintf(stderr, "orbital: certify: writing %s failed\n", path);
+        remove(tmp);
+    }
+    free(tmp);
+    return bad;
+}
+
+void orb_cert_fprint_text(FILE * fp, const orb_cert_t c)
+{
+    slong k, i;
+    fprintf(fp, "certificate of branch %s at %ld digits (%ld bits), system"
+            " %s, %.1f ms\n", c->in.branch, (long) c->in.digits,
+            (long) c->prec, c->hash, c->ms);
+    for (k = 0; k < ORB_CERT_NSTMT; k++)
+    {
+        const orb_cert_stmt_struct * st = c->st + k;
+        fprintf(fp, "  %ld. %s: %s\n     %s\n", (long) k + 1,
+                orb_cert_titles[k], orb_cert_status_names[st->status],
+                st->reason);
+        if (k == 4)
+            for (i = 0; i < st->nballs; i++)
+            {
+                /* printed to the digits certified (and a few more), so
+                   the printed radius reflects the ball, not the
+                   printing */
+                char * s = arb_get_str(st->balls[i].ball,
+                                       FLINT_MIN(c->in.digits + 5, 60), 0);
+                fprintf(fp, "     %s = %s\n", st->balls[i].name, s);
+                flint_free(s);
+            }
+    }
+}

@@ -1,0 +1,128 @@
+/* cmd_certify.c: the certify job (certify.h, doc/certificate.md). */
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+#include "branch_find.h"
+#include "certify.h"
+
+static void usage(FILE * fp)
+{
+    fprintf(fp,
+"usage: orbital certify --branch ID --set NAME=VALUE,... --digits D\n"
+"                       [-o FILE] [--ansatz 'gamma3 = c'] [--model FILE]\n"
+"                       [--fix LIST] [--force NAME=VALUE,...]\n"
+"                       [--perturb NAME=EPS,...] [--prec BITS]\n"
+"Finds branch ID as eval does, builds the exact point from the free values\n"
+"(--force sets dependent unknowns by hand, --perturb adds EPS to free\n"
+"ones keeping the dependents) and decides six statements about it with\n"
+"exact arithmetic and Arb balls at about 3.33 D + 30 bits (--prec\n"
+"overrides).  Writes the certificate (doc/certificate.md) to FILE, whole\n"
+"or not at all.  Exit 0: all proven; 1: refused (statement 1, 2 or 3\n"
+"disproven, nothing written); 3: written, some statement not proven or\n"
+"disproven; 2: bad input.\n");
+}
+
+int orb_cmd_certify(int argc, char ** argv)
+{
+    const char * out = NULL, * digits = NULL, * prec = NULL;
+    orb_cert_t c;
+    orb_model_t m;
+    orb_derived_t d;
+    orb_solve_result_t res;
+    const orb_branch_struct * b = NULL;
+    fmpq * vals;
+    int * given;
+    int i, bad = 0, k, all = 1;
+    long dg = 0, pb = 0;
+
+    orb_cert_init(c);
+    c->in.ansatz = "gamma3 = c";
+    for (i = 1; i < argc; i++)
+    {
+        const char * a = argv[i], * x;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0)
+        {
+            usage(stdout);
+            orb_cert_clear(c);
+            return 0;
+        }
+        if (strcmp(a, "--branch") && strcmp(a, "--set") && strcmp(a, "--fix")
+            && strcmp(a, "--model") && strcmp(a, "--ansatz")
+            && strcmp(a, "--digits") && strcmp(a, "-o")
+            && strcmp(a, "--force") && strcmp(a, "--perturb")
+            && strcmp(a, "--prec"))
+        {
+            fprintf(stderr, "orbital: certify: unknown option '%s'\n", a);
+            usage(stderr);
+            orb_cert_clear(c);
+            return 2;
+        }
+        if ((x = cli_arg(argc, argv, &i)) == NULL)
+        {
+            orb_cert_clear(c);
+            return 2;
+        }
+        if (strcmp(a, "--branch") == 0) c->in.branch = x;
+        else if (strcmp(a, "--set") == 0) c->in.set = x;
+        else if (strcmp(a, "--fix") == 0) c->in.fix = x;
+        else if (strcmp(a, "--model") == 0) c->in.model = x;
+        else if (strcmp(a, "--ansatz") == 0) c->in.ansatz = x;
+        else if (strcmp(a, "--digits") == 0) digits = x;
+        else if (strcmp(a, "--force") == 0) c->in.force = x;
+        else if (strcmp(a, "--perturb") == 0) c->in.perturb = x;
+        else if (strcmp(a, "--prec") == 0) prec = x;
+        else out = x;
+    }
+    if (c->in.branch == NULL || c->in.set == NULL || digits == NULL)
+    {
+        fprintf(stderr, "orbital: certify: --branch, --set and --digits are"
+                " required\n");
+        orb_cert_clear(c);
+        return 2;
+    }
+    if (cli_long(&dg, "--digits", digits, 1, 100000)
+        || (prec != NULL && cli_long(&pb, "--prec", prec, 2, 10000000)))
+    {
+        orb_cert_clear(c);
+        return 2;
+    }
+    c->in.digits = dg;
+    c->in.prec = pb;
+    if ((bad = orb_branch_find(m, d, res, &b, c->in.model, c->in.fix,
+                               c->in.ansatz, c->in.branch, "certify")) != 0)
+    {
+        orb_cert_clear(c);
+        return bad;
+    }
+    vals = _fmpq_vec_init(d->sys->nvars + 1);
+    given = calloc(d->sys->nvars + 1, sizeof(int));
+    if (orb_branch_values(vals, given, c->in.set, d->sys, b, "certify")
+        || orb_cert_point(c, b, d, vals, "certify"))
+        bad = 2;
+    if (!bad)
+    {
+        orb_certify(c, m, d, b);
+        orb_cert_fprint_text(stdout, c);
+        for (k = 0; k < ORB_CERT_NSTMT; k++)
+            all &= c->st[k].status == ORB_CERT_PROVEN;
+        for (k = 0; k < 3 && !bad; k++)
+            if (c->st[k].status == ORB_CERT_DISPROVEN)
+            {
+                fprintf(stderr, "orbital: certify: refused: statement %d"
+                        " (%s) is %s\n", k + 1, orb_cert_titles[k],
+                        c->st[k].reason);
+                bad = 1;
+            }
+        if (!bad && out != NULL && orb_cert_write(c, out))
+            bad = 1;
+        if (!bad && !all)
+            bad = 3;
+    }
+    _fmpq_vec_clear(vals, d->sys->nvars + 1);
+    free(given);
+    orb_solve_result_clear(res);
+    orb_derived_clear(d);
+    orb_model_clear(m);
+    orb_cert_clear(c);
+    return bad;
+}

@@ -1,0 +1,317 @@
+/* recheck.c: re-checking a certificate (recheck.h, doc/certificate.md).
+
+   The certificate's inputs are run again through derive and solve, the
+   statements recomputed at twice the stated precision, and every stated
+   item compared: the hash, the exact point, each status (a proven or
+   disproven statement must be reproduced; a not proven one may become
+   proven), each exact value, and each ball: its decimal form must be the
+   one its arb dump renders to, and both must contain the recomputed
+   ball.  K(m) is checked independently by the AGM. */
+#include <stdlib.h>
+#include <string.h>
+#include "recheck.h"
+#include "branch_find.h"
+#include "certify.h"
+
+static char * read_all(const char * path)
+{
+    FILE * fp = fopen(path, "rb");
+    char * s;
+    long n;
+    if (fp == NULL)
+        return NULL;
+    fseek(fp, 0, SEEK_END);
+    n = ftell(fp);
+    fseek(fp, 0, SEEK_SET);
+    s = malloc(n + 1);
+    if (n < 0 || fread(s, 1, n, fp) != (size_t) n)
+        n = 0;
+    s[n] = '\0';
+    fclose(fp);
+    return s;
+}
+
+/* The string member key of j, NULL if absent or null; *bad set (and a
+   message printed) if present with another type. */
+static const char * str_of(const vfy_json_struct * j, const char * key,
+                           const char * path, int * bad)
+{
+    const vfy_json_struct * v = vfy_json_get(j, key);
+    if (v == NULL || v->type == VFY_JSON_NULL)
+        return NULL;
+    if (v->type != VFY_JSON_STRING)
+    {
+        fprintf(stderr, "orbital: recheck: %s:%ld: \"%s\" must be a"
+                " string\n", path, v->line, key);
+        *bad = 1;
+        return NULL;
+    }
+    return v->str;
+}
+
+static int problem(const char * path, long line, const char * what)
+{
+    fprintf(stderr, "orbital: recheck: %s:%ld: %s\n", path, line, what);
+    return 1;
+}
+
+/* Compares one stated ball (JSON object e) with the recomputed one. */
+static int check_ball(const vfy_json_struct * e, const orb_cert_ball_struct
+                      * b, slong digits, const char * path, slong k)
+{
+    const vfy_json_struct * nm = vfy_json_get(e, "name"),
+        * ex = vfy_json_get(e, "exact"), * mid = vfy_json_get(e, "mid"),
+        * rad = vfy_json_get(e, "rad"), * dump = vfy_json_get(e, "arb");
+    char msg[600], * m2, * r2, * txt;
+    arb_t a, dec;
+    int bad = 0;
+    if (nm == NULL || mid == NULL || rad == NULL || dump == NULL
+        || nm->type != VFY_JSON_STRING || mid->type != VFY_JSON_STRING
+        || rad->type != VFY_JSON_STRING || dump->type != VFY_JSON_STRING)
+        return problem(path, e->line, "a ball needs string name, mid, rad"
+                       " and arb");
+    if (strcmp(nm->str, b->name) != 0)
+    {
+        snprintf(msg, sizeof(msg), "statement %ld: ball '%.200s' where"
+                 " '%.200s' was recomputed", (long) k + 1, nm->str, b->name);
+        return problem(path, e->line, msg);
+    }
+    if ((b->exact == NULL) != (ex == NULL || ex->type == VFY_JSON_NULL)
+        || (b->exact != NULL && (ex->type != VFY_JSON_STRING
+                                 || strcmp(ex->str, b->exact) != 0)))
+    {
+        snprintf(msg, sizeof(msg), "statement %ld, '%.200s': the exact"
+                 " value is %.100s, recomputed %.100s", (long) k + 1,
+                 b->name, ex && ex->str ? ex->str : "null",
+                 b->exact ? b->exact : "none");
+        return problem(path, e->line, msg);
+    }
+    arb_init(a);
+    arb_init(dec);
+    txt = malloc(strlen(mid->str) + strlen(rad->str) + 8);
+    sprintf(txt, "%s +/- %s", mid->str, rad->str);
+    if (arb_load_str(a, dump->str) != 0)
+        bad = 1, snprintf(msg, sizeof(msg), "statement %ld, '%.200s': the"
+                          " arb dump does not parse", (long) k + 1, b->name);
+    else if (arb_set_str(dec, txt, 4 * arb_bits(a) + 64) != 0)
+        bad = 1, snprintf(msg, sizeof(msg), "statement %ld, '%.200s': the"
+                          " decimal ball does not parse", (long) k + 1,
+                          b->name);
+    if (!bad)
+    {
+        orb_cert_ball_strs(&m2, &r2, a, digits + 5);
+        if (strcmp(m2, mid->str) != 0 || strcmp(r2, rad->str) != 0)
+            bad = 1, snprintf(msg, sizeof(msg), "statement %ld, '%.200s':"
+                              " the decimal ball is not the one its arb dump"
+                              " renders to", (long) k + 1, b->name);
+        free(m2);
+        free(r2);
+    }
+    if (!bad && (!arb_overlaps(a, b->ball) || !arb_contains(a, b->ball)
+                 || !arb_contains(dec, b->ball)))
+        bad = 1, snprintf(msg, sizeof(msg), "statement %ld, '%.200s': the"
+                          " stated ball does not contain the value"
+                          " recomputed at twice the precision", (long) k + 1,
+                          b->name);
+    free(txt);
+    arb_clear(a);
+    arb_clear(dec);
+    return bad ? problem(path, e->line, msg) : 0;
+}
+
+/* K(m) by the AGM: pi / (2 agm(1, sqrt(1 - m))); 1 if the stated K
+   ball (index ik of statement 5) does not contain it. */
+static int check_agm(const orb_cert_stmt_struct * st, slong prec)
+{
+    arb_t s, k;
+    int bad;
+    if (st->status != ORB_CERT_PROVEN || st->nballs < 2)
+        return 0;
+    arb_init(s);
+    arb_init(k);
+    arb_sub_ui(s, st->balls[0].ball, 1, prec);
+    arb_neg(s, s);
+    arb_sqrt(s, s, prec);
+    arb_one(k);
+    arb_agm(s, k, s, prec);
+    arb_const_pi(k, prec);
+    arb_div(k, k, s, prec);
+    arb_mul_2exp_si(k, k, -1);
+    bad = !arb_overlaps(k, st->balls[1].ball);
+    arb_clear(s);
+    arb_clear(k);
+    return bad;
+}
+
+static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
+{
+    const vfy_json_struct * in = vfy_json_get(j, "inputs"), * v, * sts,
+        * pt;
+    orb_cert_t c;
+    orb_model_t m;
+    orb_derived_t d;
+    orb_solve_result_t res;
+    const orb_branch_struct * b;
+    fmpq * vals;
+    int * given;
+    int bad = 0;
+    long dg, pb = 0, stated_prec;
+    slong i, k, nballs = 0;
+    const char * s;
+    char msg[300];
+
+    v = vfy_json_get(j, "schema");
+    if (v == NULL || v->type != VFY_JSON_STRING
+        || strcmp(v->str, "orbital-certificate") != 0)
+        return problem(path, j->line, "not an orbital certificate (schema)")
+               + 1;
+    v = vfy_json_get(j, "version");
+    if (v == NULL || v->type != VFY_JSON_NUMBER || strcmp(v->str, "1"))
+        return problem(path, v ? v->line : j->line, "unsupported version"
+                       " (this reader knows schema version 1)") + 1;
+    if (in == NULL || in->type != VFY_JSON_OBJECT)
+        return problem(path, j->line, "no inputs object") + 1;
+    orb_cert_init(c);
+    c->in.branch = str_of(in, "branch", path, &bad);
+    c->in.fix = str_of(in, "fix", path, &bad);
+    c->in.ansatz = str_of(in, "ansatz", path, &bad);
+    c->in.model = str_of(in, "model", path, &bad);
+    c->in.set = str_of(in, "set", path, &bad);
+    c->in.force = str_of(in, "force", path, &bad);
+    c->in.perturb = str_of(in, "perturb", path, &bad);
+    s = str_of(in, "digits", path, &bad);
+    dg = s ? strtol(s, NULL, 10) : 0;
+    s = str_of(in, "prec", path, &bad);
+    pb = s ? strtol(s, NULL, 10) : 0;
+    v = vfy_json_get(j, "precision_bits");
+    stated_prec = v && v->type == VFY_JSON_NUMBER ? strtol(v->str, NULL, 10)
+                                                  : 0;
+    if (!bad && (c->in.branch == NULL || c->in.set == NULL
+                 || c->in.ansatz == NULL || dg <= 0 || stated_prec < 2))
+        bad = problem(path, in->line, "inputs need branch, set, ansatz,"
+                      " digits and precision_bits");
+    if (!bad && stated_prec != (pb > 0 ? pb : orb_cert_prec(dg)))
+        bad = problem(path, v->line, "precision_bits does not follow from"
+                      " the inputs");
+    if (bad)
+    {
+        orb_cert_clear(c);
+        return 2;
+    }
+    c->in.digits = dg;
+    c->in.prec = 2 * stated_prec;
+    if ((bad = orb_branch_find(m, d, res, &b, c->in.model, c->in.fix,
+                               c->in.ansatz, c->in.branch, "recheck")) != 0)
+    {
+        orb_cert_clear(c);
+        return 2;
+    }
+    vals = _fmpq_vec_init(d->sys->nvars + 1);
+    given = calloc(d->sys->nvars + 1, sizeof(int));
+    if (orb_branch_values(vals, given, c->in.set, d->sys, b, "recheck")
+        || orb_cert_point(c, b, d, vals, "recheck"))
+        bad = 2;
+    if (!bad)
+        orb_certify(c, m, d, b);
+    /* the system and the point */
+    v = vfy_json_get(vfy_json_get(j, "system"), "hash");
+    if (!bad && (v == NULL || v->type != VFY_JSON_STRING
+                 || strncmp(v->str, "fnv1a64:", 8)
+                 || strcmp(v->str + 8, c->hash)))
+        bad = problem(path, v ? v->line : j->line, "the system hash differs"
+                      " from the derived system's");
+    pt = vfy_json_get(j, "point");
+    if (!bad && (pt == NULL || pt->type != VFY_JSON_OBJECT
+                 || pt->n != c->nvars))
+        bad = problem(path, pt ? pt->line : j->line, "the point does not"
+                      " list the unknowns of the system");
+    for (i = 0; !bad && i < c->nvars; i++)
+    {
+        char * q = fmpq_get_str(NULL, 10, c->point + i);
+        v = vfy_json_get(pt, c->names[i]);
+        if (v == NULL || v->type != VFY_JSON_STRING || strcmp(v->str, q))
+        {
+            snprintf(msg, sizeof(msg), "point: %s is not %.200s (from the"
+                     " inputs)", c->names[i], q);
+            bad = problem(path, v ? v->line : pt->line, msg);
+        }
+        flint_free(q);
+    }
+    sts = vfy_json_get(j, "statements");
+    if (!bad && (sts == NULL || sts->type != VFY_JSON_ARRAY
+                 || sts->n != ORB_CERT_NSTMT))
+        bad = problem(path, sts ? sts->line : j->line, "statements must be"
+                      " an array of 6");
+    for (k = 0; !bad && k < ORB_CERT_NSTMT; k++)
+    {
+        const vfy_json_struct * e = sts->kids + k,
+            * st = vfy_json_get(e, "status"), * bl = vfy_json_get(e, "balls");
+        const orb_cert_stmt_struct * r = c->st + k;
+        int sk = -1;
+        for (i = 0; st && st->type == VFY_JSON_STRING && i < 3; i++)
+            if (strcmp(st->str, orb_cert_status_names[i]) == 0)
+                sk = i;
+        if (sk < 0)
+        {
+            bad = problem(path, st ? st->line : e->line, "unknown status");
+            break;
+        }
+        if (sk != ORB_CERT_NOTPROVEN && sk != r->status)
+        {
+            snprintf(msg, sizeof(msg), "statement %ld: stated %s,"
+                     " recomputed %s (%.200s)", (long) k + 1,
+                     orb_cert_status_names[sk],
+                     orb_cert_status_names[r->status], r->reason);
+            bad = problem(path, st->line, msg);
+            break;
+        }
+        if (bl == NULL || bl->type != VFY_JSON_ARRAY || bl->n != r->nballs)
+        {
+            snprintf(msg, sizeof(msg), "statement %ld: %ld balls stated,"
+                     " %ld recomputed", (long) k + 1,
+                     bl ? (long) bl->n : -1L, (long) r->nballs);
+            bad = problem(path, bl ? bl->line : e->line, msg);
+            break;
+        }
+        for (i = 0; !bad && i < r->nballs; i++)
+            bad = check_ball(bl->kids + i, r->balls + i, dg, path, k);
+        nballs += r->nballs;
+    }
+    if (!bad && check_agm(c->st + 4, c->prec))
+        bad = problem(path, sts->kids[4].line, "statement 5: K(m) differs"
+                      " from pi/(2 agm(1, sqrt(1 - m)))");
+    if (!bad)
+        fprintf(out, "recheck %s: holds: hash, point (%ld values), 6"
+                " statuses and %ld balls reproduced at %ld bits\n", path,
+                (long) c->nvars, (long) nballs, (long) c->prec);
+    _fmpq_vec_clear(vals, d->sys->nvars + 1);
+    free(given);
+    orb_solve_result_clear(res);
+    orb_derived_clear(d);
+    orb_model_clear(m);
+    orb_cert_clear(c);
+    return bad;
+}
+
+int vfy_recheck_file(const char * path, FILE * out)
+{
+    vfy_json_struct j;
+    char msg[300];
+    char * text = read_all(path);
+    int r;
+    if (text == NULL)
+    {
+        fprintf(stderr, "orbital: recheck: cannot read %s\n", path);
+        return 2;
+    }
+    if (vfy_json_parse(&j, text, msg, sizeof(msg)))
+    {
+        fprintf(stderr, "orbital: recheck: %s: %s\n", path, msg);
+        free(text);
+        return 2;
+    }
+    free(text);
+    r = recheck(&j, path, out);
+    vfy_json_clear(&j);
+    return r;
+}
