@@ -4,7 +4,8 @@
     checked three ways:
     - exact back-substitution into the coefficient system;
     - exact back-substitution into the system of the direct route from
-      (1) (verify/direct_circle.c), which does not use (5);
+      (1) (verify/direct_circle.c), which does not use (5), and of the
+      direct route's own branches into the first system;
     - numerically: at 3 random points of every genuine branch, (1)
       integrated from a state on the circle keeps |gamma3 - c| <= 1e-8 for
       t in [0, 30]; with one relation broken by 1e-3, gamma3 drifts by
@@ -103,6 +104,24 @@ static int check_spec(const char * set, orb_rand_t r, slong * ngenuine)
             }
         }
         orb_class_clear(cl);
+    }
+    /* the converse: the branches of the direct route's own system solve
+       the first route's system, so both routes give the same solution
+       set */
+    {
+        orb_solve_result_t res2;
+        orb_solve_result_init(res2, D);
+        TEST_ASSERT(orb_solve(res2, D, NULL) == ORB_SOLVE_COMPLETE,
+                    "%s: the direct system is not solved", set);
+        for (i = 0; i < res2->len; i++)
+            TEST_ASSERT(orb_branch_check(res2->b + i, d->sys->eqs,
+                        d->sys->neqs, d->sys->ctx), "%s: branch %s of the"
+                        " direct route fails the first route", set,
+                        res2->b[i].id);
+        printf("t-branches: %s: %ld branches from (5), %ld from (1)"
+               " directly, each solving the other system\n", set,
+               (long) res->len, (long) res2->len);
+        orb_solve_result_clear(res2);
     }
     k = res->len;
     orb_polysys_clear(D);
