@@ -160,6 +160,18 @@ int orb_cert_write(const orb_cert_t c, const char * path);
 /* Prints a short text summary of c to fp. */
 void orb_cert_fprint_text(FILE * fp, const orb_cert_t c);
 
+/* Certifies every point of a sweep of branch in->branch: the lines of the
+   file points (NAME=VALUE,... each) or the grid "NAME=lo:hi:n,..." (exact
+   rationals, first name slowest), each on top of in->set, taking only the
+   points i, i + n, i + 2n, ... (1-based) of the shard i/n.  Writes one
+   certificate per line (JSON) to out (whole or not at all) or to standard
+   output, with progress on stderr when it is a terminal.  Returns 0 when
+   every statement of every point is proven, 3 when some is not, 1 or 2
+   on failure (message printed). */
+int orb_certify_sweep(const orb_cert_input_struct * in, const char * points,
+                      const char * grid, long shard_i, long shard_n,
+                      const char * out);
+
 /* Sets *mid and *rad (malloc'ed) to decimal strings with x contained in
    [mid - rad, mid + rad], midpoint to n digits (arb_get_str). */
 void orb_cert_ball_strs(char ** mid, char ** rad, const arb_t x, slong n);

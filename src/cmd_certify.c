@@ -12,6 +12,9 @@ static void usage(FILE * fp)
 "                       [-o FILE] [--ansatz 'gamma3 = c'] [--model FILE]\n"
 "                       [--fix LIST] [--force NAME=VALUE,...]\n"
 "                       [--perturb NAME=EPS,...] [--prec BITS]\n"
+"       orbital certify --branch ID --digits D (--points FILE |\n"
+"                       --grid NAME=lo:hi:n,...) [--set COMMON] [--shard i/n]\n"
+"                       [-o FILE] [--fix ...] [--ansatz ...] [--model ...]\n"
 "Finds branch ID as eval does, builds the exact point from the free values\n"
 "(--force sets dependent unknowns by hand, --perturb adds EPS to free\n"
 "ones keeping the dependents) and decides six statements about it with\n"
@@ -19,12 +22,17 @@ static void usage(FILE * fp)
 "overrides).  Writes the certificate (doc/certificate.md) to FILE, whole\n"
 "or not at all.  Exit 0: all proven; 1: refused (statement 1, 2 or 3\n"
 "disproven, nothing written); 3: written, some statement not proven or\n"
-"disproven; 2: bad input.\n");
+"disproven; 2: bad input.\n"
+"The second form is a sweep: one certificate per point, as JSON lines;\n"
+"--shard i/n takes points i, i + n, ... (1-based), so that GNU parallel or\n"
+"a job array spreads a sweep over machines.  Exit 0: every point proven,\n"
+"3: some statement of some point not proven.\n");
 }
 
 int orb_cmd_certify(int argc, char ** argv)
 {
     const char * out = NULL, * digits = NULL, * prec = NULL;
+    const char * points = NULL, * grid = NULL, * shard = NULL;
     orb_cert_t c;
     orb_model_t m;
     orb_derived_t d;
@@ -50,7 +58,8 @@ int orb_cmd_certify(int argc, char ** argv)
             && strcmp(a, "--model") && strcmp(a, "--ansatz")
             && strcmp(a, "--digits") && strcmp(a, "-o")
             && strcmp(a, "--force") && strcmp(a, "--perturb")
-            && strcmp(a, "--prec"))
+            && strcmp(a, "--prec") && strcmp(a, "--points")
+            && strcmp(a, "--grid") && strcmp(a, "--shard"))
         {
             fprintf(stderr, "orbital: certify: unknown option '%s'\n", a);
             usage(stderr);
@@ -71,7 +80,48 @@ int orb_cmd_certify(int argc, char ** argv)
         else if (strcmp(a, "--force") == 0) c->in.force = x;
         else if (strcmp(a, "--perturb") == 0) c->in.perturb = x;
         else if (strcmp(a, "--prec") == 0) prec = x;
+        else if (strcmp(a, "--points") == 0) points = x;
+        else if (strcmp(a, "--grid") == 0) grid = x;
+        else if (strcmp(a, "--shard") == 0) shard = x;
         else out = x;
+    }
+    if ((points != NULL || grid != NULL) && c->in.branch != NULL
+        && digits != NULL)
+    {
+        long si = 1, sn = 1;
+        char * slash = shard ? strchr(shard, '/') : NULL;
+        if (points != NULL && grid != NULL)
+        {
+            fprintf(stderr, "orbital: certify: --points and --grid exclude"
+                    " each other\n");
+            orb_cert_clear(c);
+            return 2;
+        }
+        if (shard != NULL)
+        {
+            char * end;
+            si = slash ? strtol(shard, &end, 10) : 0;
+            sn = slash ? strtol(slash + 1, &end, 10) : 0;
+            if (slash == NULL || *end != '\0' || sn < 1 || si < 1
+                || si > sn)
+            {
+                fprintf(stderr, "orbital: certify: --shard: expected i/n"
+                        " with 1 <= i <= n, not '%s'\n", shard);
+                orb_cert_clear(c);
+                return 2;
+            }
+        }
+        if (cli_long(&dg, "--digits", digits, 1, 100000)
+            || (prec != NULL && cli_long(&pb, "--prec", prec, 2, 10000000)))
+        {
+            orb_cert_clear(c);
+            return 2;
+        }
+        c->in.digits = dg;
+        c->in.prec = pb;
+        bad = orb_certify_sweep(&c->in, points, grid, si, sn, out);
+        orb_cert_clear(c);
+        return bad;
     }
     if (c->in.branch == NULL || c->in.set == NULL || digits == NULL)
     {

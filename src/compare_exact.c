@@ -3,6 +3,20 @@
 #include <string.h>
 #include "compare_internal.h"
 
+/* Returns 1 if id is one of the space-separated words of list. */
+static int in_list(const char * list, const char * id)
+{
+    size_t n = strlen(id);
+    const char * p = list;
+    while ((p = strstr(p, id)) != NULL)
+    {
+        if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0'))
+            return 1;
+        p += n;
+    }
+    return 0;
+}
+
 /* Builds the branch of the printed relations NAME = EXPR (the f relation
    from formula alt_f: 0 as printed, 1 read as the constant of (4)) in
    the unknowns of S.  Returns 0, or 1 if a relation cannot be used (msg
@@ -33,8 +47,7 @@ static int printed_branch(orb_branch_t b, const orb_cmp_formula_struct * fm,
             continue;
         if (strstr(fm[i].e->id, ".alt") != NULL)
             continue;           /* an alternative reading */
-        if (skip != NULL && strstr(skip, fm[i].e->id) != NULL
-            && strlen(fm[i].e->id) == 2)
+        if (skip != NULL && in_list(skip, fm[i].e->id))
             continue;           /* left to the derivation */
         if (fm[i].alt)
             x = "f";
@@ -131,6 +144,7 @@ static void corrections(char ** fix, const orb_cmp_formula_struct * fm,
     *fix = NULL;
     for (i = 0; i < nf; i++)
         if (fm[i].differ > 0 && !fm[i].alt
+            && strstr(fm[i].e->id, ".alt") == NULL
             && orb_polysys_var(d->sys, fm[i].e->lhs) >= 0
             && strlen(skip) + strlen(fm[i].e->id) + 2 < sizeof(skip))
         {
@@ -178,7 +192,8 @@ static void corrections(char ** fix, const orb_cmp_formula_struct * fm,
             for (q = 0; q < nf && !progress; q++)
             {
                 slong x = orb_polysys_var(R, fm[q].e->lhs);
-                if (fm[q].differ == 0 || fm[q].alt || x < 0 || solved[q])
+                if (fm[q].differ == 0 || fm[q].alt || x < 0 || solved[q]
+                    || strstr(fm[q].e->id, ".alt") != NULL)
                     continue;
                 for (j = 0; j < R->neqs && !progress; j++)
                 {
@@ -190,6 +205,7 @@ static void corrections(char ** fix, const orb_cmp_formula_struct * fm,
                     {
                         slong y = orb_polysys_var(R, fm[q2].e->lhs);
                         if (q2 != q && fm[q2].differ > 0 && !fm[q2].alt
+                            && strstr(fm[q2].e->id, ".alt") == NULL
                             && y >= 0 && !solved[q2]
                             && fmpq_mpoly_degree_si(R->eqs + j, y, R->ctx)
                                > 0)
@@ -213,6 +229,15 @@ static void corrections(char ** fix, const orb_cmp_formula_struct * fm,
                             fmpq_mpoly_div(a, a, g, R->ctx);
                         }
                         fmpq_mpoly_clear(g, R->ctx);
+                    }
+                    {
+                        /* the denominator monic: a canonical form */
+                        fmpq_t lc;
+                        fmpq_init(lc);
+                        fmpq_mpoly_get_term_coeff_fmpq(lc, a, 0, R->ctx);
+                        fmpq_mpoly_scalar_div_fmpq(c0, c0, lc, R->ctx);
+                        fmpq_mpoly_scalar_div_fmpq(a, a, lc, R->ctx);
+                        fmpq_clear(lc);
                     }
                     used += snprintf(*fix + used, alloc - used, "    %s = ",
                                      R->names[x]);

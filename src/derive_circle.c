@@ -113,6 +113,9 @@ static slong add_coefficients(orb_polysys_t S, const fmpq_mpoly_t p,
             fmpq_clear(v);
         }
         snprintf(origin, sizeof(origin), "%s, gamma1^%ld", part, k);
+        /* monic: the equation is then independent of how the normal
+           form happened to scale the numerator */
+        fmpq_mpoly_make_monic(small, small, S->ctx);
         orb_polysys_add_eq(S, small, origin);
         added++;
     }

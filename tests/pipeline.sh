@@ -210,5 +210,31 @@ expect_status 2 "recheck refuses a malformed certificate" \
     "$tool" recheck "$tmp/t3.json"
 expect_text "t3.json: line" "the malformed certificate names its line"
 
+# sweeps: one certificate per line
+sweepargs="--fix A=1,B=1,C=17/10 --ansatz gamma3=1/3 --branch 4bcc03c18ef06ea0 --digits 30 --set K13=1/3,K23=0,K33=1/5,J11=1/7,J13=0,J23=0,J33=1/3,h=2"
+expect_status 0 "certify a grid sweep" "$tool" certify $sweepargs \
+    --grid K11=0:1:4,f=1/4:1:3 -o "$tmp/sweep.jsonl"
+if [ "$(wc -l < "$tmp/sweep.jsonl")" -eq 12 ]; then pass "sweep: 12 certificates"
+else fail "sweep: $(wc -l < "$tmp/sweep.jsonl") lines, expected 12"; fi
+if [ "$(grep -c '"status": "proven"' "$tmp/sweep.jsonl")" -eq 12 ]; then
+    pass "sweep: every line is a certificate"; else fail "sweep: bad lines"; fi
+: > "$tmp/shards.jsonl"
+for i in 1 2 3; do
+    "$tool" certify $sweepargs --grid K11=0:1:4,f=1/4:1:3 --shard $i/3 \
+        >> "$tmp/shards.jsonl" 2>/dev/null
+done
+if [ "$(grep -o '"set": "[^"]*"' "$tmp/shards.jsonl" | sort | md5sum)" = \
+     "$(grep -o '"set": "[^"]*"' "$tmp/sweep.jsonl" | sort | md5sum)" ]; then
+    pass "sweep: three shards give the same certificates"
+else fail "sweep: the shards differ from the whole"; fi
+expect_status 0 "certify a sweep from a points file" "$tool" certify \
+    $sweepargs --points tests/data/sweep-points.txt
+expect_status 2 "a bad points file" "$tool" certify $sweepargs \
+    --points tests/data/bad/sweep-points.txt -o "$tmp/never.jsonl"
+expect_text "sweep-points.txt:2: expected NAME=VALUE" "bad points file: line named"
+if [ -e "$tmp/never.jsonl" ]; then fail "a failed sweep left an output file"
+else pass "a failed sweep writes no output"; fi
+expect_status 2 "a bad shard" "$tool" certify $sweepargs --grid K11=0:1:2,f=1:1:1 --shard 4/3
+
 echo "pipeline: $((n - fails)) of $n checks pass"
 [ "$fails" -eq 0 ]

@@ -85,6 +85,8 @@ static void add_parts(orb_polysys_t S, const fmpq_mpoly_t p, slong cvar,
             }
             snprintf(origin, sizeof(origin), "%s%d, gamma1^%ld", what,
                      (int) part, k);
+            /* monic: independent of how the normal form scaled it */
+            fmpq_mpoly_make_monic(small, small, S->ctx);
             orb_polysys_add_eq(S, small, origin);
         }
     }
