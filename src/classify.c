@@ -103,8 +103,7 @@ static int zero_on_orbit(const fmpq_mpoly_t p, const orb_branch_t b,
 {
     orb_polysys_t S;
     fmpq_mpoly_t p0, p1;
-    slong nu = d->sys->nvars, i, part;
-    slong * map = malloc(sizeof(slong) * (nu + 2));
+    slong nu = d->sys->nvars;
     slong cvar = d->c_known ? -1 : orb_polysys_var(d->sys, "c");
     int z;
 
@@ -112,38 +111,12 @@ static int zero_on_orbit(const fmpq_mpoly_t p, const orb_branch_t b,
     fmpq_mpoly_init(p0, d->full_ctx);
     fmpq_mpoly_init(p1, d->full_ctx);
     orb_reduce_circle(p0, p1, p, cvar, d->c_value, d->full_ctx);
-    for (i = 0; i < nu; i++)
-        map[i] = i;
-    map[nu] = map[nu + 1] = -1;
-    for (part = 0; part < 2; part++)
-    {
-        fmpq_mpoly_struct * q = part ? p1 : p0;
-        slong k, deg = fmpq_mpoly_degree_si(q, nu, d->full_ctx);
-        fmpq_mpoly_t coef, small;
-        fmpq_mpoly_init(coef, d->full_ctx);
-        fmpq_mpoly_init(small, S->ctx);
-        for (k = 0; k <= deg; k++)
-        {
-            ulong e = k;
-            slong g1 = nu;
-            fmpq_mpoly_get_coeff_vars_ui(coef, q, &g1, &e, 1, d->full_ctx);
-            if (fmpq_mpoly_is_zero(coef, d->full_ctx))
-                continue;
-            if (nu > 0)
-                fmpq_mpoly_compose_fmpq_mpoly_gen(small, coef, map,
-                                                  d->full_ctx, S->ctx);
-            else
-                fmpq_mpoly_one(small, S->ctx);
-            orb_polysys_add_eq(S, small, "");
-        }
-        fmpq_mpoly_clear(coef, d->full_ctx);
-        fmpq_mpoly_clear(small, S->ctx);
-    }
+    orb_polysys_add_coeffs(S, p0, d->full_ctx, -1, "even part");
+    orb_polysys_add_coeffs(S, p1, d->full_ctx, -1, "gamma2 part");
     z = orb_branch_check(b, S->eqs, S->neqs, S->ctx);
     orb_polysys_clear(S);
     fmpq_mpoly_clear(p0, d->full_ctx);
     fmpq_mpoly_clear(p1, d->full_ctx);
-    free(map);
     return z;
 }
 

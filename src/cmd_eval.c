@@ -30,7 +30,6 @@ int orb_cmd_eval(int argc, char ** argv)
     const orb_branch_struct * b = NULL;
     fmpq * vals;
     int * given;
-    slong j;
 
     for (i = 1; i < argc; i++)
     {

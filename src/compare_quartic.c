@@ -36,39 +36,6 @@ static void to_full_ctx(fmpq_mpoly_t r, const fmpq_mpoly_t p,
     free(map);
 }
 
-/* Appends to S the coefficients of gamma1^k in q (full ctx of d) for the
-   k of the given parity (-1: all). */
-static void add_coeffs(orb_polysys_t S, const fmpq_mpoly_t q, int parity,
-                       const orb_derived_t d, const char * what)
-{
-    slong nu = d->sys->nvars, k, deg = fmpq_mpoly_degree_si(q, nu,
-                                                            d->full_ctx);
-    slong * map = malloc(sizeof(slong) * (nu + 2)), i, g1 = nu;
-    fmpq_mpoly_t c, small;
-    char origin[64];
-    for (i = 0; i < nu; i++)
-        map[i] = i;
-    map[nu] = map[nu + 1] = -1;
-    fmpq_mpoly_init(c, d->full_ctx);
-    fmpq_mpoly_init(small, S->ctx);
-    for (k = 0; k <= deg; k++)
-    {
-        ulong e = k;
-        if (parity >= 0 && k % 2 != parity)
-            continue;
-        fmpq_mpoly_get_coeff_vars_ui(c, q, &g1, &e, 1, d->full_ctx);
-        if (fmpq_mpoly_is_zero(c, d->full_ctx))
-            continue;
-        fmpq_mpoly_compose_fmpq_mpoly_gen(small, c, map, d->full_ctx,
-                                          S->ctx);
-        snprintf(origin, sizeof(origin), "%s gamma1^%ld", what, k);
-        orb_polysys_add_eq(S, small, origin);
-    }
-    fmpq_mpoly_clear(c, d->full_ctx);
-    fmpq_mpoly_clear(small, S->ctx);
-    free(map);
-}
-
 /* Sets x to the value at the point of the right side of formula f
    (NAME = EXPR); returns 0, or 1 if it is not a number. */
 static int printed_value(fmpq_t x, const orb_cmp_formula_struct * f,
@@ -153,8 +120,8 @@ int orb_cmp_quartic(char * out, size_t len, const orb_cmp_formula_struct * fm,
         orb_reduce_circle(W0, W1, t, cvar, d->c_value, d->full_ctx);
         orb_polysys_init(E, d->sys->nvars,
                          (const char * const *) d->sys->names);
-        add_coeffs(E, W1, -1, d, "gamma2 part,");
-        add_coeffs(E, W0, 1, d, "odd part,");
+        orb_polysys_add_coeffs(E, W1, d->full_ctx, -1, "gamma2 part");
+        orb_polysys_add_coeffs(E, W0, d->full_ctx, 1, "odd part");
         tried++;
         orb_solve_result_init(res2, E);
         orb_solve(res2, E, NULL);

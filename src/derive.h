@@ -85,6 +85,14 @@ void orb_reduce_circle(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
                        const fmpq_mpoly_t p, slong cvar, const fmpq_t cval,
                        const fmpq_mpoly_ctx_t full_ctx);
 
+/* Appends to S the coefficient of gamma1^k in p, for every k of the given
+   parity (0 even, 1 odd, -1 all), each made monic, with the origin
+   "prefix, gamma1^k".  p is in fctx: the unknowns of S, then gamma1, then
+   gamma2, which must not occur.  Returns the number of equations added. */
+slong orb_polysys_add_coeffs(orb_polysys_t S, const fmpq_mpoly_t p,
+                             const fmpq_mpoly_ctx_t fctx, int parity,
+                             const char * prefix);
+
 /* Parses an ansatz text; at present only "gamma3 = c" or "gamma3 = VALUE"
    (a constant).  Sets m's c to VALUE in the second form.  Returns 0, or 1
    with err set naming the column. */

@@ -75,56 +75,6 @@ static int to_full(fmpq_mpoly_t p, const sym_expr e, const sym_expr * vars,
     return 0;
 }
 
-/* Appends to d->sys the coefficients of the powers of gamma1 in p (which
-   is free of gamma2); origin "part, gamma1^k".  Returns the number added. */
-static slong add_coefficients(orb_polysys_t S, const fmpq_mpoly_t p,
-                              const fmpq_mpoly_ctx_t fctx, const char * part)
-{
-    slong nu = S->nvars, k, deg, added = 0;
-    slong g1 = nu;
-    slong * map = malloc(sizeof(slong) * (nu + 2));
-    fmpq_mpoly_t coef;
-    fmpq_mpoly_t small;
-    char origin[64];
-    slong i;
-
-    for (i = 0; i < nu; i++)
-        map[i] = i;
-    map[nu] = map[nu + 1] = -1;     /* gamma1, gamma2 do not occur */
-    fmpq_mpoly_init(coef, fctx);
-    fmpq_mpoly_init(small, S->ctx);
-    deg = fmpq_mpoly_degree_si(p, g1, fctx);
-    for (k = 0; k <= deg; k++)
-    {
-        ulong e = k;
-        fmpq_mpoly_get_coeff_vars_ui(coef, p, &g1, &e, 1, fctx);
-        if (fmpq_mpoly_is_zero(coef, fctx))
-            continue;
-        if (nu > 0)
-            fmpq_mpoly_compose_fmpq_mpoly_gen(small, coef, map, fctx,
-                                              S->ctx);
-        else
-        {
-            /* no unknown left: the coefficient is a number */
-            fmpq_t v;
-            fmpq_init(v);
-            fmpq_mpoly_get_fmpq(v, coef, fctx);
-            fmpq_mpoly_set_fmpq(small, v, S->ctx);
-            fmpq_clear(v);
-        }
-        snprintf(origin, sizeof(origin), "%s, gamma1^%ld", part, k);
-        /* monic: the equation is then independent of how the normal
-           form happened to scale the numerator */
-        fmpq_mpoly_make_monic(small, small, S->ctx);
-        orb_polysys_add_eq(S, small, origin);
-        added++;
-    }
-    fmpq_mpoly_clear(coef, fctx);
-    fmpq_mpoly_clear(small, S->ctx);
-    free(map);
-    return added;
-}
-
 /* Records in S the parameter-only nonzero conditions: the moments of
    inertia and 1 - c^2 (c^2 = 1 makes the circle a point), for unknowns. */
 static void parameter_conditions(orb_polysys_t S)
@@ -200,15 +150,15 @@ static void circulating_system(orb_derived_struct * d, slong cvar)
     fmpq_mpoly_mul(u, u, F, cctx);
     fmpq_mpoly_add(t, t, u, cctx);
     orb_reduce_circle(p0, p1, t, cvar, d->c_value, cctx);
-    add_coefficients(d->circ, p0, cctx, "E0");
-    add_coefficients(d->circ, p1, cctx, "E1");
+    orb_polysys_add_coeffs(d->circ, p0, cctx, -1, "E0");
+    orb_polysys_add_coeffs(d->circ, p1, cctx, -1, "E1");
     /* S^2 - lambda1 W */
     fmpq_mpoly_mul(t, S, S, cctx);
     fmpq_mpoly_mul(u, L, W, cctx);
     fmpq_mpoly_sub(t, t, u, cctx);
     orb_reduce_circle(p0, p1, t, cvar, d->c_value, cctx);
-    add_coefficients(d->circ, p0, cctx, "S0");
-    add_coefficients(d->circ, p1, cctx, "S1");
+    orb_polysys_add_coeffs(d->circ, p0, cctx, -1, "S0");
+    orb_polysys_add_coeffs(d->circ, p1, cctx, -1, "S1");
     for (i = 0; i < 6; i++)
         fmpq_mpoly_clear(out[i], cctx);
     fmpq_mpoly_clear(S, cctx); fmpq_mpoly_clear(t, cctx);
@@ -411,11 +361,15 @@ static int derive_circle(orb_derived_struct * d, const orb_model_t m,
     {
         /* the four parts and their coefficients */
         orb_reduce_circle(p0, p1, d->P, cvar, d->c_value, d->full_ctx);
-        d->neq_from[0] = add_coefficients(d->sys, p0, d->full_ctx, "P0");
-        d->neq_from[1] = add_coefficients(d->sys, p1, d->full_ctx, "P1");
+        d->neq_from[0] = orb_polysys_add_coeffs(d->sys, p0, d->full_ctx,
+                                                -1, "P0");
+        d->neq_from[1] = orb_polysys_add_coeffs(d->sys, p1, d->full_ctx,
+                                                -1, "P1");
         orb_reduce_circle(p0, p1, d->F, cvar, d->c_value, d->full_ctx);
-        d->neq_from[2] = add_coefficients(d->sys, p0, d->full_ctx, "F0");
-        d->neq_from[3] = add_coefficients(d->sys, p1, d->full_ctx, "F1");
+        d->neq_from[2] = orb_polysys_add_coeffs(d->sys, p0, d->full_ctx,
+                                                -1, "F0");
+        d->neq_from[3] = orb_polysys_add_coeffs(d->sys, p1, d->full_ctx,
+                                                -1, "F1");
         parameter_conditions(d->sys);
         if (flags & ORB_DERIVE_CIRCULATING)
         {

@@ -1,5 +1,6 @@
 /* derive_reduce.c: reduction modulo the circle and ansatz parsing. */
 #include <ctype.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "derive.h"
@@ -59,6 +60,53 @@ void orb_reduce_circle(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
     fmpq_mpoly_clear(term, ctx);
     fmpq_mpoly_clear(rp, ctx);
     free(e);
+}
+
+slong orb_polysys_add_coeffs(orb_polysys_t S, const fmpq_mpoly_t p,
+                             const fmpq_mpoly_ctx_t fctx, int parity,
+                             const char * prefix)
+{
+    slong nu = S->nvars, k, deg, added = 0, g1 = nu, i;
+    slong * map = malloc(sizeof(slong) * (nu + 2));
+    fmpq_mpoly_t coef, small;
+    char origin[96];
+
+    for (i = 0; i < nu; i++)
+        map[i] = i;
+    map[nu] = map[nu + 1] = -1;     /* gamma1, gamma2 do not occur */
+    fmpq_mpoly_init(coef, fctx);
+    fmpq_mpoly_init(small, S->ctx);
+    deg = fmpq_mpoly_degree_si(p, g1, fctx);
+    for (k = 0; k <= deg; k++)
+    {
+        ulong e = k;
+        if (parity >= 0 && k % 2 != parity)
+            continue;
+        fmpq_mpoly_get_coeff_vars_ui(coef, p, &g1, &e, 1, fctx);
+        if (fmpq_mpoly_is_zero(coef, fctx))
+            continue;
+        if (nu > 0)
+            fmpq_mpoly_compose_fmpq_mpoly_gen(small, coef, map, fctx,
+                                              S->ctx);
+        else
+        {
+            /* no unknown left: the coefficient is a number */
+            fmpq_t v;
+            fmpq_init(v);
+            fmpq_mpoly_get_fmpq(v, coef, fctx);
+            fmpq_mpoly_set_fmpq(small, v, S->ctx);
+            fmpq_clear(v);
+        }
+        /* monic: independent of how a normal form scaled p */
+        fmpq_mpoly_make_monic(small, small, S->ctx);
+        snprintf(origin, sizeof(origin), "%s, gamma1^%ld", prefix, k);
+        orb_polysys_add_eq(S, small, origin);
+        added++;
+    }
+    fmpq_mpoly_clear(coef, fctx);
+    fmpq_mpoly_clear(small, S->ctx);
+    free(map);
+    return added;
 }
 
 int orb_ansatz_parse(orb_model_t m, const char * text, orb_err_t err)

@@ -50,51 +50,17 @@ static void add_parts(orb_polysys_t S, const fmpq_mpoly_t p, slong cvar,
                       const fmpq_t cval, const fmpq_mpoly_ctx_t fctx,
                       const char * what)
 {
-    slong nu = S->nvars, k, part, i;
-    slong * map = malloc(sizeof(slong) * (nu + 2));
-    fmpq_mpoly_t q[2], coef, small;
-    char origin[64];
-
-    for (i = 0; i < nu; i++)
-        map[i] = i;
-    map[nu] = map[nu + 1] = -1;
-    fmpq_mpoly_init(q[0], fctx);
-    fmpq_mpoly_init(q[1], fctx);
-    fmpq_mpoly_init(coef, fctx);
-    fmpq_mpoly_init(small, S->ctx);
-    orb_reduce_circle(q[0], q[1], p, cvar, cval, fctx);
-    for (part = 0; part < 2; part++)
-    {
-        slong g1 = nu, deg = fmpq_mpoly_degree_si(q[part], nu, fctx);
-        for (k = 0; k <= deg; k++)
-        {
-            ulong e = k;
-            fmpq_mpoly_get_coeff_vars_ui(coef, q[part], &g1, &e, 1, fctx);
-            if (fmpq_mpoly_is_zero(coef, fctx))
-                continue;
-            if (nu > 0)
-                fmpq_mpoly_compose_fmpq_mpoly_gen(small, coef, map, fctx,
-                                                  S->ctx);
-            else
-            {
-                fmpq_t x;
-                fmpq_init(x);
-                fmpq_mpoly_get_fmpq(x, coef, fctx);
-                fmpq_mpoly_set_fmpq(small, x, S->ctx);
-                fmpq_clear(x);
-            }
-            snprintf(origin, sizeof(origin), "%s%d, gamma1^%ld", what,
-                     (int) part, k);
-            /* monic: independent of how the normal form scaled it */
-            fmpq_mpoly_make_monic(small, small, S->ctx);
-            orb_polysys_add_eq(S, small, origin);
-        }
-    }
-    fmpq_mpoly_clear(q[0], fctx);
-    fmpq_mpoly_clear(q[1], fctx);
-    fmpq_mpoly_clear(coef, fctx);
-    fmpq_mpoly_clear(small, S->ctx);
-    free(map);
+    fmpq_mpoly_t q0, q1;
+    char prefix[64];
+    fmpq_mpoly_init(q0, fctx);
+    fmpq_mpoly_init(q1, fctx);
+    orb_reduce_circle(q0, q1, p, cvar, cval, fctx);
+    snprintf(prefix, sizeof(prefix), "%s0", what);
+    orb_polysys_add_coeffs(S, q0, fctx, -1, prefix);
+    snprintf(prefix, sizeof(prefix), "%s1", what);
+    orb_polysys_add_coeffs(S, q1, fctx, -1, prefix);
+    fmpq_mpoly_clear(q0, fctx);
+    fmpq_mpoly_clear(q1, fctx);
 }
 
 int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
