@@ -2,6 +2,7 @@
    and 1000 digits (derive and solve excluded). */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 #include "branch_find.h"
 #include "certify.h"
@@ -43,6 +44,49 @@ int main(void)
         printf("certify, %4ld digits (%ld bits): %8.1f ms\n",
                (long) digs[k], (long) c->prec, now_ms() - t0);
         orb_cert_clear(c);
+        /* statements 4 and 5 alone (roots, modulus, K(m), period): the
+           part bench/peer_mpmath.py repeats; the quartic goes to the file
+           named by ORBITAL_BENCH_QUARTIC for it */
+        {
+            const char * qf = getenv("ORBITAL_BENCH_QUARTIC");
+            double t1, best = 1e300;
+            int rep;
+            for (rep = 0; rep < 5; rep++)
+            {
+                orb_cert_init(c);
+                c->in.digits = digs[k];
+                orb_cert_point(c, b, d, vals, "bench");
+                c->prec = orb_cert_prec(digs[k]);
+                t1 = now_ms();
+                orb_cert_stmt_motion(c, d);     /* runs statement 5 too */
+                t1 = now_ms() - t1;
+                best = t1 < best ? t1 : best;
+                if (rep == 0 && qf != NULL && c->motion)
+                {
+                    FILE * fp = fopen(qf, k ? "a" : "w");
+                    if (fp != NULL)
+                    {
+                        fprintf(fp, "%ld ", (long) digs[k]);
+                        fmpq_poly_fprint(fp, c->Gnum);
+                        fprintf(fp, " | ");
+                        fmpq_poly_fprint(fp, c->Gden);
+                        fprintf(fp, " | %ld\n", (long) c->ia);
+                        fclose(fp);
+                    }
+                }
+                if (rep == 0)
+                    for (s = 0; s < c->st[4].nballs; s++)
+                        if (strcmp(c->st[4].balls[s].name, "T") == 0)
+                        {
+                            char * str = arb_get_str(c->st[4].balls[s].ball,
+                                                     20, 0);
+                            printf("  T = %s\n", str);
+                            flint_free(str);
+                        }
+                orb_cert_clear(c);
+            }
+            printf("period_%ld_ms %.3f\n", (long) digs[k], best);
+        }
         _fmpq_vec_clear(vals, d->sys->nvars + 1);
         free(given);
     }

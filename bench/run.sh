@@ -9,6 +9,8 @@ here=$(dirname "$0")
 out=$(mktemp -d "${TMPDIR:-/tmp}/orbital-bench-XXXXXX") || exit 0
 trap 'rm -rf "$out"' EXIT
 
+# b-certify leaves its quartics here for bench/peer_mpmath.py
+export ORBITAL_BENCH_QUARTIC="$out/quartic.txt"
 for b in "$build"/bench/b-*; do
     [ -x "$b" ] || continue
     case "$b" in *.o|*.d) continue ;; esac
@@ -41,6 +43,15 @@ fi
 sh "$here/peer_singular.sh" "$build" > "$out/peer_singular.txt" 2>&1 \
     || echo "   (peer_singular.sh exited with status $?)"
 cat "$out/peer_singular.txt"
+
+if [ -s "$out/quartic.txt" ]; then
+    python3 "$here/peer_mpmath.py" "$out/quartic.txt" \
+        > "$out/peer_mpmath.txt" 2>&1 \
+        || echo "   (peer_mpmath.py exited with status $?)"
+    cat "$out/peer_mpmath.txt"
+else
+    echo "peer_mpmath: no quartic from b-certify (skipped)"
+fi
 
 # the value of the line "name value unit" named $1, if any
 get()
@@ -77,6 +88,10 @@ for c in b c; do
         "$(sum "$(get sympy_derive.$c)" "$(get singular_minass.$c)")"
 done
 row "derive+solve (a), all symbolic (no peer)" "$(get derive_solve.a)" ""
+for dg in 50 1000; do
+    row "period at $dg digits (Arb, proven) vs mpmath" \
+        "$(get period_${dg}_ms)" "$(get mpmath_period_${dg}_ms)"
+done
 for c in b c; do
     same=$(get sympy_same_equations.$c)
     [ "$same" = 0 ] && echo "note: SymPy's equations ($c) differ from ours"
