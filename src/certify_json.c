@@ -3,6 +3,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "certify.h"
+#include "cli.h"
 
 void orb_cert_ball_strs(char ** mid, char ** rad, const arb_t x, slong n)
 {
@@ -32,25 +33,6 @@ void orb_cert_ball_strs(char ** mid, char ** rad, const arb_t x, slong n)
     flint_free(s);
 }
 
-static void json_str(FILE * fp, const char * s)
-{
-    if (s == NULL)
-    {
-        fputs("null", fp);
-        return;
-    }
-    fputc('"', fp);
-    for (; *s; s++)
-    {
-        if (*s == '"' || *s == '\\')
-            fputc('\\', fp);
-        if ((unsigned char) *s < 0x20)
-            fprintf(fp, "\\u%04x", (unsigned) *s);
-        else
-            fputc(*s, fp);
-    }
-    fputc('"', fp);
-}
 
 /* The number of midpoint digits printed for d requested digits. */
 static slong ndig(slong digits)
@@ -85,7 +67,7 @@ void orb_cert_fprint_json(FILE * fp, const orb_cert_t c)
     for (i = 0; i < 9; i++)
     {
         fprintf(fp, "    \"%s\": ", keys[i]);
-        json_str(fp, vals[i]);
+        cli_json_str(fp, vals[i]);
         fprintf(fp, "%s\n", i < 8 ? "," : "");
     }
     fprintf(fp, "  },\n  \"precision_bits\": %ld,\n", (long) c->prec);
@@ -107,10 +89,10 @@ void orb_cert_fprint_json(FILE * fp, const orb_cert_t c)
         const orb_cert_stmt_struct * st = c->st + k;
         fprintf(fp, "    {\n      \"id\": %ld,\n      \"title\": ",
                 (long) k + 1);
-        json_str(fp, orb_cert_titles[k]);
+        cli_json_str(fp, orb_cert_titles[k]);
         fprintf(fp, ",\n      \"status\": \"%s\",\n      \"reason\": ",
                 orb_cert_status_names[st->status]);
-        json_str(fp, st->reason);
+        cli_json_str(fp, st->reason);
         fprintf(fp, ",\n      \"balls\": [%s", st->nballs ? "\n" : "");
         for (i = 0; i < st->nballs; i++)
         {
@@ -118,9 +100,9 @@ void orb_cert_fprint_json(FILE * fp, const orb_cert_t c)
             char * mid, * rad, * dump = arb_dump_str(e->ball);
             orb_cert_ball_strs(&mid, &rad, e->ball, ndig(c->in.digits));
             fprintf(fp, "        {\"name\": ");
-            json_str(fp, e->name);
+            cli_json_str(fp, e->name);
             fprintf(fp, ", \"exact\": ");
-            json_str(fp, e->exact);
+            cli_json_str(fp, e->exact);
             fprintf(fp, ", \"mid\": \"%s\", \"rad\": \"%s\", \"arb\":"
                     " \"%s\"}%s\n", mid, rad, dump,
                     i + 1 < st->nballs ? "," : "");

@@ -50,3 +50,23 @@ const char * cli_arg(int argc, char ** argv, int * i)
     }
     return argv[++*i];
 }
+
+void cli_json_str(FILE * fp, const char * s)
+{
+    if (s == NULL)
+    {
+        fputs("null", fp);
+        return;
+    }
+    fputc('"', fp);
+    for (; *s; s++)
+    {
+        if (*s == '"' || *s == '\\')
+            fputc('\\', fp);
+        if ((unsigned char) *s < 0x20)
+            fprintf(fp, "\\u%04x", (unsigned) *s);
+        else
+            fputc(*s, fp);
+    }
+    fputc('"', fp);
+}

@@ -15,4 +15,8 @@ int cli_model(orb_model_t m, const char * file, const char * set);
    printing an error when it is missing. */
 const char * cli_arg(int argc, char ** argv, int * i);
 
+/* Writes s to fp as a JSON string (quotes and backslashes escaped,
+   control characters as \\uXXXX); NULL as null. */
+void cli_json_str(FILE * fp, const char * s);
+
 #endif

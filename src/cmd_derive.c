@@ -18,33 +18,20 @@ static void usage(FILE * fp)
 "(the perfect-square case; see doc/ansatz-circle.md).\n");
 }
 
-/* Prints a JSON string (escaping quotes and backslashes). */
-static void json_str(const char * s)
-{
-    putchar('"');
-    for (; *s; s++)
-    {
-        if (*s == '"' || *s == '\\')
-            putchar('\\');
-        putchar(*s);
-    }
-    putchar('"');
-}
-
 static void print_json(const orb_derived_t d, const char * ansatz,
                        const orb_model_t m)
 {
     const orb_polysys_struct * S = d->sys;
     slong i;
     printf("{\n  \"ansatz\": ");
-    json_str(ansatz);
+    cli_json_str(stdout, ansatz);
     printf(",\n  \"model\": ");
-    json_str(m->name);
+    cli_json_str(stdout, m->name);
     printf(",\n  \"unknowns\": [");
     for (i = 0; i < S->nvars; i++)
     {
         printf(i ? ", " : "");
-        json_str(S->names[i]);
+        cli_json_str(stdout, S->names[i]);
     }
     printf("],\n  \"equations\": [\n");
     for (i = 0; i < S->neqs; i++)
@@ -52,11 +39,11 @@ static void print_json(const orb_derived_t d, const char * ansatz,
         char * s = fmpq_mpoly_get_str_pretty(S->eqs + i,
                        (const char **) S->names, S->ctx);
         printf("    {\"origin\": ");
-        json_str(S->eq_origin[i]);
+        cli_json_str(stdout, S->eq_origin[i]);
         printf(", \"degree\": %ld, \"terms\": %ld, \"poly\": ",
                (long) fmpq_mpoly_total_degree_si(S->eqs + i, S->ctx),
                (long) fmpq_mpoly_length(S->eqs + i, S->ctx));
-        json_str(s);
+        cli_json_str(stdout, s);
         printf("}%s\n", i + 1 < S->neqs ? "," : "");
         flint_free(s);
     }
@@ -64,13 +51,13 @@ static void print_json(const orb_derived_t d, const char * ansatz,
     for (i = 0; i < S->nnonzero; i++)
     {
         printf(i ? ", " : "");
-        json_str(S->nonzero_origin[i]);
+        cli_json_str(stdout, S->nonzero_origin[i]);
     }
     printf("],\n  \"nonzero_on_orbit\": [");
     for (i = 0; i < d->norbit; i++)
     {
         printf(i ? ", " : "");
-        json_str(d->orbit[i].name);
+        cli_json_str(stdout, d->orbit[i].name);
     }
     printf("]\n}\n");
 }

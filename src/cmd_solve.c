@@ -41,18 +41,6 @@ static const char * const class_name[] =
     "drifts", "not sampled"
 };
 
-static void json_str(const char * s)
-{
-    putchar('"');
-    for (; *s; s++)
-    {
-        if (*s == '"' || *s == '\\')
-            putchar('\\');
-        putchar(*s);
-    }
-    putchar('"');
-}
-
 /* Prints branch b in text or JSON. */
 static void print_branch(const orb_branch_t b, const orb_class_t cl,
                          const orb_polysys_t S, int exact, int direct,
@@ -106,7 +94,7 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
            " \"reason\": ", b->id,
            cl->kind == ORB_CLASS_GENUINE ? "true" : "false",
            class_name[cl->kind]);
-    json_str(cl->reason);
+    cli_json_str(stdout, cl->reason);
     printf(", \"dimension\": %ld, \"exact_check\": %s, \"direct_check\": %s,"
            "\n   \"free\": [", (long) orb_branch_dim(b),
            exact ? "true" : "false",
@@ -115,7 +103,7 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
         if (!orb_branch_is_dependent(b, i))
         {
             printf(first ? "" : ", ");
-            json_str(names[i]);
+            cli_json_str(stdout, names[i]);
             first = 0;
         }
     printf("],\n   \"relations\": {");
@@ -124,9 +112,9 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
         char * s = orb_branch_rel_str(b, i, names, S->ctx);
         char * eq = strstr(s, " = ");
         printf(i ? ", " : "");
-        json_str(names[b->rel_var[i]]);
+        cli_json_str(stdout, names[b->rel_var[i]]);
         printf(": ");
-        json_str(eq ? eq + 3 : s);
+        cli_json_str(stdout, eq ? eq + 3 : s);
         free(s);
     }
     printf("},\n   \"nonzero\": [");
@@ -135,7 +123,7 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
         char * s = fmpq_mpoly_get_str_pretty(b->nz->p + i,
                                              (const char **) names, S->ctx);
         printf(i ? ", " : "");
-        json_str(s);
+        cli_json_str(stdout, s);
         flint_free(s);
     }
     printf("]");
@@ -146,9 +134,9 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
         {
             char * s = fmpq_get_str(NULL, 10, cl->point + k);
             printf(k ? ", " : "");
-            json_str(names[k]);
+            cli_json_str(stdout, names[k]);
             printf(": ");
-            json_str(s);
+            cli_json_str(stdout, s);
             flint_free(s);
         }
         printf("}, \"drift\": %.3e", cl->drift);

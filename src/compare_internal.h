@@ -62,6 +62,10 @@ int orb_cmp_exact(char msg[2][1024], char ** fix,
 /* Draws values for the printed free parameters names[0..n-1]: A, C in
    [1/2, 2], c in (-9/10, 9/10), the others in [-1, 1], all nonzero. */
 void orb_cmp_draw_point(fmpq * vals, char ** names, size_t n, orb_rand_t r);
+/* Initialises m to the fluid model with names[i] = vals[i] and K23 = 0
+   (the turn about the axis fixed as the paper fixes it). */
+void orb_cmp_model_at(orb_model_t m, char ** fnames, const fmpq * vals,
+                      size_t nfree);
 /* Sets *res to e with names[i] replaced by vals[i]; returns a SYM_
    status. */
 int orb_cmp_subs_values(sym_expr * res, const sym_expr e, char ** names,

@@ -120,6 +120,21 @@ static int on_branch(char * detail, size_t len, const sym_expr F,
     return verdict;
 }
 
+void orb_cmp_model_at(orb_model_t m, char ** fnames, const fmpq * vals,
+                      size_t nfree)
+{
+    orb_err_t err;
+    size_t i;
+    orb_model_init(m);
+    for (i = 0; i < nfree; i++)
+    {
+        char * s = fmpq_get_str(NULL, 10, vals + i);
+        orb_model_set(m, fnames[i], s, err);
+        flint_free(s);
+    }
+    orb_model_set(m, "K23", "0", err);
+}
+
 int orb_cmp_at_point(orb_cmp_formula_struct * fm, size_t nf, char ** fnames,
                      size_t nfree, fmpq * vals, const char * const * fix,
                      size_t nfix, orb_rand_t r, orb_err_t err)
@@ -135,14 +150,7 @@ int orb_cmp_at_point(orb_cmp_formula_struct * fm, size_t nf, char ** fnames,
     int bad = 0;
 
     orb_cmp_draw_point(vals, fnames, nfree, r);
-    orb_model_init(m);
-    for (i = 0; i < nfree; i++)
-    {
-        char * s = fmpq_get_str(NULL, 10, vals + i);
-        orb_model_set(m, fnames[i], s, err);
-        flint_free(s);
-    }
-    orb_model_set(m, "K23", "0", err);
+    orb_cmp_model_at(m, fnames, vals, nfree);
     /* the printed values of the names in fix[], at the point */
     for (i = 0; i < nfix; i++)
     {

@@ -83,17 +83,9 @@ int orb_cmp_quartic(char * out, size_t len, const orb_cmp_formula_struct * fm,
         fmpq_mpoly_t W0, W1, t, n, den;
         const orb_branch_struct * b = NULL;
         slong j, k, cvar;
-        size_t i;
 
         orb_cmp_draw_point(vals, fnames, nfree, r);
-        orb_model_init(m);
-        for (i = 0; i < nfree; i++)
-        {
-            char * s = fmpq_get_str(NULL, 10, vals + i);
-            orb_model_set(m, fnames[i], s, err);
-            flint_free(s);
-        }
-        orb_model_set(m, "K23", "0", err);
+        orb_cmp_model_at(m, fnames, vals, nfree);
         if (orb_derive_circle(d, m, 0, err))
         {
             orb_model_clear(m);
