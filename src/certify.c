@@ -17,7 +17,8 @@ const char * const orb_cert_titles[ORB_CERT_NSTMT] =
     " the point",
     "a real motion exists on the circle gamma3 = c",
     "the elliptic modulus m and the period T of that motion",
-    "the Euler equations of (1) hold along the orbit"
+    "the residual of the Euler equations of (1) lies in balls"
+    " containing 0 at the sample points of the orbit"
 };
 
 void orb_cert_init(orb_cert_t c)

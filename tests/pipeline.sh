@@ -170,7 +170,7 @@ cs="--set K11=1/2,K13=1/3,K23=0,K33=1/5,J11=1/7,J13=0,J23=0,J33=1/3,f=1/2,h=2"
 for dg in 30 300; do
     expect_status 0 "certify the A = B branch at $dg digits" \
         "$tool" certify $cb $cs --digits $dg -o "$tmp/c$dg.json"
-    expect_text "6. the Euler equations of (1) hold along the orbit: proven" \
+    expect_text "6. the residual of the Euler equations of (1) lies in balls containing 0 at the sample points of the orbit: proven" \
         "all six statements proven at $dg digits"
     expect_status 0 "recheck the $dg-digit certificate" \
         "$tool" recheck "$tmp/c$dg.json"
