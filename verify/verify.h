@@ -95,6 +95,10 @@ void vfy_integrals_d(double out[3], const vfy_system_t sys,
    above the largest precision of the outputs and rounded to nearest. */
 /* Sets dy (6 mpfr_t) to the right-hand side of (1) at y (6 mpfr_t). */
 void vfy_rhs_mpfr(mpfr_t * dy, const vfy_system_t sys, const mpfr_t * y);
+/* Sets dy (6 balls) to balls containing the right-hand side of (1) at
+   every state in the balls y (the same formula as vfy_rhs_d). */
+void vfy_rhs_arb(arb_ptr dy, const vfy_system_t sys, arb_srcptr y,
+                 slong prec);
 /* Sets ddy (6 mpfr_t) to the second time derivative along (1) at y. */
 void vfy_rhs2_mpfr(mpfr_t * ddy, const vfy_system_t sys, const mpfr_t * y);
 /* Sets out (3 mpfr_t) to (energy h, |gamma|^2, cyclic f) at y. */
