@@ -197,4 +197,18 @@ void orb_timesol_fprint(FILE * fp, const orb_timesol_t ts, slong digits)
     pr(fp, "rho", ts->rho, digits);
     pr(fp, "g_lo", ts->g_lo, digits);
     pr(fp, "g_hi", ts->g_hi, digits);
+    {
+        static const char * const nm[6] = { "gamma1", "gamma2", "gamma3",
+                                             "p", "q", "r" };
+        arb_ptr y = _arb_vec_init(6);
+        arb_t t;
+        int i;
+        arb_init(t);
+        orb_timesol_state(y, ts, t, ts->prec);
+        fprintf(fp, "initial state (t = 0):\n");
+        for (i = 0; i < 6; i++)
+            pr(fp, nm[i], y + i, digits);
+        arb_clear(t);
+        _arb_vec_clear(y, 6);
+    }
 }
