@@ -2,8 +2,10 @@
 # Runs every benchmark program of the build directory given ($1) and
 # prints their tables, then the peers (bench/peer_sympy.py: SymPy builds
 # the coefficient system; bench/peer_singular.sh: Singular's minAssGTZ
-# decomposes it) and a table comparing orbital with them.  Benchmarks
-# measure; they never fail a build: a missing peer is reported and skipped.
+# decomposes it; bench/b-emit.c runs GSL's gsl_sf_elljac_e itself) and a
+# table comparing orbital with them (ns and ulp where the row says so).
+# Benchmarks measure; they never fail a build: a missing peer is reported
+# and skipped.
 build=${1:-build}
 here=$(dirname "$0")
 out=$(mktemp -d "${TMPDIR:-/tmp}/orbital-bench-XXXXXX") || exit 0
@@ -91,6 +93,14 @@ row "derive+solve (a), all symbolic (no peer)" "$(get derive_solve.a)" ""
 for dg in 50 1000; do
     row "period at $dg digits (Arb, proven) vs mpmath" \
         "$(get period_${dg}_ms)" "$(get mpmath_period_${dg}_ms)"
+done
+for k in cn sn2; do
+    row "emitted C state ($k) vs GSL elljac, ns/call" "$(get emit_ns.$k)" \
+        "$(get gsl_ns.$k)"
+    row "  worst ulp over 1 period ($k)" "$(get emit_ulp_1T.$k)" \
+        "$(get gsl_ulp_1T.$k)"
+    row "  worst ulp over 1000 periods ($k)" "$(get emit_ulp_1000T.$k)" \
+        "$(get gsl_ulp_1000T.$k)"
 done
 for c in b c; do
     same=$(get sympy_same_equations.$c)

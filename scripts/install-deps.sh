@@ -7,7 +7,9 @@
 #   tests:  singular (a second CAS for completeness checks)
 #   bench:  python3-sympy python3-mpmath libgsl-dev
 set -u
-PKGS="g++ make pkg-config libginac-dev libflint-dev libflint-arb-dev libmpfr-dev libgmp-dev singular python3-sympy python3-mpmath"
+# libgsl-dev is for the benchmarks only: bench/b-emit.c times the emitted
+# C of a time solution against gsl_sf_elljac_e (skipped when missing)
+PKGS="g++ make pkg-config libginac-dev libflint-dev libflint-arb-dev libmpfr-dev libgmp-dev singular python3-sympy python3-mpmath libgsl-dev"
 missing=""
 for p in $PKGS; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -1,8 +1,10 @@
 /*
     cmd_run.c: the main job on the built-in default, the paper's case.
-    At this stage of the chain: build (5) for the fluid model and verify it
-    against integrated motions of (1), in double and at 40 digits, and show
-    that the printed (unsquared) U fails the same test.
+    Build (5) for the fluid model and verify it against integrated motions
+    of (1), in double and at 40 digits, and show that the printed
+    (unsquared) U fails the same test; solve gamma3 = c; compare the
+    printed conditions; certify a point, emit its time solution as C and
+    check it (run_time.c).
 */
 #include <errno.h>
 #include <string.h>
@@ -11,6 +13,7 @@
 #include "cli.h"
 #include "classify.h"
 #include "compare.h"
+#include "run.h"
 
 static double now_ms(void)
 {
@@ -197,11 +200,14 @@ int orb_cmd_run(int argc, char ** argv)
     printf("\n");
     bad |= solve_summary(m);
     bad |= compare_summary();
+    bad |= orb_run_time_solution();
     printf("%s\n", bad ? "orbital: SOME RESULT WAS NOT AS EXPECTED"
            : "All results as expected.  (5) holds with Routh's U and fails"
              " with the printed U;\nthe branches of gamma3 = c pass exact"
              " back-substitution; the verdicts on the\nprinted conditions"
-             " are in out/comparison.md.");
+             " are in out/comparison.md; a certified motion's closed form,"
+             " emitted\nas C in out/solution.c, agrees with the integrator"
+             " of (1).");
     orb_model_clear(m);
     return bad;
 }

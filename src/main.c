@@ -1,6 +1,7 @@
 /* main.c: the orbital command-line tool. */
 #include <string.h>
 #include "orbital.h"
+#include "emit.h"
 
 static void usage(FILE * fp)
 {
@@ -18,6 +19,7 @@ static void usage(FILE * fp)
 "  eval            a branch at given values of its free unknowns\n"
 "  certify         a certified parameter set of a branch\n"
 "  recheck         re-check a certificate by a second path\n"
+"  emit            standalone C code of a certified motion's time solution\n"
 "  version         print the version\n");
 }
 
@@ -38,6 +40,8 @@ int main(int argc, char ** argv)
         return orb_cmd_certify(argc - 1, argv + 1);
     if (strcmp(argv[1], "recheck") == 0)
         return orb_cmd_recheck(argc - 1, argv + 1);
+    if (strcmp(argv[1], "emit") == 0)
+        return orb_cmd_emit(argc - 1, argv + 1);
     if (strcmp(argv[1], "compare") == 0)
         return orb_cmd_compare(argc - 1, argv + 1);
     if (strcmp(argv[1], "solve") == 0)

@@ -236,5 +236,66 @@ if [ -e "$tmp/never.jsonl" ]; then fail "a failed sweep left an output file"
 else pass "a failed sweep writes no output"; fi
 expect_status 2 "a bad shard" "$tool" certify $sweepargs --grid K11=0:1:2,f=1:1:1 --shard 4/3
 
+# ------------------------------------------------------------------
+# emit: standalone C of the certified motion's time solution (src/emit*.c)
+cc=${CC:-cc}
+ccflags="-std=c99 -Wall -Wextra -Werror -pedantic -O2 -DSOLUTION_MAIN"
+expect_status 0 "emit the 30-digit certificate as C (double)" \
+    "$tool" emit "$tmp/c30.json" -o "$tmp/sol.c"
+expect_text "emit $tmp/c30.json: $tmp/sol.c (double" "emit names what it wrote"
+if grep -q "certificate:  $tmp/c30.json" "$tmp/sol.c" \
+        && grep -q "system hash:  fnv1a64:93f5f2169fd09784" "$tmp/sol.c"; then
+    pass "the emitted file names its certificate and system hash"
+else fail "the emitted file does not name its certificate"; fi
+expect_status 0 "the emitted double file compiles clean (C99, pedantic)" \
+    $cc $ccflags "$tmp/sol.c" -o "$tmp/sol" -lm
+expect_status 0 "the emitted program prints the state over a period" \
+    "$tmp/sol" 0 3.1540359872034291 4
+# t = 0 at the lower turning point g_lo = -sqrt(1 - c^2), gamma2 = 0 there
+if awk 'NR == 1 && $2 + 0 == -0.94280904158206336 && $3 + 0 == 0 \
+        && $4 + 0 == 0.33333333333333331 { ok = 1 } END { exit !ok }' \
+        "$tmp/out" && [ "$(wc -l < "$tmp/out")" -eq 5 ]; then
+    pass "the state at t = 0 is the lower turning point, 5 lines"
+else fail "the emitted program's output"; head -n 2 "$tmp/out" | sed 's/^/    /'; fi
+printf 'inf\nnan\n' | "$tmp/sol" - > "$tmp/out" 2>&1
+if [ "$(grep -ci 'nan' "$tmp/out")" -eq 2 ]; then
+    pass "the emitted state is NaN for a time that is not finite"
+else fail "the emitted state for t = inf, nan"; fi
+expect_status 0 "emit the 30-digit certificate as C (MPFR)" \
+    "$tool" emit "$tmp/c30.json" -o "$tmp/solm.c" --precision mpfr
+expect_status 0 "the emitted MPFR file compiles clean" \
+    $cc $ccflags "$tmp/solm.c" -o "$tmp/solm" -lmpfr -lgmp -lm
+expect_status 0 "the emitted MPFR program runs" "$tmp/solm" 0 1 2
+expect_text "0 -9.428090415820633658677924828064" \
+    "the MPFR state at t = 0 (gamma1 = g_lo to 31 digits)"
+expect_status 2 "emit: a missing certificate" \
+    "$tool" emit "$tmp/none.json" -o "$tmp/never.c"
+expect_text "cannot read $tmp/none.json" "emit names the missing file"
+expect_status 2 "emit: a malformed certificate" \
+    "$tool" emit "$tmp/t3.json" -o "$tmp/never.c"
+expect_text "t3.json: line" "emit names the malformed line"
+expect_status 2 "emit: an unknown option" \
+    "$tool" emit "$tmp/c30.json" -o "$tmp/never.c" --frobnicate
+expect_status 2 "emit: an unknown precision" \
+    "$tool" emit "$tmp/c30.json" -o "$tmp/never.c" --precision quad
+"$tool" certify $cb $cs --digits 30 --prec 40 -o "$tmp/low.json" >/dev/null 2>&1
+expect_status 1 "emit refuses a certificate whose statement 5 is not proven" \
+    "$tool" emit "$tmp/low.json" -o "$tmp/never.c"
+expect_text "refused: statement 5" "the refusal names statement 5"
+awk '/"id": 5/ { f = 1 } f && /"status": "not proven"/ {
+        sub(/"not proven"/, "\"proven\""); f = 0 } { print }' \
+    "$tmp/low.json" > "$tmp/low5.json"
+expect_status 1 "emit refuses a statement 5 claimed proven but not re-derived" \
+    "$tool" emit "$tmp/low5.json" -o "$tmp/never.c"
+expect_text "not proven when re-derived" "the re-derivation is what refuses"
+if [ -e "$tmp/box.json" ]; then
+    expect_status 1 "emit refuses a certificate of a box" \
+        "$tool" emit "$tmp/box.json" -o "$tmp/never.c"
+    expect_text "no single motion" "the box refusal says why"
+fi
+if [ -e "$tmp/never.c" ] || ls "$tmp"/never.c.tmp.* > /dev/null 2>&1; then
+    fail "a refused emit left a file"
+else pass "a refused emit leaves no file"; fi
+
 echo "pipeline: $((n - fails)) of $n checks pass"
 [ "$fails" -eq 0 ]

@@ -1,0 +1,312 @@
+/* cmd_emit.c: the emit job (emit.h, doc/emit.md): a certificate read
+   with verify/'s JSON reader, its point re-derived from its inputs as
+   orbital recheck does, the time solution set from it and written out as
+   standalone C. */
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+#include "branch_find.h"
+#include "emit.h"
+#include "recheck.h"
+
+static char * dup_str(const char * s)
+{
+    char * r;
+    if (s == NULL)
+        return NULL;
+    r = malloc(strlen(s) + 1);
+    strcpy(r, s);
+    return r;
+}
+
+static char * read_all(const char * path)
+{
+    FILE * fp = fopen(path, "rb");
+    char * s;
+    long n;
+    if (fp == NULL)
+        return NULL;
+    if (fseek(fp, 0, SEEK_END) != 0 || (n = ftell(fp)) < 0
+        || fseek(fp, 0, SEEK_SET) != 0)
+    {
+        fclose(fp);
+        return NULL;
+    }
+    s = malloc(n + 1);
+    if (fread(s, 1, n, fp) != (size_t) n)
+        n = 0;
+    s[n] = '\0';
+    fclose(fp);
+    return s;
+}
+
+/* The string member key of j (NULL if absent or null); *bad set, with a
+   message, if it has another type. */
+static const char * str_of(const vfy_json_struct * j, const char * key,
+                           const char * path, int * bad)
+{
+    const vfy_json_struct * v = vfy_json_get(j, key);
+    if (v == NULL || v->type == VFY_JSON_NULL)
+        return NULL;
+    if (v->type != VFY_JSON_STRING)
+    {
+        fprintf(stderr, "orbital: emit: %s:%ld: \"%s\" must be a string\n",
+                path, v->line, key);
+        *bad = 1;
+        return NULL;
+    }
+    return v->str;
+}
+
+static int problem(const char * path, long line, const char * what, int rc)
+{
+    fprintf(stderr, "orbital: emit: %s:%ld: %s\n", path, line, what);
+    return rc;
+}
+
+/* Reads the certificate's inputs into c->in (strings pointing into j)
+   and its stated hash; checks the stated statuses of 4 and 5. */
+static int read_cert(orb_cert_t c, const char ** hash,
+                     const vfy_json_struct * j, const char * path)
+{
+    const vfy_json_struct * in = vfy_json_get(j, "inputs"), * v, * sts;
+    const char * s;
+    char msg[700];
+    int bad = 0, k;
+    v = vfy_json_get(j, "schema");
+    if (j->type != VFY_JSON_OBJECT || v == NULL || v->type != VFY_JSON_STRING
+        || strcmp(v->str, "orbital-certificate") != 0)
+        return problem(path, j->line, "not an orbital certificate (schema)",
+                       2);
+    v = vfy_json_get(j, "version");
+    if (v == NULL || v->type != VFY_JSON_NUMBER || strcmp(v->str, "1"))
+        return problem(path, v ? v->line : j->line, "unsupported version"
+                       " (schema version 1 is known)", 2);
+    if (in == NULL || in->type != VFY_JSON_OBJECT)
+        return problem(path, j->line, "no inputs object", 2);
+    c->in.branch = str_of(in, "branch", path, &bad);
+    c->in.fix = str_of(in, "fix", path, &bad);
+    c->in.ansatz = str_of(in, "ansatz", path, &bad);
+    c->in.model = str_of(in, "model", path, &bad);
+    c->in.set = str_of(in, "set", path, &bad);
+    c->in.force = str_of(in, "force", path, &bad);
+    c->in.perturb = str_of(in, "perturb", path, &bad);
+    s = str_of(in, "digits", path, &bad);
+    c->in.digits = s ? strtol(s, NULL, 10) : 0;
+    s = str_of(in, "prec", path, &bad);
+    c->in.prec = s ? strtol(s, NULL, 10) : 0;
+    if (bad)
+        return 2;
+    if (c->in.branch == NULL || c->in.set == NULL || c->in.ansatz == NULL
+        || c->in.digits <= 0 || c->in.prec < 0)
+        return problem(path, in->line, "inputs need branch, set, ansatz and"
+                       " digits", 2);
+    v = vfy_json_get(j, "box");
+    if (v != NULL && v->type != VFY_JSON_NULL)
+        return problem(path, v->line, "refused: a certificate of a box of"
+                       " points has no single motion to emit (certify one"
+                       " point)", 1);
+    v = vfy_json_get(vfy_json_get(j, "system"), "hash");
+    if (v == NULL || v->type != VFY_JSON_STRING
+        || strncmp(v->str, "fnv1a64:", 8) != 0)
+        return problem(path, v ? v->line : j->line, "no system hash"
+                       " \"fnv1a64:...\"", 2);
+    *hash = v->str;
+    sts = vfy_json_get(j, "statements");
+    if (sts == NULL || sts->type != VFY_JSON_ARRAY
+        || sts->n != ORB_CERT_NSTMT)
+        return problem(path, sts ? sts->line : j->line, "statements must be"
+                       " an array of 6", 2);
+    for (k = 3; k < 5; k++)
+    {
+        const vfy_json_struct * e = sts->kids + k,
+            * st = vfy_json_get(e, "status"), * re = vfy_json_get(e, "reason");
+        if (st == NULL || st->type != VFY_JSON_STRING)
+            return problem(path, e->line, "a statement without a status", 2);
+        if (strcmp(st->str, "proven") != 0)
+        {
+            snprintf(msg, sizeof(msg), "refused: statement %d (%s) is %s in"
+                     " the certificate: %.400s", k + 1, orb_cert_titles[k],
+                     st->str, re && re->str ? re->str : "");
+            return problem(path, st->line, msg, 1);
+        }
+    }
+    return 0;
+}
+
+int orb_emit_load(orb_timesol_t ts, orb_emit_info_t info, const char * path,
+                  int kind)
+{
+    vfy_json_struct j;
+    orb_cert_t c;
+    orb_model_t m;
+    orb_derived_t d;
+    orb_solve_result_t res;
+    const orb_branch_struct * b;
+    const char * hash = NULL;
+    char msg[600], * text = read_all(path);
+    fmpq * vals;
+    int * given, bad, k;
+
+    if (text == NULL)
+    {
+        fprintf(stderr, "orbital: emit: cannot read %s\n", path);
+        return 2;
+    }
+    if (vfy_json_parse(&j, text, msg, sizeof(msg)))
+    {
+        fprintf(stderr, "orbital: emit: %s: %s\n", path, msg);
+        free(text);
+        return 2;
+    }
+    free(text);
+    orb_cert_init(c);
+    if ((bad = read_cert(c, &hash, &j, path)) != 0)
+        goto out;
+    if (orb_branch_find(m, d, res, &b, c->in.model, c->in.fix, c->in.ansatz,
+                        c->in.branch, "emit") != 0)
+    {
+        bad = 2;
+        goto out;
+    }
+    vals = _fmpq_vec_init(d->sys->nvars + 1);
+    given = calloc(d->sys->nvars + 1, sizeof(int));
+    if (orb_branch_values(vals, given, c->in.set, d->sys, b, "emit")
+        || orb_cert_point(c, b, d, vals, "emit"))
+        bad = 2;
+    if (!bad)
+    {
+        orb_certify(c, m, d, b);
+        if (strcmp(hash + 8, c->hash) != 0)
+            bad = problem(path, j.line, "refused: the system hash differs"
+                          " from the one re-derived from the inputs", 1);
+        for (k = 3; k < 5 && !bad; k++)
+            if (c->st[k].status != ORB_CERT_PROVEN)
+            {
+                snprintf(msg, sizeof(msg), "refused: statement %d (%s) is"
+                         " not proven when re-derived: %.400s", k + 1,
+                         orb_cert_titles[k], c->st[k].reason);
+                bad = problem(path, j.line, msg, 1);
+            }
+    }
+    /* double-double needs about 110 bits; MPFR the certificate's
+       precision, 64 guard bits and 128 for the reduction at large t */
+    if (!bad && orb_timesol_set_cert(ts, c, m, d, kind == ORB_EMIT_MPFR
+                                     ? c->prec + 192 : FLINT_MAX(c->prec,
+                                                                 256),
+                                     msg, sizeof(msg)))
+    {
+        fprintf(stderr, "orbital: emit: %s: refused: no closed form: %s\n",
+                path, msg);
+        bad = 1;
+    }
+    if (!bad)
+    {
+        info->path = dup_str(path);
+        info->branch = dup_str(c->in.branch);
+        info->hash = dup_str(hash);
+        info->fix = dup_str(c->in.fix);
+        info->ansatz = dup_str(c->in.ansatz);
+        info->model = dup_str(c->in.model);
+        info->set = dup_str(c->in.set);
+        info->digits = c->in.digits;
+        info->prec = c->prec;
+    }
+    _fmpq_vec_clear(vals, d->sys->nvars + 1);
+    free(given);
+    orb_solve_result_clear(res);
+    orb_derived_clear(d);
+    orb_model_clear(m);
+out:
+    orb_cert_clear(c);
+    vfy_json_clear(&j);
+    return bad;
+}
+
+static void usage(FILE * fp)
+{
+    fprintf(fp,
+"usage: orbital emit CERT.json -o FILE [--precision double|mpfr]\n"
+"Reads a certificate of orbital certify (statements 4 and 5 proven),\n"
+"re-derives its point from the inputs and writes FILE, a standalone C99\n"
+"file evaluating the closed-form time solution (doc/emit.md):\n"
+"  double: int solution_state(double t, double y[6]), libm only, each\n"
+"          component within 8 ulp of its largest magnitude;\n"
+"  mpfr:   int solution_state_mpfr(mpfr_t y[6], const mpfr_t t) at the\n"
+"          certificate's precision (link -lmpfr -lgmp).\n"
+"Compiled with -DSOLUTION_MAIN the file prints the state on a grid of t.\n"
+"FILE is written whole or not at all.  Exit 0: written; 1: refused (a\n"
+"statement not proven, no closed form); 2: bad input.\n");
+}
+
+int orb_cmd_emit(int argc, char ** argv)
+{
+    const char * cert = NULL, * out = NULL, * precision = "double";
+    orb_timesol_t ts;
+    orb_emit_info_t info;
+    int i, kind, bad;
+    for (i = 1; i < argc; i++)
+    {
+        const char * a = argv[i];
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0)
+        {
+            usage(stdout);
+            return 0;
+        }
+        if (strcmp(a, "-o") == 0 || strcmp(a, "--precision") == 0)
+        {
+            const char * x = cli_arg(argc, argv, &i);
+            if (x == NULL)
+                return 2;
+            if (a[1] == 'o')
+                out = x;
+            else
+                precision = x;
+        }
+        else if (a[0] == '-' && a[1] != '\0')
+        {
+            fprintf(stderr, "orbital: emit: unknown option '%s'\n", a);
+            usage(stderr);
+            return 2;
+        }
+        else if (cert != NULL)
+        {
+            fprintf(stderr, "orbital: emit: one certificate, not '%s' and"
+                    " '%s'\n", cert, a);
+            return 2;
+        }
+        else
+            cert = a;
+    }
+    if (cert == NULL || out == NULL)
+    {
+        fprintf(stderr, "orbital: emit: a certificate and -o FILE are"
+                " required\n");
+        usage(stderr);
+        return 2;
+    }
+    if (strcmp(precision, "double") == 0)
+        kind = ORB_EMIT_DOUBLE;
+    else if (strcmp(precision, "mpfr") == 0)
+        kind = ORB_EMIT_MPFR;
+    else
+    {
+        fprintf(stderr, "orbital: emit: --precision: expected double or"
+                " mpfr, not '%s'\n", precision);
+        return 2;
+    }
+    orb_timesol_init(ts);
+    orb_emit_info_init(info);
+    bad = orb_emit_load(ts, info, cert, kind);
+    if (!bad)
+    {
+        bad = orb_emit_write(out, kind, ts, info);
+        if (!bad)
+            printf("emit %s: %s (%s, m = %.6g, branch %s)\n", cert, out,
+                   precision, arf_get_d(arb_midref(ts->m), ARF_RND_NEAR),
+                   info->branch);
+    }
+    orb_emit_info_clear(info);
+    orb_timesol_clear(ts);
+    return bad;
+}

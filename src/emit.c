@@ -1,0 +1,362 @@
+/* emit.c: what the double and MPFR emitters share (emit.h): Jacobi
+   functions in Arb through theta functions, the constants of the state,
+   the header comment and the whole-or-nothing write. */
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <acb_modular.h>
+#include "emit.h"
+
+void orb_emit_info_init(orb_emit_info_t info)
+{
+    memset(info, 0, sizeof(orb_emit_info_struct));
+}
+
+void orb_emit_info_clear(orb_emit_info_t info)
+{
+    free(info->path);
+    free(info->branch);
+    free(info->hash);
+    free(info->fix);
+    free(info->ansatz);
+    free(info->model);
+    free(info->set);
+    orb_emit_info_init(info);
+}
+
+/* ------------------------------------------------------------------ */
+/* sn, cn, dn by theta functions: with z = u/(2K) and tau = i K'/K,
+   sn = t3 th1(z) / (t2 th4(z)), cn = t4 th2(z) / (t2 th4(z)),
+   dn = t4 th3(z) / (t3 th4(z)) (Arb's theta(z) has argument pi z). */
+
+void orb_emit_jac_init(orb_emit_jac_t J, const arb_t m, slong prec)
+{
+    acb_t z, t1;
+    arb_t s;
+    arb_init(J->m);
+    arb_init(J->K);
+    arb_init(J->Kp);
+    arb_init(J->kp);
+    acb_init(J->tau);
+    acb_init(J->t2);
+    acb_init(J->t3);
+    acb_init(J->t4);
+    acb_init(z);
+    acb_init(t1);
+    arb_init(s);
+    J->prec = prec;
+    arb_set(J->m, m);
+    /* K(m) = pi / (2 agm(1, sqrt(1 - m))), K' the same at 1 - m */
+    arb_sub_ui(s, m, 1, prec);
+    arb_neg(s, s);
+    arb_sqrt(J->kp, s, prec);
+    arb_one(s);
+    arb_agm(J->K, s, J->kp, prec);
+    arb_sqrt(s, m, prec);
+    arb_one(acb_realref(z));
+    arb_agm(J->Kp, acb_realref(z), s, prec);
+    arb_const_pi(s, prec);
+    arb_div(J->K, s, J->K, prec);
+    arb_div(J->Kp, s, J->Kp, prec);
+    arb_mul_2exp_si(J->K, J->K, -1);
+    arb_mul_2exp_si(J->Kp, J->Kp, -1);
+    arb_zero(acb_realref(J->tau));
+    arb_div(acb_imagref(J->tau), J->Kp, J->K, prec);
+    acb_zero(z);
+    acb_modular_theta(t1, J->t2, J->t3, J->t4, z, J->tau, prec);
+    acb_clear(z);
+    acb_clear(t1);
+    arb_clear(s);
+}
+
+void orb_emit_jac_clear(orb_emit_jac_t J)
+{
+    arb_clear(J->m);
+    arb_clear(J->K);
+    arb_clear(J->Kp);
+    arb_clear(J->kp);
+    acb_clear(J->tau);
+    acb_clear(J->t2);
+    acb_clear(J->t3);
+    acb_clear(J->t4);
+}
+
+void orb_emit_jac_eval(arb_t s, arb_t c, arb_t d, const arb_t u,
+                       const orb_emit_jac_t J, slong prec)
+{
+    acb_t z, a1, a2, a3, a4, x;
+    acb_init(z);
+    acb_init(a1);
+    acb_init(a2);
+    acb_init(a3);
+    acb_init(a4);
+    acb_init(x);
+    arb_div(acb_realref(z), u, J->K, prec);
+    arb_mul_2exp_si(acb_realref(z), acb_realref(z), -1);
+    acb_modular_theta(a1, a2, a3, a4, z, J->tau, prec);
+    acb_mul(x, J->t2, a4, prec);
+    acb_mul(a1, a1, J->t3, prec);
+    acb_div(a1, a1, x, prec);
+    acb_mul(a2, a2, J->t4, prec);
+    acb_div(a2, a2, x, prec);
+    acb_mul(x, J->t3, a4, prec);
+    acb_mul(a3, a3, J->t4, prec);
+    acb_div(a3, a3, x, prec);
+    /* real for real u: the imaginary parts are balls around 0 */
+    arb_set(s, acb_realref(a1));
+    arb_set(c, acb_realref(a2));
+    arb_set(d, acb_realref(a3));
+    acb_clear(z);
+    acb_clear(a1);
+    acb_clear(a2);
+    acb_clear(a3);
+    acb_clear(a4);
+    acb_clear(x);
+}
+
+/* ------------------------------------------------------------------ */
+
+void orb_emit_consts_init(orb_emit_consts_t k)
+{
+    arb_init(k->g0); arb_init(k->E); arb_init(k->D0); arb_init(k->b1);
+    arb_init(k->kap); arb_init(k->rho); arb_init(k->c);
+    arb_init(k->n0); arb_init(k->n1); arb_init(k->n2); arb_init(k->n11);
+    arb_init(k->n12); arb_init(k->nw); arb_init(k->d0); arb_init(k->d11);
+}
+
+void orb_emit_consts_clear(orb_emit_consts_t k)
+{
+    arb_clear(k->g0); arb_clear(k->E); arb_clear(k->D0); arb_clear(k->b1);
+    arb_clear(k->kap); arb_clear(k->rho); arb_clear(k->c);
+    arb_clear(k->n0); arb_clear(k->n1); arb_clear(k->n2); arb_clear(k->n11);
+    arb_clear(k->n12); arb_clear(k->nw); arb_clear(k->d0); arb_clear(k->d11);
+}
+
+void orb_emit_consts_set(orb_emit_consts_t k, const orb_timesol_t ts,
+                         slong prec)
+{
+    const vfy_system_struct * S = ts->sys;
+    const fmpq * cv = ts->c, * fv = ts->f;
+    fmpq_t q, s2, t;
+    arb_t x;
+    int cn = ts->kind == ORB_TS_CN;
+    fmpq_init(q);
+    fmpq_init(s2);
+    fmpq_init(t);
+    arb_init(x);
+    /* gamma1 - g0 = (a1 b0 - a0 b1)(Z - Z0) / ((b0 + b1 Z0) den) */
+    arb_set(k->D0, ts->b0);
+    if (cn)
+        arb_add(k->D0, k->D0, ts->b1, prec);
+    arb_set(k->g0, ts->a0);
+    if (cn)
+        arb_add(k->g0, k->g0, ts->a1, prec);
+    arb_div(k->g0, k->g0, k->D0, prec);
+    arb_mul(k->E, ts->a1, ts->b0, prec);
+    arb_mul(x, ts->a0, ts->b1, prec);
+    arb_sub(k->E, k->E, x, prec);
+    arb_div(k->E, k->E, k->D0, prec);
+    arb_set(k->b1, ts->b1);
+    arb_set(k->kap, ts->kap);
+    arb_set(k->rho, ts->rho);
+    arb_set_fmpq(k->c, cv, prec);
+    /* N = f - l.gamma - C c v/gamma2, l.gamma with gamma3 = c and
+       gamma2^2 = s2 - gamma1^2, s2 = 1 - c^2 */
+    fmpq_mul(s2, cv, cv);
+    fmpq_neg(s2, s2);
+    fmpq_add_si(s2, s2, 1);
+    fmpq_mul(q, S->k + 2, cv);
+    fmpq_sub(q, fv, q);
+    fmpq_mul(t, &S->L[2][2], cv);
+    fmpq_submul(q, t, cv);
+    fmpq_submul(q, &S->L[1][1], s2);
+    arb_set_fmpq(k->n0, q, prec);
+    fmpq_add(q, &S->L[0][2], &S->L[2][0]);
+    fmpq_mul(q, q, cv);
+    fmpq_add(q, q, S->k + 0);
+    fmpq_neg(q, q);
+    arb_set_fmpq(k->n1, q, prec);
+    fmpq_add(q, &S->L[1][2], &S->L[2][1]);
+    fmpq_mul(q, q, cv);
+    fmpq_add(q, q, S->k + 1);
+    fmpq_neg(q, q);
+    arb_set_fmpq(k->n2, q, prec);
+    fmpq_sub(q, &S->L[1][1], &S->L[0][0]);
+    arb_set_fmpq(k->n11, q, prec);
+    fmpq_add(q, &S->L[0][1], &S->L[1][0]);
+    fmpq_neg(q, q);
+    arb_set_fmpq(k->n12, q, prec);
+    fmpq_mul(q, S->I + 2, cv);
+    fmpq_neg(q, q);
+    arb_set_fmpq(k->nw, q, prec);
+    /* D = A g1^2 + B g2^2 + C c^2 = B s2 + C c^2 + (A - B) g1^2 */
+    fmpq_mul(q, S->I + 1, s2);
+    fmpq_mul(t, S->I + 2, cv);
+    fmpq_addmul(q, t, cv);
+    arb_set_fmpq(k->d0, q, prec);
+    fmpq_sub(q, S->I + 0, S->I + 1);
+    arb_set_fmpq(k->d11, q, prec);
+    fmpq_clear(q);
+    fmpq_clear(s2);
+    fmpq_clear(t);
+    arb_clear(x);
+}
+
+slong orb_emit_rel_bits(const arb_t x)
+{
+    slong b = arb_rel_accuracy_bits(x);
+    if (arb_is_exact(x))
+        return WORD_MAX / 4;
+    return b;
+}
+
+/* ------------------------------------------------------------------ */
+/* The header comment.                                                  */
+
+/* s printed inside a comment: "*" followed by "/" is broken apart */
+static void comment_str(FILE * fp, const char * s)
+{
+    if (s == NULL)
+    {
+        fputs("(none)", fp);
+        return;
+    }
+    for (; *s; s++)
+    {
+        fputc(*s, fp);
+        if (s[0] == '*' && s[1] == '/')
+            fputc(' ', fp);
+    }
+}
+
+static void comment_fmpq(FILE * fp, const char * name, const fmpq_t x)
+{
+    char * s = fmpq_get_str(NULL, 10, x);
+    fprintf(fp, " %s = %s", name, s);
+    flint_free(s);
+}
+
+static void comment_arb(FILE * fp, const char * name, const arb_t x)
+{
+    char * s = arb_get_str(x, 25, 0);
+    fprintf(fp, "      %-5s = %s\n", name, s);
+    flint_free(s);
+}
+
+void orb_emit_header(FILE * fp, const orb_timesol_t ts,
+                     const orb_emit_info_t info, const char * kind,
+                     const char * accuracy)
+{
+    const vfy_system_struct * S = ts->sys;
+    static const char * const ij[3] = { "1", "2", "3" };
+    int i, j;
+    char nm[8];
+    fprintf(fp, "/*\n    The closed-form time solution of a certified motion"
+            " on the circle\n    gamma3 = c, written by orbital " ORB_VERSION
+            " emit (%s).\n\n", kind);
+    fputs("    certificate:  ", fp);
+    comment_str(fp, info->path);
+    fputs("\n    branch:       ", fp);
+    comment_str(fp, info->branch);
+    fputs("\n    system hash:  ", fp);
+    comment_str(fp, info->hash);
+    fputs("\n    fix:          ", fp);
+    comment_str(fp, info->fix);
+    fputs("\n    ansatz:       ", fp);
+    comment_str(fp, info->ansatz);
+    fputs("\n    model file:   ", fp);
+    comment_str(fp, info->model);
+    fputs("\n    set:          ", fp);
+    comment_str(fp, info->set);
+    fprintf(fp, "\n    certified at  %ld digits (%ld bits)\n\n",
+            (long) info->digits, (long) info->prec);
+    fputs("    The system (1) at the point (exact):\n     ", fp);
+    comment_fmpq(fp, "A", S->I + 0);
+    comment_fmpq(fp, "B", S->I + 1);
+    comment_fmpq(fp, "C", S->I + 2);
+    comment_fmpq(fp, "c", ts->c);
+    comment_fmpq(fp, "f", ts->f);
+    comment_fmpq(fp, "h", ts->h);
+    fputs("\n      l = k + L gamma:", fp);
+    for (i = 0; i < 3; i++)
+    {
+        snprintf(nm, sizeof(nm), "k%s", ij[i]);
+        comment_fmpq(fp, nm, S->k + i);
+    }
+    for (i = 0; i < 3; i++)
+    {
+        fputs("\n     ", fp);
+        for (j = 0; j < 3; j++)
+        {
+            snprintf(nm, sizeof(nm), "L%s%s", ij[i], ij[j]);
+            comment_fmpq(fp, nm, &S->L[i][j]);
+        }
+    }
+    fprintf(fp, "\n\n    The closed form (src/timesol.h): u = w t, Z = %s,\n"
+            "      gamma1 = (a0 + a1 Z)/(b0 + b1 Z),\n"
+            "      gamma2 = kap sn^%d cn^%d dn^%d / (b0 + b1 Z),"
+            " gamma3 = c,\n"
+            "      v/gamma2 = rho sn^%d cn^%d dn^%d / (b0 + b1 Z)"
+            " (v = gamma1dot),\n"
+            "      psidot = (f - l.gamma - C c v/gamma2) / (A gamma1^2 +"
+            " B gamma2^2 + C c^2),\n"
+            "      (p, q, r) = psidot gamma + (0, 0, v/gamma2),  with\n",
+            ts->kind == ORB_TS_CN ? "cn(u|m)" : "sn(u|m)^2",
+            ts->e2[0], ts->e2[1], ts->e2[2], ts->e3[0], ts->e3[1],
+            ts->e3[2]);
+    comment_arb(fp, "m", ts->m);
+    comment_arb(fp, "K(m)", ts->K);
+    comment_arb(fp, "T", ts->T);
+    comment_arb(fp, "w", ts->w);
+    comment_arb(fp, "a0", ts->a0);
+    comment_arb(fp, "a1", ts->a1);
+    comment_arb(fp, "b0", ts->b0);
+    comment_arb(fp, "b1", ts->b1);
+    comment_arb(fp, "kap", ts->kap);
+    comment_arb(fp, "rho", ts->rho);
+    comment_arb(fp, "g_lo", ts->g_lo);
+    comment_arb(fp, "g_hi", ts->g_hi);
+    fprintf(fp, "\n    Time origin: t = 0 at the lower turning point gamma1 ="
+            " g_lo, gamma1\n    increasing for small t > 0, gamma2 > 0 for"
+            " small t > 0.  gamma1 has\n    period T; the state has period"
+            " %s.\n\n", ts->state_period == 2 ? "2T" : "T");
+    fputs("    Accuracy: ", fp);
+    fputs(accuracy, fp);
+    fputs("\n*/\n", fp);
+}
+
+/* ------------------------------------------------------------------ */
+
+int orb_emit_write(const char * path, int kind, const orb_timesol_t ts,
+                   const orb_emit_info_t info)
+{
+    size_t n = strlen(path) + 32;
+    char * tmp = malloc(n), why[512];
+    FILE * fp;
+    int bad;
+    snprintf(tmp, n, "%s.tmp.%ld", path, (long) getpid());
+    fp = fopen(tmp, "w");
+    if (fp == NULL)
+    {
+        fprintf(stderr, "orbital: emit: cannot write %s\n", tmp);
+        free(tmp);
+        return 1;
+    }
+    why[0] = '\0';
+    if (kind == ORB_EMIT_MPFR)
+        bad = orb_emit_mpfr(fp, ts, info, why, sizeof(why));
+    else
+        bad = orb_emit_double(fp, ts, info, why, sizeof(why));
+    bad |= ferror(fp) != 0;
+    bad |= fclose(fp) != 0;
+    if (!bad && rename(tmp, path) != 0)
+        bad = 1;
+    if (bad)
+    {
+        fprintf(stderr, "orbital: emit: writing %s failed%s%s\n", path,
+                why[0] ? ": " : "", why);
+        remove(tmp);
+    }
+    free(tmp);
+    return bad;
+}

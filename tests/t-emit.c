@@ -1,0 +1,291 @@
+/* t-emit.c: orbital emit's C code against the Arb reference
+   orb_timesol_state.  For certified points of the A = B branch (kind CN,
+   m = 0.0036; kind SN2, m = 0.096 and 0.35) and for the pure Jacobi
+   solution (gamma1, gamma2, r) = (cn, sn, dn) at m = 1e-3, 0.5, 0.9,
+   0.999, 1e-9, 1 - 1e-6 (and the CN point at 300 digits, MPFR): each
+   emitted file is compiled with cc -std=c99 -Wall -Wextra -Werror
+   -pedantic and run on 2000 random times over 1000 periods (seed
+   printed), the turning points, times near 1000 T and near 2^30 T, and
+   every component must lie within 8 ulp of the largest magnitude it
+   reaches; the MPFR file within 10^-digits of it. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include "branch_find.h"
+#include "emit.h"
+#include "jacobi.h"
+#include "testutil.h"
+
+#define NRAND 2000
+#define NT (NRAND + 64)
+
+static const char * base = "K11=1/2,K13=1/3,K23=0,K33=1/5,J11=1/7,J13=0,"
+                           "J23=0,J33=1/3,f=1/2";
+static char dir[64];
+static unsigned long long rng;
+
+static double rand_unit(void)
+{
+    rng = rng * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double) (rng >> 11) * 0x1p-53;
+}
+
+static void path_of(char * p, size_t n, const char * tag, const char * ext)
+{
+    snprintf(p, n, "%s-%s%s", dir, tag, ext);
+}
+
+/* Certifies the point base,h=H at the digits into the certificate path. */
+static void certify(const char * path, const char * h, slong digits,
+                    const orb_model_t m, const orb_derived_t d,
+                    const orb_branch_t b)
+{
+    orb_cert_t c;
+    fmpq * vals = _fmpq_vec_init(d->sys->nvars + 1);
+    int * given = calloc(d->sys->nvars + 1, sizeof(int));
+    char set[256];
+    snprintf(set, sizeof(set), "%s,h=%s", base, h);
+    orb_cert_init(c);
+    c->in.branch = "4bcc03c18ef06ea0";
+    c->in.fix = "A=1,B=1,C=17/10";
+    c->in.ansatz = "gamma3 = 1/3";
+    c->in.set = set;
+    c->in.digits = digits;
+    TEST_ASSERT(orb_branch_values(vals, given, set, d->sys, b, "t") == 0
+                && orb_cert_point(c, b, d, vals, "t") == 0, "point %s", set);
+    orb_certify(c, m, d, b);
+    TEST_ASSERT(orb_cert_write(c, path) == 0, "write %s", path);
+    orb_cert_clear(c);
+    _fmpq_vec_clear(vals, d->sys->nvars + 1);
+    free(given);
+}
+
+/* The times: turning points, near 1000 T and 2^30 T, random. */
+static void times(double * t, const orb_timesol_t ts)
+{
+    double T = arf_get_d(arb_midref(ts->T), ARF_RND_NEAR), P;
+    int i;
+    P = T * ts->state_period;
+    for (i = 0; i < 16; i++)
+        t[i] = i * T / 4;                       /* turning points */
+    for (i = 0; i < 16; i++)
+        t[16 + i] = (4000 + i) * T / 4;         /* near 1000 T */
+    for (i = 0; i < 16; i++)
+        t[32 + i] = -(i + 1) * T / 3;
+    for (i = 0; i < 16; i++)
+        t[48 + i] = ldexp(T, 30) * (1 + i * 1e-3) + i * T / 7;
+    for (i = 0; i < NRAND; i++)
+        t[64 + i] = 1000 * P * rand_unit();
+}
+
+static int run(const char * cmd)
+{
+    int rc = system(cmd);
+    if (rc != 0)
+        fprintf(stderr, "command failed (%d): %s\n", rc, cmd);
+    return rc;
+}
+
+/* Emits ts (kind), compiles, runs it on the times; sets worst[6] to the
+   errors in ulp of max |y_i| (double) or relative to max |y_i| (mpfr). */
+static void check(double * worst, const orb_timesol_t ts,
+                  const orb_emit_info_t info, const char * tag, int kind)
+{
+    char src[256], exe[256], tin[256], tout[256], cmd[1400];
+    const char * cc = getenv("CC") ? getenv("CC") : "cc";
+    double * t = malloc(NT * sizeof(double)), mx[6] = { 0 };
+    arb_ptr ref = _arb_vec_init(6 * NT);
+    arb_t tt, x;
+    FILE * fp;
+    slong i, k, n = kind == ORB_EMIT_MPFR ? 200 : NT;
+    slong rp = FLINT_MAX(256, info->prec + 64);   /* the reference's bits */
+    arb_init(tt);
+    arb_init(x);
+    path_of(src, sizeof(src), tag, ".c");
+    path_of(exe, sizeof(exe), tag, ".exe");
+    path_of(tin, sizeof(tin), tag, ".in");
+    path_of(tout, sizeof(tout), tag, ".out");
+    TEST_ASSERT(orb_emit_write(src, kind, ts, info) == 0, "emit %s", tag);
+    snprintf(cmd, sizeof(cmd), "%s -std=c99 -Wall -Wextra -Werror -pedantic"
+             " -O2 -DSOLUTION_MAIN %s -o %s %s", cc, src, exe,
+             kind == ORB_EMIT_MPFR ? "-lmpfr -lgmp -lm" : "-lm");
+    TEST_ASSERT(run(cmd) == 0, "%s: the emitted file does not compile", tag);
+    times(t, ts);
+    if (kind == ORB_EMIT_MPFR)      /* the special times and 136 random */
+        memmove(t + 64, t + NT - (n - 64), (n - 64) * sizeof(double));
+    fp = fopen(tin, "w");
+    for (i = 0; i < n; i++)
+        fprintf(fp, "%a\n", t[i]);
+    fclose(fp);
+    snprintf(cmd, sizeof(cmd), "%s - < %s > %s", exe, tin, tout);
+    TEST_ASSERT(run(cmd) == 0, "%s: the emitted program failed", tag);
+    for (i = 0; i < n; i++)
+    {
+        arb_set_d(tt, t[i]);
+        orb_timesol_state(ref + 6 * i, ts, tt, rp);
+        for (k = 0; k < 6; k++)
+            mx[k] = FLINT_MAX(mx[k], fabs(arf_get_d(arb_midref(ref + 6 * i
+                                            + k), ARF_RND_NEAR)));
+    }
+    fp = fopen(tout, "r");
+    TEST_ASSERT(fp != NULL, "%s: no output", tag);
+    for (k = 0; k < 6; k++)
+        worst[k] = 0;
+    for (i = 0; i < n; i++)
+    {
+        char s[7][400];
+        TEST_ASSERT(fscanf(fp, "%399s %399s %399s %399s %399s %399s %399s",
+                           s[0], s[1], s[2], s[3], s[4], s[5], s[6]) == 7,
+                    "%s: output line %ld", tag, (long) i + 1);
+        for (k = 0; k < 6; k++)
+        {
+            double e, unit;
+            TEST_ASSERT(arb_set_str(x, s[k + 1], rp) == 0, "%s: '%s'",
+                        tag, s[k + 1]);
+            arb_sub(x, x, ref + 6 * i + k, rp);
+            e = fabs(arf_get_d(arb_midref(x), ARF_RND_NEAR));
+            unit = mx[k] == 0 ? 1 : kind == ORB_EMIT_MPFR ? mx[k]
+                   : ldexp(1.0, ilogb(mx[k]) - 52);
+            if (mx[k] == 0)
+                TEST_ASSERT(e == 0, "%s: component %ld is not 0", tag,
+                            (long) k);
+            if (e / unit > worst[k])
+                worst[k] = e / unit;
+            if ((kind == ORB_EMIT_DOUBLE && e > 8 * unit)
+                || (kind == ORB_EMIT_MPFR
+                    && e > pow(10, -(double) info->digits) * unit))
+                TEST_FAIL("%s: t = %a, component %ld: %s, the reference is"
+                          " %s (error %.3g, max %.17g)", tag, t[i], (long) k,
+                          s[k + 1], arb_get_str(ref + 6 * i + k, 40, 0), e,
+                          mx[k]);
+        }
+    }
+    fclose(fp);
+    remove(src);
+    remove(exe);
+    remove(tin);
+    remove(tout);
+    _arb_vec_clear(ref, 6 * NT);
+    arb_clear(tt);
+    arb_clear(x);
+    free(t);
+}
+
+static void report(const char * tag, const char * what, const double * w)
+{
+    printf("  %-26s %-6s worst: g1 %6.3g  g2 %6.3g  g3 %6.3g  p %6.3g"
+           "  q %6.3g  r %6.3g\n", tag, what, w[0], w[1], w[2], w[3], w[4],
+           w[5]);
+}
+
+/* ts: the pure Jacobi motion gamma1 = cn, gamma2 = sn, r = dn (kind CN,
+   c = 0, I = (1, 1, 1), l = 0, f = 0) at parameter m, u = t. */
+static void jacobi_ts(orb_timesol_t ts, orb_emit_info_t info, const char * m)
+{
+    slong prec = 400;
+    orb_timesol_init(ts);
+    orb_emit_info_init(info);
+    info->path = malloc(32);
+    strcpy(info->path, "(the pure Jacobi motion)");
+    info->digits = 30;
+    info->prec = 129;
+    ts->kind = ORB_TS_CN;
+    ts->prec = prec;
+    arb_set_str(ts->m, m, prec);
+    orb_jacobi_k(ts->K, ts->m, prec);
+    arb_mul_2exp_si(ts->T, ts->K, 2);
+    arb_one(ts->w);
+    arb_one(ts->a1);
+    arb_one(ts->b0);
+    arb_one(ts->kap);
+    arb_one(ts->rho);
+    arb_one(ts->g_hi);
+    arb_neg(ts->g_lo, ts->g_hi);
+    ts->e2[0] = 1;
+    ts->e3[2] = 1;
+    ts->state_period = 1;
+}
+
+int main(void)
+{
+    static const char * const hs[3] = { "2", "1/4", "1/2" };
+    static const char * const ms[6] = { "0.001", "0.5", "0.9", "0.999",
+                                        "1e-9", "0.999999" };
+    static const int kinds[3] = { ORB_TS_CN, ORB_TS_SN2, ORB_TS_SN2 };
+    orb_model_t m;
+    orb_derived_t d;
+    orb_solve_result_t res;
+    const orb_branch_struct * b;
+    orb_timesol_t ts;
+    orb_emit_info_t info;
+    char cert[256], tag[64];
+    double w[6];
+    int i, checks = 0;
+
+    rng = test_seed("t-emit");
+    snprintf(dir, sizeof(dir), "/tmp/t-emit-%ld", (long) getpid());
+    TEST_ASSERT(orb_branch_find(m, d, res, &b, NULL, "A=1,B=1,C=17/10",
+                                "gamma3 = 1/3", "4bcc03c18ef06ea0", "t")
+                == 0, "branch not found");
+    printf("t-emit: errors in ulp of max_t |y_i| (double), relative to"
+           " max_t |y_i| (mpfr)\n");
+    for (i = 0; i < 3; i++)
+    {
+        int kind;
+        snprintf(tag, sizeof(tag), "cert%d", i);
+        path_of(cert, sizeof(cert), tag, ".json");
+        certify(cert, hs[i], 30, m, d, b);
+        for (kind = ORB_EMIT_DOUBLE; kind <= ORB_EMIT_MPFR; kind++)
+        {
+            orb_timesol_init(ts);
+            orb_emit_info_init(info);
+            TEST_ASSERT(orb_emit_load(ts, info, cert, kind) == 0,
+                        "load %s", cert);
+            TEST_ASSERT(ts->kind == kinds[i], "h = %s: kind %d", hs[i],
+                        ts->kind);
+            snprintf(tag, sizeof(tag), "h=%s %s m=%.3g", hs[i],
+                     ts->kind == ORB_TS_CN ? "CN" : "SN2",
+                     arf_get_d(arb_midref(ts->m), ARF_RND_NEAR));
+            check(w, ts, info, kind ? "mpfr" : "double", kind);
+            report(tag, kind ? "mpfr" : "double", w);
+            checks++;
+            orb_emit_info_clear(info);
+            orb_timesol_clear(ts);
+        }
+        remove(cert);
+    }
+    /* 300 digits, MPFR */
+    path_of(cert, sizeof(cert), "cert300", ".json");
+    certify(cert, hs[0], 300, m, d, b);
+    orb_timesol_init(ts);
+    orb_emit_info_init(info);
+    TEST_ASSERT(orb_emit_load(ts, info, cert, ORB_EMIT_MPFR) == 0, "load %s",
+                cert);
+    check(w, ts, info, "mpfr", ORB_EMIT_MPFR);
+    report("h=2 CN, 300 digits", "mpfr", w);
+    checks++;
+    orb_emit_info_clear(info);
+    orb_timesol_clear(ts);
+    remove(cert);
+    for (i = 0; i < 6; i++)
+    {
+        int kind;
+        for (kind = ORB_EMIT_DOUBLE; kind <= ORB_EMIT_MPFR; kind++)
+        {
+            jacobi_ts(ts, info, ms[i]);
+            snprintf(tag, sizeof(tag), "cn, sn, dn at m=%s", ms[i]);
+            check(w, ts, info, kind ? "mpfr" : "double", kind);
+            report(tag, kind ? "mpfr" : "double", w);
+            checks++;
+            orb_emit_info_clear(info);
+            orb_timesol_clear(ts);
+        }
+    }
+    orb_solve_result_clear(res);
+    orb_derived_clear(d);
+    orb_model_clear(m);
+    printf("t-emit: %d emitted files within 8 ulp (double) and 10^-digits"
+           " (mpfr, 30 and 300 digits)\n", checks);
+    return 0;
+}
