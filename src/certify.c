@@ -59,6 +59,7 @@ void orb_cert_clear(orb_cert_t c)
     fmpq_clear(c->cval);
     fmpq_poly_clear(c->Gnum);
     fmpq_poly_clear(c->Gden);
+    orb_cert_box_free(c->box);
 }
 
 void orb_cert_add_ball(orb_cert_stmt_struct * st, const char * name,
@@ -170,9 +171,8 @@ static int read_list(orb_model_t tmp, const char * list, const char * opt,
     return 0;
 }
 
-/* Evaluates p exactly at vals (a vector of nvars fmpq). */
-static void eval_exact(fmpq_t r, const fmpq_mpoly_t p, const fmpq * vals,
-                       slong nvars, const fmpq_mpoly_ctx_t ctx)
+void orb_cert_eval_exact(fmpq_t r, const fmpq_mpoly_t p, const fmpq * vals,
+                         slong nvars, const fmpq_mpoly_ctx_t ctx)
 {
     fmpq ** v = malloc(sizeof(fmpq *) * (nvars + 1));
     slong i;
@@ -210,8 +210,10 @@ int orb_cert_point(orb_cert_t c, const orb_branch_t b, const orb_derived_t d,
     fmpq_init(den);
     for (k = 0; k < b->nrel; k++)
     {
-        eval_exact(num, b->rel_num->p + k, c->point, S->nvars, S->ctx);
-        eval_exact(den, b->rel_den->p + k, c->point, S->nvars, S->ctx);
+        orb_cert_eval_exact(num, b->rel_num->p + k, c->point, S->nvars,
+                            S->ctx);
+        orb_cert_eval_exact(den, b->rel_den->p + k, c->point, S->nvars,
+                            S->ctx);
         if (fmpq_is_zero(den))
         {
             c->point_ok = 0;
@@ -326,7 +328,7 @@ void orb_cert_stmt_equations(orb_cert_t c, const orb_derived_t d)
     mag_inv_lower(tol, tol);    /* tol <= 10^-digits */
     for (i = 0; i < S->neqs; i++)
     {
-        eval_exact(q, S->eqs + i, c->point, S->nvars, S->ctx);
+        orb_cert_eval_exact(q, S->eqs + i, c->point, S->nvars, S->ctx);
         orb_cert_mpoly_arb(v, S->eqs + i, x, S->ctx, c->prec
                            + orb_cert_guard_bits(S->eqs + i, S->ctx));
         arb_get_mag(r, v);
@@ -394,7 +396,7 @@ static int one_nonzero(orb_cert_stmt_struct * st, const char * name,
     int r;
     arb_init(v);
     fmpq_init(q);
-    eval_exact(q, p, c->point, c->nvars, ctx);
+    orb_cert_eval_exact(q, p, c->point, c->nvars, ctx);
     orb_cert_mpoly_arb(v, p, x, ctx, c->prec + orb_cert_guard_bits(p, ctx));
     orb_cert_add_ball(st, name, v, q);
     r = fmpq_is_zero(q) ? 1 : arb_contains_zero(v) ? 2 : 0;
@@ -492,9 +494,19 @@ int orb_certify(orb_cert_t c, const orb_model_t m, const orb_derived_t d,
     double t0 = now_ms();
     c->prec = c->in.prec > 0 ? c->in.prec : orb_cert_prec(c->in.digits);
     orb_cert_stmt_system(c, d, b);
-    orb_cert_stmt_equations(c, d);
-    orb_cert_stmt_nonzero(c, d, b);
-    orb_cert_stmt_motion(c, d);
+    if (c->box != NULL)
+    {
+        orb_cert_box_prepare(c, d, b);
+        orb_cert_box_equations(c, d, b);
+        orb_cert_box_nonzero(c, d, b);
+        orb_cert_box_motion(c, d, b);
+    }
+    else
+    {
+        orb_cert_stmt_equations(c, d);
+        orb_cert_stmt_nonzero(c, d, b);
+        orb_cert_stmt_motion(c, d);
+    }
     orb_cert_stmt_orbit(c, m, d);
     c->ms = now_ms() - t0;
     return 0;

@@ -10,7 +10,9 @@
       4 a real motion exists on the circle (rigorous root isolation);
       5 the elliptic modulus and the period of that motion (balls);
       6 the Euler equations of (1) along the orbit (residual balls).
-    Each ends proven, disproven or not proven, with a reason.
+    Each ends proven, disproven or not proven, with a reason.  Free
+    unknowns may be given as intervals [lo,hi]: then every statement is
+    about every point of the box (certify_box*.c).
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
@@ -19,8 +21,10 @@
 
 #include "derive.h"
 #include "solve.h"
+#include "expr_build.h"
 #include <arb.h>
 #include <acb.h>
+#include <arb_poly.h>
 #include <flint/fmpq_poly.h>
 
 #ifdef __cplusplus
@@ -64,9 +68,39 @@ typedef struct
 }
 orb_cert_input_struct;
 
+/* A box: the free unknowns given as intervals lo < hi (certify_box*.c).
+   The exact point of the certificate is then the box's midpoint. */
+typedef struct
+{
+    slong n;                /* unknowns given as intervals lo < hi */
+    slong nalloc;           /* entries of var, vary, lo, hi (nvars) */
+    int * var;              /* var[i] = 1 for those */
+    int * vary;             /* unknown i varies over the box (a box
+                               unknown, or a dependent of one) */
+    fmpq * lo, * hi;        /* the intervals (nvars each) */
+    arb_ptr x;              /* every unknown over the box, then gamma1,
+                               gamma2 (0) */
+    slong den_bad;          /* first relation whose denominator's ball
+                               contains 0 over the box, or -1 */
+    int gamma_odd;          /* statement 4: 1 if W or lambda1 is odd in
+                               gamma2 somewhere in the box */
+    arb_poly_t gnum, gden;  /* G = gnum/gden over the box (ball coeffs) */
+    char * gtext;           /* G as text in the box unknowns and gamma1 */
+    acb_ptr sel_roots;      /* the roots as isolated at sel_prec */
+    slong sel_nroots, sel_nreal;
+    acb_ptr mroots;         /* the roots at the midpoint (nroots), or NULL */
+    acb_ptr droots;         /* d root_i / d x_j over the box, box unknown
+                               j: droots[j nroots + i], or NULL */
+    arb_ptr dw;             /* x_j - m_j over the box (n of them) */
+}
+orb_cert_box_struct;
+
 typedef struct
 {
     orb_cert_input_struct in;
+    orb_cert_box_struct * box;  /* NULL: a point */
+    slong sel_prec;         /* box: precision of the choice of sample
+                               points (0: prec; recheck: the stated P) */
     slong prec;             /* working precision in bits */
     char hash[32];          /* of the derived system, "fnv1a64:..." */
     slong neqs, nvars;
@@ -89,6 +123,18 @@ typedef orb_cert_struct orb_cert_t[1];
 
 void orb_cert_init(orb_cert_t c);
 void orb_cert_clear(orb_cert_t c);
+/* Frees the box x (from orb_cert_values); NULL does nothing. */
+void orb_cert_box_free(orb_cert_box_struct * x);
+
+/* Parses list (NAME=VALUE or NAME=[lo,hi], comma separated) as
+   orb_branch_values does, an interval standing for its midpoint in vals;
+   intervals with lo < hi become the box c->box (with lo = hi, the point
+   lo).  A return value of 0 guarantees vals, given as orb_branch_values
+   and c->box set; 1 means bad input (malformed or unbalanced brackets,
+   lo > hi, an interval with --force or --perturb), printed with job. */
+int orb_cert_values(orb_cert_t c, fmpq * vals, int * given,
+                    const char * list, const orb_polysys_t S,
+                    const orb_branch_t b, const char * job);
 
 /* Appends a ball (copied) named name, with exact value ex (may be NULL)
    to statement st. */
@@ -130,6 +176,107 @@ void orb_cert_stmt_period(orb_cert_t c);
 void orb_cert_stmt_orbit(orb_cert_t c, const orb_model_t m,
                          const orb_derived_t d);
 
+/* Box mode (c->box set, certify_box*.c).  orb_cert_box_prepare sets the
+   balls of every unknown over the box and checks the relations'
+   denominators; the statements 2, 3, 4 call their box versions. */
+void orb_cert_box_prepare(orb_cert_t c, const orb_derived_t d,
+                          const orb_branch_t b);
+void orb_cert_box_equations(orb_cert_t c, const orb_derived_t d,
+                            const orb_branch_t b);
+void orb_cert_box_nonzero(orb_cert_t c, const orb_derived_t d,
+                          const orb_branch_t b);
+void orb_cert_box_motion(orb_cert_t c, const orb_derived_t d,
+                         const orb_branch_t b);
+/* Sets res to a ball containing p (in ctx: the unknowns first, perhaps
+   gamma1, gamma2) at every point of the box: the naive ball intersected
+   with the mean value form about the midpoint. */
+void orb_cert_box_eval(arb_t res, const fmpq_mpoly_t p, const orb_cert_t c,
+                       const fmpq_mpoly_ctx_t ctx, slong prec);
+/* A polynomial in gamma1 whose coefficients are polynomials in the box
+   unknowns, for evaluation over the box (certify_box_roots.c). */
+typedef struct
+{
+    slong n, nv;            /* degree; box unknowns */
+    arb_ptr cm, cb;         /* coefficients at the midpoint, over the box */
+    arb_ptr db;             /* their derivatives in box unknown j over the
+                               box: db[j (n + 1) + k] */
+    arb_ptr w;              /* x_j - m_j over the box */
+}
+orb_cert_bpoly_struct;
+typedef orb_cert_bpoly_struct orb_cert_bpoly_t[1];
+
+/* Sets p from P (full_ctx, in the box unknowns and gamma1) at prec. */
+void orb_cert_bpoly_init(orb_cert_bpoly_t p, const fmpq_mpoly_t P,
+                         const orb_cert_t c, const orb_derived_t d,
+                         slong prec);
+void orb_cert_bpoly_clear(orb_cert_bpoly_t p);
+/* Sets res to a ball containing p (deriv = 0) or dp/dgamma1 (deriv = 1)
+   at the exact point z for every point of the box. */
+void orb_cert_bpoly_eval(acb_t res, const orb_cert_bpoly_t p, const acb_t z,
+                         int deriv, slong prec);
+/* Encloses the roots of p for every point of the box (degree n, leading
+   coefficient's ball excluding 0): a return value of 1 guarantees that,
+   at every point of the box, p has exactly *nreal real roots, all
+   simple, the i-th in the real ball roots[i] (increasing, imaginary part
+   exactly 0), and its other n - *nreal roots non-real, one in each of
+   roots[*nreal..n) (disjoint boxes off the real axis).  0: not proven
+   (roots are set only on 1). */
+int orb_cert_box_roots(acb_ptr roots, slong * nreal,
+                       const orb_cert_bpoly_t p, slong prec);
+/* Sets res to a ball containing -(dp/dx_j)/(dp/dgamma1) at z (a ball)
+   for every point of the box, box unknown j: the derivative of a simple
+   root of p in z by x_j; returns 0 if dp/dgamma1 is not shown nonzero. */
+int orb_cert_bpoly_droot(acb_t res, const orb_cert_bpoly_t p, const acb_t z,
+                         slong j, slong prec);
+/* Encloses the roots of (s2 - gamma1^2) W for every point of the box
+   (s2 = 1 - c^2 over it): -sqrt(s2), sqrt(s2) and those of W
+   (orb_cert_box_roots), all disjoint; a return value of 1 guarantees
+   roots and *nreal as orb_cert_box_roots. */
+int orb_cert_box_all_roots(acb_ptr roots, slong * nreal,
+                           const orb_cert_bpoly_t W, const arb_t s2,
+                           slong prec);
+/* Sets c->box->mroots (the roots at the midpoint) and droots (their
+   derivatives over the box, -(dW/dx_j)/W' or dS2/dx_j / (2 root)), and
+   narrows c->roots by the mean value form; statement 5 then narrows m
+   and g.  Leaves mroots or droots NULL where not shown. */
+void orb_cert_box_root_motion(orb_cert_t c, const fmpq_mpoly_t S2,
+                              const orb_cert_bpoly_t w, const arb_t s2,
+                              const orb_derived_t d);
+/* Narrows the balls m and g of statement 5 over the box by the mean value
+   form about the midpoint (certify_box_period.c): both keep containing
+   m and g at every point of the box. */
+void orb_cert_box_modulus(arb_t m, arb_t g, const orb_cert_t c, slong prec);
+/* Returns 1 if every polynomial of the ball polynomial p is positive on
+   the hull of the balls a < b (evaluated on it and on 64 pieces), 0 if
+   not shown. */
+int orb_cert_box_positive(const arb_poly_t p, const arb_t a, const arb_t b,
+                          slong prec);
+/* Sets P, D (in full_ctx, p too) with p = P/D at every point of the box
+   where D != 0, P and D polynomials in the box unknowns (and gamma1,
+   gamma2): the other free unknowns set to their values, the relations x
+   = n/d substituted, each d^deg_x into D (exact; D = 1 if constant). */
+void orb_cert_box_subst(fmpq_mpoly_t P, fmpq_mpoly_t D,
+                        const fmpq_mpoly_t p, const orb_cert_t c,
+                        const orb_derived_t d, const orb_branch_t b);
+/* Sets r to the polynomial in gamma1 of P/D (full_ctx; P free of gamma2,
+   D of gamma1 and gamma2, the ball D over the box), its coefficients
+   balls over the box. */
+void orb_cert_box_univ(arb_poly_t r, const fmpq_mpoly_t P, const arb_t D,
+                       const orb_cert_t c, const orb_derived_t d,
+                       slong prec);
+/* Sets r to p evaluated exactly at vals (one value per variable of
+   ctx, nvars of them). */
+void orb_cert_eval_exact(fmpq_t r, const fmpq_mpoly_t p, const fmpq * vals,
+                         slong nvars, const fmpq_mpoly_ctx_t ctx);
+
+/* Sets res[0..3] to the residual of the three Euler equations of (1)
+   and of energy - h along the orbit on the circle (certify_residual.c),
+   in gamma1, gamma2, v = gamma1dot and the parameters m2 leaves unknown
+   (and c if cvary); G is c->Gnum/c->Gden, or c->box->gtext over a box.
+   Returns 0, or 1 with b->msg set. */
+int orb_cert_residual(sym_expr res[4], const orb_model_t m2,
+                      const orb_cert_t c, int cvary, xb_t b);
+
 /* Returns guard bits for evaluating p in Arb: the bits of its largest
    coefficient numerator and of its length, plus 10. */
 slong orb_cert_guard_bits(const fmpq_mpoly_t p, const fmpq_mpoly_ctx_t ctx);
@@ -147,12 +294,6 @@ int orb_cert_dyadic_inside(fmpq_t q, const arb_t a, const arb_t b,
 
 /* Writes c as JSON (doc/certificate.md) to fp. */
 void orb_cert_fprint_json(FILE * fp, const orb_cert_t c);
-/* Sets q to the exact rational value of the arf x. */
-void orb_cert_arf_fmpq(fmpq_t q, const arf_t x);
-/* Sets q to a multiple of 2^-64 near a + (b - a) t; a return value of 1
-   guarantees a < q < b (every point of the balls a, b). */
-int orb_cert_dyadic_inside(fmpq_t q, const arb_t a, const arb_t b,
-                           const fmpq_t t, slong prec);
 
 /* Writes c as JSON to path whole or not at all (temporary file, then
    rename).  Returns 0, or 1 after printing why. */

@@ -83,7 +83,26 @@ void orb_cert_fprint_json(FILE * fp, const orb_cert_t c)
                 i + 1 < c->nvars ? "," : "");
         flint_free(s);
     }
-    fprintf(fp, "  },\n  \"statements\": [\n");
+    fprintf(fp, "  },\n  \"box\": ");
+    if (c->box == NULL)
+        fprintf(fp, "null,\n");
+    else
+    {
+        slong n = 0;
+        fprintf(fp, "{\n");
+        for (i = 0; i < c->nvars; i++)
+            if (c->box->var[i])
+            {
+                char * lo = fmpq_get_str(NULL, 10, c->box->lo + i);
+                char * hi = fmpq_get_str(NULL, 10, c->box->hi + i);
+                fprintf(fp, "    \"%s\": {\"lo\": \"%s\", \"hi\": \"%s\"}%s\n",
+                        c->names[i], lo, hi, ++n < c->box->n ? "," : "");
+                flint_free(lo);
+                flint_free(hi);
+            }
+        fprintf(fp, "  },\n");
+    }
+    fprintf(fp, "  \"statements\": [\n");
     for (k = 0; k < ORB_CERT_NSTMT; k++)
     {
         const orb_cert_stmt_struct * st = c->st + k;
@@ -150,6 +169,21 @@ void orb_cert_fprint_text(FILE * fp, const orb_cert_t c)
     fprintf(fp, "certificate of branch %s at %ld digits (%ld bits), system"
             " %s, %.1f ms\n", c->in.branch, (long) c->in.digits,
             (long) c->prec, c->hash, c->ms);
+    if (c->box != NULL)
+    {
+        fprintf(fp, "  for every point of the box");
+        for (i = 0, k = 0; i < c->nvars; i++)
+            if (c->box->var[i])
+            {
+                char * lo = fmpq_get_str(NULL, 10, c->box->lo + i);
+                char * hi = fmpq_get_str(NULL, 10, c->box->hi + i);
+                fprintf(fp, "%s %s in [%s, %s]", k++ ? "," : "",
+                        c->names[i], lo, hi);
+                flint_free(lo);
+                flint_free(hi);
+            }
+        fprintf(fp, " (the other free values as given)\n");
+    }
     for (k = 0; k < ORB_CERT_NSTMT; k++)
     {
         const orb_cert_stmt_struct * st = c->st + k;

@@ -96,6 +96,7 @@ void orb_cert_stmt_period(orb_cert_t c)
     arb_t m, g, T, s;
     acb_t mc, K;
     fmpq_t a;
+    slong dn, dd;
 
     st->status = ORB_CERT_NOTPROVEN;
     if (!c->motion)
@@ -104,13 +105,16 @@ void orb_cert_stmt_period(orb_cert_t c)
                  " interval (statement 4)");
         return;
     }
-    if (fmpq_poly_degree(c->Gnum) != 4 || fmpq_poly_degree(c->Gden) != 0)
+    dn = c->box ? arb_poly_degree(c->box->gnum)
+                : fmpq_poly_degree(c->Gnum);
+    dd = c->box ? arb_poly_degree(c->box->gden)
+                : fmpq_poly_degree(c->Gden);
+    if (dn != 4 || dd != 0)
     {
         snprintf(st->reason, sizeof(st->reason), "not proven: the"
                  " quadrature is not of the handled elliptic form (numerator"
                  " degree %ld, lambda1 of degree %ld in gamma1); not"
-                 " implemented", (long) fmpq_poly_degree(c->Gnum),
-                 (long) fmpq_poly_degree(c->Gden));
+                 " implemented", (long) dn, (long) dd);
         return;
     }
     arb_init(m);
@@ -128,12 +132,22 @@ void orb_cert_stmt_period(orb_cert_t c)
                  (long) c->nroots, (long) c->ia + 1, (long) c->ia + 2);
         goto done;
     }
+    if (c->box)
+        orb_cert_box_modulus(m, g, c, prec);
     /* s = sqrt(L0 / |a|), a the leading coefficient of Gnum */
-    fmpq_poly_get_coeff_fmpq(a, c->Gnum, 4);
-    fmpq_abs(a, a);
-    arb_set_fmpq(s, a, prec);
-    fmpq_poly_get_coeff_fmpq(a, c->Gden, 0);
-    arb_set_fmpq(T, a, prec);
+    if (c->box)
+    {
+        arb_abs(s, c->box->gnum->coeffs + 4);
+        arb_set(T, c->box->gden->coeffs);
+    }
+    else
+    {
+        fmpq_poly_get_coeff_fmpq(a, c->Gnum, 4);
+        fmpq_abs(a, a);
+        arb_set_fmpq(s, a, prec);
+        fmpq_poly_get_coeff_fmpq(a, c->Gden, 0);
+        arb_set_fmpq(T, a, prec);
+    }
     arb_div(s, T, s, prec);
     arb_sqrt(s, s, prec);
     acb_set_arb(mc, m);
@@ -146,17 +160,32 @@ void orb_cert_stmt_period(orb_cert_t c)
     orb_cert_add_ball(st, "T", T, NULL);
     if (!arb_is_positive(m) || !arb_is_positive(s))
         snprintf(st->reason, sizeof(st->reason), "not proven: the ball of"
-                 " m does not exclude 0 at %ld bits", (long) prec);
+                 " m does not exclude 0 at %ld bits%s", (long) prec,
+                 c->box ? " over the box; split the box" : "");
     else
     {
         arb_sub_ui(g, m, 1, prec);
         if (!arb_is_negative(g))
             snprintf(st->reason, sizeof(st->reason), "not proven: the ball"
-                     " of m does not exclude 1 at %ld bits", (long) prec);
+                     " of m does not exclude 1 at %ld bits%s", (long) prec,
+                     c->box ? " over the box; split the box" : "");
         else if (!arb_is_zero(acb_imagref(K))
                  && !arb_contains_zero(acb_imagref(K)))
             snprintf(st->reason, sizeof(st->reason), "not proven: K(m) is"
                      " not real");
+        else if (c->box)
+        {
+            st->status = ORB_CERT_PROVEN;
+            snprintf(st->reason, sizeof(st->reason), "proven for every"
+                     " point of the box: 0 < m < 1 (balls over the box), real"
+                     " roots %ld of %ld, motion between real roots %ld and"
+                     " %ld; T = 2 sqrt(lambda1/|a|) g K(m), the period of"
+                     " gamma1(t), as a ball over the box (%ld bits): the"
+                     " %ld-digit accuracy asked at a point does not apply to"
+                     " a box of positive width", (long) c->nreal,
+                     (long) c->nroots, (long) c->ia + 1, (long) c->ia + 2,
+                     (long) arb_rel_accuracy_bits(T), (long) c->in.digits);
+        }
         else if (arb_rel_accuracy_bits(T) < need)
             snprintf(st->reason, sizeof(st->reason), "not proven: T is"
                      " known to %ld bits only, %ld digits need %ld (precision"

@@ -263,7 +263,7 @@ int orb_certify_sweep(const orb_cert_input_struct * in, const char * points,
         orb_cert_init(c);
         c->in = *in;
         c->in.set = list;
-        if (orb_branch_values(vals, given, list, d->sys, b, "certify")
+        if (orb_cert_values(c, vals, given, list, d->sys, b, "certify")
             || orb_cert_point(c, b, d, vals, "certify"))
         {
             fprintf(stderr, "orbital: certify: point %ld: '%s' refused\n",

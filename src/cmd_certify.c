@@ -19,7 +19,9 @@ static void usage(FILE * fp)
 "(--force sets dependent unknowns by hand, --perturb adds EPS to free\n"
 "ones keeping the dependents) and decides six statements about it with\n"
 "exact arithmetic and Arb balls at about 3.33 D + 30 bits (--prec\n"
-"overrides).  Writes the certificate (doc/certificate.md) to FILE, whole\n"
+"overrides).  A free value may be an interval NAME=[lo,hi] (exact, lo <=\n"
+"hi): then every statement is decided for every point of the box, or not\n"
+"proven.  Writes the certificate (doc/certificate.md) to FILE, whole\n"
 "or not at all.  Exit 0: all proven; 1: refused (statement 1, 2 or 3\n"
 "disproven, nothing written); 3: written, some statement not proven or\n"
 "disproven; 2: bad input.\n"
@@ -146,7 +148,7 @@ int orb_cmd_certify(int argc, char ** argv)
     }
     vals = _fmpq_vec_init(d->sys->nvars + 1);
     given = calloc(d->sys->nvars + 1, sizeof(int));
-    if (orb_branch_values(vals, given, c->in.set, d->sys, b, "certify")
+    if (orb_cert_values(c, vals, given, c->in.set, d->sys, b, "certify")
         || orb_cert_point(c, b, d, vals, "certify"))
         bad = 2;
     if (!bad)

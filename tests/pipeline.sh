@@ -210,6 +210,62 @@ expect_status 2 "recheck refuses a malformed certificate" \
     "$tool" recheck "$tmp/t3.json"
 expect_text "t3.json: line" "the malformed certificate names its line"
 
+# a box of free values: every statement for every point of it
+cr="K13=1/3,K23=0,K33=1/5,J11=1/7,J13=0,J23=0,J33=1/3,f=1/2,h=2"
+expect_status 0 "certify a narrow box around the A = B point" \
+    "$tool" certify $cb --set "K11=[0.49,0.51],$cr" --digits 30 -o "$tmp/box.json"
+expect_text "for every point of the box K11 in [49/100, 51/100]" "the box is named"
+expect_text "6. the residual of the Euler equations of (1) lies in balls containing 0 at the sample points of the orbit: proven" \
+    "all six statements proven over the narrow box"
+expect_status 0 "recheck the box certificate" "$tool" recheck "$tmp/box.json"
+expect_text "box (1 intervals)" "recheck reads the box"
+expect_status 0 "certify the degenerate interval K11=[1/2,1/2]" \
+    "$tool" certify $cb --set "K11=[1/2,1/2],$cr" --digits 30 -o "$tmp/deg.json"
+if [ "$(grep -E '"(status|box)"|^    "[A-Za-z0-9]+": "' "$tmp/deg.json" | grep -v '"set"')" = \
+     "$(grep -E '"(status|box)"|^    "[A-Za-z0-9]+": "' "$tmp/c30.json" | grep -v '"set"')" ]; then
+    pass "[1/2,1/2] gives the point's statuses, point and no box"
+else fail "[1/2,1/2] differs from the point 1/2"; fi
+expect_status 3 "a box too wide for statement 5 is not proven" \
+    "$tool" certify $cb --set "K11=[0.2,0.8],$cr" --digits 30 -o "$tmp/wide.json"
+expect_text "not proven: the ball of m does not exclude 0 at 129 bits over the box; split the box" \
+    "the wide box says to split it"
+zb="--fix A=1,B=1,C=17/10 --ansatz gamma3=0 --branch 3caf75c9d89a052a"
+zs="s1=13/32,s2=-13/32,k3=1/4,K23=-1/32,K33=-1/8,J11=-1/16,J12=31/32,J22=9/16,J33=-27/32,f=-25/32,h=-1/16"
+expect_status 1 "statement 3 refuses a degenerate point (K13 = 0)" \
+    "$tool" certify $zb --set "K13=0,$zs" --digits 30 -o "$tmp/deg3.json"
+expect_text "refused: statement 3 (every nonzero condition of the branch and the system is nonzero at the point) is disproven: the branch condition K13 != 0 vanishes at the point (exact)" \
+    "the degenerate point names statement 3 and K13 != 0"
+if [ -e "$tmp/deg3.json" ]; then fail "a degenerate point left a file"
+else pass "a degenerate point leaves no file"; fi
+expect_status 3 "a box so wide that a condition's ball contains 0" \
+    "$tool" certify $zb --set "K13=[-1,3],$zs" --digits 30
+expect_text "not proven: the ball of the branch condition K13 != 0 over the box contains 0 (at the midpoint it is nonzero); split the box" \
+    "the wide box names the condition"
+expect_status 3 "a box straddling the degenerate value K13 = 0" \
+    "$tool" certify $zb --set "K13=[-1/1000,1/500],$zs" --digits 30
+expect_text "3. every nonzero condition of the branch and the system is nonzero at the point: not proven" \
+    "the straddling box is not proven"
+expect_status 3 "a box of K13 away from 0 (statement 4: gamma2-odd there)" \
+    "$tool" certify $zb --set "K13=[1/2,1],$zs" --digits 30
+expect_text "3. every nonzero condition of the branch and the system is nonzero at the point: proven" \
+    "the box K13 in [1/2, 1] proves statement 3"
+expect_status 2 "a malformed interval is refused" \
+    "$tool" certify $cb --set "K11=[0.49,0.51,$cr" --digits 30 -o "$tmp/mal.json"
+expect_text "--set, column 5: unbalanced '['" "the malformed interval is named"
+expect_status 2 "an empty interval is refused" \
+    "$tool" certify $cb --set "K11=[0.51,0.49],$cr" --digits 30 -o "$tmp/mal.json"
+expect_text "the interval of K11 is empty" "the empty interval is named"
+if [ -e "$tmp/mal.json" ]; then fail "a malformed interval left a file"
+else pass "a malformed interval leaves no file"; fi
+sed 's/"hi": "51\/100"/"hi": "13\/25"/' "$tmp/box.json" >"$tmp/box1.json"
+expect_status 1 "recheck fails a box certificate with an end changed" \
+    "$tool" recheck "$tmp/box1.json"
+expect_text "box: K11 is not [49/100, 51/100]" "the changed end is named"
+sed '/"name": "T"/s/"mid": "3\./"mid": "4./' "$tmp/box.json" >"$tmp/box2.json"
+expect_status 1 "recheck fails a box certificate with T changed" \
+    "$tool" recheck "$tmp/box2.json"
+expect_text "statement 5, 'T'" "the changed T of the box is named"
+
 # sweeps: one certificate per line
 sweepargs="--fix A=1,B=1,C=17/10 --ansatz gamma3=1/3 --branch 4bcc03c18ef06ea0 --digits 30 --set K13=1/3,K23=0,K33=1/5,J11=1/7,J13=0,J23=0,J33=1/3,h=2"
 expect_status 0 "certify a grid sweep" "$tool" certify $sweepargs \
@@ -234,6 +290,11 @@ expect_status 2 "a bad points file" "$tool" certify $sweepargs \
 expect_text "sweep-points.txt:2: expected NAME=VALUE" "bad points file: line named"
 if [ -e "$tmp/never.jsonl" ]; then fail "a failed sweep left an output file"
 else pass "a failed sweep writes no output"; fi
+printf 'K11=[0.49,0.51],f=1/2\n' >"$tmp/boxpoints.txt"
+expect_status 0 "a points file with a box" "$tool" certify $sweepargs \
+    --points "$tmp/boxpoints.txt" -o "$tmp/boxsweep.jsonl"
+if grep -q '"box": {     "K11": {"lo": "49/100", "hi": "51/100"}' "$tmp/boxsweep.jsonl"; then
+    pass "sweep: the box is in the certificate"; else fail "sweep: no box"; fi
 expect_status 2 "a bad shard" "$tool" certify $sweepargs --grid K11=0:1:2,f=1:1:1 --shard 4/3
 
 # ------------------------------------------------------------------

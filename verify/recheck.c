@@ -57,7 +57,8 @@ static int problem(const char * path, long line, const char * what)
 
 /* Compares one stated ball (JSON object e) with the recomputed one. */
 static int check_ball(const vfy_json_struct * e, const orb_cert_ball_struct
-                      * b, slong digits, const char * path, slong k)
+                      * b, slong digits, int box, const char * path,
+                      slong k)
 {
     const vfy_json_struct * nm = vfy_json_get(e, "name"),
         * ex = vfy_json_get(e, "exact"), * mid = vfy_json_get(e, "mid"),
@@ -107,16 +108,64 @@ static int check_ball(const vfy_json_struct * e, const orb_cert_ball_struct
         free(m2);
         free(r2);
     }
-    if (!bad && (!arb_overlaps(a, b->ball) || !arb_contains(a, b->ball)
-                 || !arb_contains(dec, b->ball)))
+    if (!bad && !box && (!arb_overlaps(a, b->ball)
+                         || !arb_contains(a, b->ball)
+                         || !arb_contains(dec, b->ball)))
         bad = 1, snprintf(msg, sizeof(msg), "statement %ld, '%.200s': the"
                           " stated ball does not contain the value"
                           " recomputed at twice the precision", (long) k + 1,
                           b->name);
+    /* over a box both enclose the same range: they must overlap */
+    if (!bad && box && (!arb_overlaps(a, b->ball)
+                        || !arb_overlaps(dec, b->ball)))
+        bad = 1, snprintf(msg, sizeof(msg), "statement %ld, '%.200s': the"
+                          " stated ball does not overlap the one recomputed"
+                          " over the box at twice the precision",
+                          (long) k + 1, b->name);
     free(txt);
     arb_clear(a);
     arb_clear(dec);
     return bad ? problem(path, e->line, msg) : 0;
+}
+
+/* Compares the stated box (absent or null for a point) with the one
+   read from the inputs. */
+static int check_box(const vfy_json_struct * bx, const orb_cert_t c,
+                     const char * path, long line)
+{
+    slong i;
+    char msg[300];
+    if (bx == NULL || bx->type == VFY_JSON_NULL)
+        return c->box == NULL ? 0 : problem(path, bx ? bx->line : line,
+                                             "the inputs give a box, the"
+                                             " certificate states none");
+    if (bx->type != VFY_JSON_OBJECT || c->box == NULL
+        || bx->n != c->box->n)
+        return problem(path, bx->line, "the box does not list the"
+                       " intervals of the inputs");
+    for (i = 0; i < c->nvars; i++)
+    {
+        const vfy_json_struct * e, * lo, * hi;
+        char * a, * b;
+        int bad;
+        if (!c->box->var[i])
+            continue;
+        e = vfy_json_get(bx, c->names[i]);
+        lo = vfy_json_get(e, "lo");
+        hi = vfy_json_get(e, "hi");
+        a = fmpq_get_str(NULL, 10, c->box->lo + i);
+        b = fmpq_get_str(NULL, 10, c->box->hi + i);
+        bad = lo == NULL || hi == NULL || lo->type != VFY_JSON_STRING
+              || hi->type != VFY_JSON_STRING || strcmp(lo->str, a)
+              || strcmp(hi->str, b);
+        snprintf(msg, sizeof(msg), "box: %s is not [%.100s, %.100s] (from"
+                 " the inputs)", c->names[i], a, b);
+        flint_free(a);
+        flint_free(b);
+        if (bad)
+            return problem(path, e ? e->line : bx->line, msg);
+    }
+    return 0;
 }
 
 /* K(m) by the AGM: pi / (2 agm(1, sqrt(1 - m))); 1 if the stated K
@@ -200,6 +249,7 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
     }
     c->in.digits = dg;
     c->in.prec = 2 * stated_prec;
+    c->sel_prec = stated_prec;      /* a box's samples as certify chose */
     if ((bad = orb_branch_find(m, d, res, &b, c->in.model, c->in.fix,
                                c->in.ansatz, c->in.branch, "recheck")) != 0)
     {
@@ -208,7 +258,7 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
     }
     vals = _fmpq_vec_init(d->sys->nvars + 1);
     given = calloc(d->sys->nvars + 1, sizeof(int));
-    if (orb_branch_values(vals, given, c->in.set, d->sys, b, "recheck")
+    if (orb_cert_values(c, vals, given, c->in.set, d->sys, b, "recheck")
         || orb_cert_point(c, b, d, vals, "recheck"))
         bad = 2;
     if (!bad)
@@ -237,6 +287,8 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
         }
         flint_free(q);
     }
+    if (!bad)
+        bad = check_box(vfy_json_get(j, "box"), c, path, j->line);
     sts = vfy_json_get(j, "statements");
     if (!bad && (sts == NULL || sts->type != VFY_JSON_ARRAY
                  || sts->n != ORB_CERT_NSTMT))
@@ -274,16 +326,23 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
             break;
         }
         for (i = 0; !bad && i < r->nballs; i++)
-            bad = check_ball(bl->kids + i, r->balls + i, dg, path, k);
+            bad = check_ball(bl->kids + i, r->balls + i, dg,
+                             c->box != NULL, path, k);
         nballs += r->nballs;
     }
     if (!bad && check_agm(c->st + 4, c->prec))
         bad = problem(path, sts->kids[4].line, "statement 5: K(m) differs"
                       " from pi/(2 agm(1, sqrt(1 - m)))");
-    if (!bad)
+    if (!bad && c->box == NULL)
         fprintf(out, "recheck %s: holds: hash, point (%ld values), 6"
                 " statuses and %ld balls reproduced at %ld bits\n", path,
                 (long) c->nvars, (long) nballs, (long) c->prec);
+    else if (!bad)
+        fprintf(out, "recheck %s: holds: hash, midpoint (%ld values), box"
+                " (%ld intervals), 6 statuses and %ld balls over the box"
+                " reproduced (overlapping) at %ld bits\n", path,
+                (long) c->nvars, (long) c->box->n, (long) nballs,
+                (long) c->prec);
     _fmpq_vec_clear(vals, d->sys->nvars + 1);
     free(given);
     orb_solve_result_clear(res);
