@@ -11,7 +11,8 @@ static void usage(FILE * fp)
     fprintf(fp,
 "usage: orbital compare [--paper FILE] [--points N] [--seed S] [-o FILE]\n"
 "Checks each printed condition (12)-(19) (default data/paper/conditions.txt)\n"
-"against the derived branches of gamma3 = c and writes a Markdown report\n"
+"against the derived branches of gamma3 = c, and the time solution (21)-(23)\n"
+"on the even family, and writes a Markdown report\n"
 "(to FILE, written whole or not at all, or to standard output).\n");
 }
 

@@ -16,7 +16,7 @@
 */
 #include <stdlib.h>
 #include <string.h>
-#include "compare_internal.h"
+#include "compare_time.h"
 
 /* Returns the equation number of an entry id ("14", "15.k1") or 0. */
 static int eq_number(const char * id)
@@ -136,9 +136,15 @@ int orb_compare_paper(FILE * out, const char * paper_file, long npoints,
         quartic[0] = '\0';
         bad = orb_cmp_quartic(quartic, 8192, fm, nf, fnames,
                                   nfree, vals, npoints, seed, err);
+        char * time_text = malloc(ORB_CMP_TIME_LEN);
+        time_text[0] = '\0';
+        if (!bad)
+            bad = orb_cmp_time(time_text, ORB_CMP_TIME_LEN, p, D, fnames,
+                               nfree, vals, npoints, seed, err);
         if (!bad)
             orb_cmp_report(out, p, fm, fm2, nf, fix, nfix, npoints, seed,
-                           exact_msg, fix_text, quartic);
+                           exact_msg, fix_text, quartic, time_text);
+        free(time_text);
         free(quartic);
     }
     free(fix_text);

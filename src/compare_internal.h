@@ -79,12 +79,14 @@ int orb_cmp_quartic(char * out, size_t len, const orb_cmp_formula_struct * fm,
 
 /* Writes the Markdown report: fm the verdicts with the printed free
    parameters only, fm2 those with the nfix names fix[] also given their
-   printed values. */
+   printed values; time_text (or NULL) the section of compare_time.h,
+   whose blocks then leave the list of what is not compared. */
 void orb_cmp_report(FILE * out, const orb_paper_t p,
                     const orb_cmp_formula_struct * fm,
                     const orb_cmp_formula_struct * fm2, size_t nf,
                     const char * const * fix, size_t nfix,
                     long npoints, ulong seed, char msg[2][1024],
-                    const char * fix_text, const char * quartic_text);
+                    const char * fix_text, const char * quartic_text,
+                    const char * time_text);
 
 #endif

@@ -1,7 +1,7 @@
 /* compare_report.c: the comparison report in Markdown. */
 #include <stdlib.h>
 #include <string.h>
-#include "compare_internal.h"
+#include "compare_time.h"
 
 /* Writes s with '|' escaped (table cells). */
 static void cell(FILE * out, const char * s)
@@ -49,7 +49,8 @@ void orb_cmp_report(FILE * out, const orb_paper_t p,
                     const orb_cmp_formula_struct * fm2, size_t nf,
                     const char * const * fix, size_t nfix,
                     long npoints, ulong seed, char msg[2][1024],
-                    const char * fix_text, const char * quartic_text)
+                    const char * fix_text, const char * quartic_text,
+                    const char * time_text)
 {
     size_t i;
     fprintf(out, "# The printed conditions (12)-(19) against the derivation"
@@ -105,6 +106,8 @@ void orb_cmp_report(FILE * out, const orb_paper_t p,
                 " need W = W0(gamma1) + gamma2 W1(gamma1) with W1 = 0 and"
                 " W0 even, on the derived family (largest dimension, K23 ="
                 " 0).\n\n%s\n", quartic_text);
+    if (time_text != NULL)
+        fputs(time_text, out);
     fprintf(out, "## Not compared\n\n");
     for (i = 0; i < p->n; i++)
     {
@@ -114,7 +117,8 @@ void orb_cmp_report(FILE * out, const orb_paper_t p,
             fprintf(out, "- %s %s: unreadable in the transcription.\n",
                     e->id, e->eq);
         else if ((e->kind == ORB_PAPER_RELATION
-                  || e->kind == ORB_PAPER_CONDITION) && (q < 12 || q > 19))
+                  || e->kind == ORB_PAPER_CONDITION) && (q < 12 || q > 19)
+                 && (time_text == NULL || !orb_cmp_time_covers(e->id)))
             fprintf(out, "- %s %s: belongs to the time solution (21)-(23);"
                     " not compared yet.\n", e->id, e->eq);
     }

@@ -358,5 +358,19 @@ if [ -e "$tmp/never.c" ] || ls "$tmp"/never.c.tmp.* > /dev/null 2>&1; then
     fail "a refused emit left a file"
 else pass "a refused emit leaves no file"; fi
 
+# ------------------------------------------------------------------
+# the main job (make run) end to end, in a scratch directory with data/
+abstool=$(cd "$(dirname "$tool")" && pwd)/$(basename "$tool")
+mkdir -p "$tmp/job" && ln -s "$(pwd)/data" "$tmp/job/data"
+expect_status 0 "the main job, orbital run, on the paper's case" \
+    sh -c "cd '$tmp/job' && '$abstool' run"
+expect_text "All results as expected." "the main job: every result as expected"
+expect_text "all six statements proven at 30 digits" "the main job certifies its point"
+expect_text "ulps of the Arb reference" "the main job runs the emitted C"
+for f in comparison.md certificate.json solution.c; do
+    if [ -s "$tmp/job/out/$f" ]; then pass "the main job wrote out/$f"
+    else fail "the main job did not write out/$f"; fi
+done
+
 echo "pipeline: $((n - fails)) of $n checks pass"
 [ "$fails" -eq 0 ]
