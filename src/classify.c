@@ -88,8 +88,11 @@ int orb_model_set_point(orb_model_t m2, const orb_model_t m,
     for (i = 0; i < d->sys->nvars; i++)
     {
         int k = orb_param_index(d->sys->names[i]);
-        char * s = fmpq_get_str(NULL, 10, vals + i);
+        char * s;
         orb_err_t err;
+        if (k < 0)
+            continue;           /* an ansatz constant */
+        s = fmpq_get_str(NULL, 10, vals + i);
         orb_model_set(m2, orb_param_names[k], s, err);
         flint_free(s);
     }
@@ -97,20 +100,19 @@ int orb_model_set_point(orb_model_t m2, const orb_model_t m,
 }
 
 /* Returns 1 if every coefficient of p (in full_ctx), reduced on the
-   circle, vanishes on b: p is identically zero on the orbit there. */
+   orbit, vanishes on b: p is identically zero on the orbit there. */
 static int zero_on_orbit(const fmpq_mpoly_t p, const orb_branch_t b,
                          const orb_derived_t d)
 {
     orb_polysys_t S;
     fmpq_mpoly_t p0, p1;
     slong nu = d->sys->nvars;
-    slong cvar = d->c_known ? -1 : orb_polysys_var(d->sys, "c");
     int z;
 
     orb_polysys_init(S, nu, (const char * const *) d->sys->names);
     fmpq_mpoly_init(p0, d->full_ctx);
     fmpq_mpoly_init(p1, d->full_ctx);
-    orb_reduce_circle(p0, p1, p, cvar, d->c_value, d->full_ctx);
+    orb_reduce_orbit(p0, p1, p, d->g, d->full_ctx);
     orb_polysys_add_coeffs(S, p0, d->full_ctx, -1, "even part");
     orb_polysys_add_coeffs(S, p1, d->full_ctx, -1, "gamma2 part");
     z = orb_branch_check(b, S->eqs, S->neqs, S->ctx);
@@ -120,21 +122,51 @@ static int zero_on_orbit(const fmpq_mpoly_t p, const orb_branch_t b,
     return z;
 }
 
+/* Sets gc[0..d->g_deg] to the coefficients of g at the point vals of the
+   unknowns; returns 0, or 1 if they could not be evaluated. */
+static int g_at(double * gc, fmpq * gq, const orb_derived_t d,
+                const fmpq * vals)
+{
+    slong nu = d->sys->nvars, g1 = nu, k;
+    fmpq * pt = _fmpq_vec_init(nu + 2);
+    fmpq_mpoly_t co;
+    int bad = 0;
+    for (k = 0; k < nu; k++)
+        fmpq_set(pt + k, vals + k);
+    fmpq_mpoly_init(co, d->full_ctx);
+    for (k = 0; k <= d->g_deg && !bad; k++)
+    {
+        ulong e = k;
+        fmpq_mpoly_get_coeff_vars_ui(co, d->g, &g1, &e, 1, d->full_ctx);
+        bad = eval_point(gq + k, co, pt, d->full_ctx);
+        gc[k] = fmpq_get_d(gq + k);
+    }
+    fmpq_mpoly_clear(co, d->full_ctx);
+    _fmpq_vec_clear(pt, nu + 2);
+    return bad;
+}
+
 void orb_classify(orb_class_t cl, const orb_branch_t b,
                   const orb_derived_t d, const orb_model_t m,
                   slong nsamples, orb_rand_t r)
 {
     slong nu = d->sys->nvars, s, positive = 0, moving = 0;
     fmpq * vals = _fmpq_vec_init(nu > 0 ? nu : 1);
+    fmpq * gq = _fmpq_vec_init(d->g_deg + 1);
+    double * gc = malloc(sizeof(double) * (d->g_deg + 1));
     double worst = 0.0;
+    slong noarc = 0;
 
     if (zero_on_orbit(d->W, b, d))
     {
         cl->kind = ORB_CLASS_EQUILIBRIA;
         snprintf(cl->reason, sizeof(cl->reason), "U + h vanishes"
                  " identically on the orbit (proven): gamma1 cannot move,"
-                 " the circle is a set of equilibria");
+                 " the %s is a set of equilibria", d->g_deg == 0 ? "circle"
+                 : "orbit");
         _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
+        _fmpq_vec_clear(gq, d->g_deg + 1);
+        free(gc);
         return;
     }
     if (b->tri->len > 0)
@@ -143,6 +175,8 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
         snprintf(cl->reason, sizeof(cl->reason), "triangular relations:"
                  " no rational point constructed, not sampled");
         _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
+        _fmpq_vec_clear(gq, d->g_deg + 1);
+        free(gc);
         return;
     }
     cl->kind = ORB_CLASS_NONPHYSICAL;
@@ -151,7 +185,7 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
         orb_model_t m2;
         vfy_system_t sys;
         orb_err_t err;
-        double drift, g1, c, f, h;
+        double drift, g1, f, h;
         int st;
         if (orb_branch_point(vals, NULL, b,
                              (const char * const *) d->sys->names,
@@ -163,8 +197,9 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
         if (fmpq_sgn(m2->value + ORB_P_A) <= 0
             || fmpq_sgn(m2->value + ORB_P_B) <= 0
             || fmpq_sgn(m2->value + ORB_P_C) <= 0
-            || fmpq_cmp_si(m2->value + ORB_P_CC, 1) >= 0
-            || fmpq_cmp_si(m2->value + ORB_P_CC, -1) <= 0)
+            || g_at(gc, gq, d, vals)
+            || (d->g_deg == 0 && (fmpq_cmp_si(gq, 1) >= 0
+                                  || fmpq_cmp_si(gq, -1) <= 0)))
         {
             orb_model_clear(m2);
             continue;
@@ -172,11 +207,17 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
         positive++;
         vfy_system_init(sys);
         st = orb_model_get_system(sys, m2, err);
-        c = fmpq_get_d(m2->value + ORB_P_CC);
         f = fmpq_get_d(m2->value + ORB_P_F);
         h = fmpq_get_d(m2->value + ORB_P_H);
-        if (st == 0 && vfy_circle_drift(&drift, &g1, sys, c, f, h, 30.0)
-            == 0)
+        if (st == 0 && d->g_deg == 0)
+            st = vfy_circle_drift(&drift, &g1, sys, gc[0], f, h, 30.0);
+        else if (st == 0)
+            st = orb_orbit_drift(&drift, &g1, sys, gc, d->g_deg, f, h,
+                                 30.0);
+        else
+            st = -1;
+        noarc += (st == 3);
+        if (st == 0)
         {
             moving++;
             worst = fmax(worst, drift);
@@ -198,7 +239,8 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
     if (cl->kind == ORB_CLASS_GENUINE)
         snprintf(cl->reason, sizeof(cl->reason), "real motion at a sample"
                  " point: (1) integrated over t in [0, 30] keeps |gamma3 -"
-                 " c| <= %.1e", cl->drift);
+                 " %s| <= %.1e", d->g_deg == 0 ? "c" : "g(gamma1)",
+                 cl->drift);
     else if (moving > 0)
     {
         cl->kind = ORB_CLASS_DRIFT;
@@ -206,16 +248,27 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
                  " sample points, but gamma3 drifts from c (up to %.1e)",
                  (long) moving, worst);
     }
+    else if (positive > 0 && noarc == positive)
+    {
+        cl->kind = ORB_CLASS_NOARC;
+        snprintf(cl->reason, sizeof(cl->reason), "the orbit gamma3 ="
+                 " g(gamma1) has no arc on the sphere at %ld sample points"
+                 " (empty, or a point: a permanent rotation at most):"
+                 " evidence, not proof", (long) positive);
+    }
     else if (positive > 0)
     {
         cl->kind = ORB_CLASS_NOMOTION;
         snprintf(cl->reason, sizeof(cl->reason), "no real motion at %ld"
                  " sample points with A, B, C > 0 (gamma1dot^2 <= 0 on the"
-                 " whole circle): evidence, not proof", (long) positive);
+                 " whole %s): evidence, not proof", (long) positive,
+                 d->g_deg == 0 ? "circle" : "orbit");
     }
     else
         snprintf(cl->reason, sizeof(cl->reason), "A, B, C not all positive"
                  " (or |c| >= 1) at each of %ld sample points: evidence,"
                  " not proof", (long) cl->samples);
     _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
+    _fmpq_vec_clear(gq, d->g_deg + 1);
+    free(gc);
 }

@@ -48,6 +48,8 @@ typedef orb_class_struct orb_class_t[1];
 void orb_class_init(orb_class_t cl, slong nvars);
 void orb_class_clear(orb_class_t cl);
 
+#define ORB_CLASS_NOARC      6  /* the orbit has no arc on the sphere */
+
 /* Classifies the branch b of d's generic system, for the model m (which
    gives the values of the parameters that are not unknowns): exactly, U +
    h vanishing identically on the orbit; then by up to nsamples random
@@ -58,7 +60,33 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
                   const orb_derived_t d, const orb_model_t m,
                   slong nsamples, orb_rand_t r);
 
-/* Sets m2 to m with the unknowns of d given the values vals; returns 0. */
+/* Returns g(x) for g = gc[0] + gc[1] x + ... + gc[deg] x^deg. */
+double orb_orbit_g(const double * gc, slong deg, double x);
+
+/* Sets y to the state on the orbit gamma3 = g(gamma1) (g as above) at
+   gamma1 = g1, with the sign s2 of gamma2 and the sign sv of gamma1dot,
+   that has cyclic constant f and energy h: omega = psidot gamma +
+   gamma1dot (T x gamma), T = (1, -(g1 + g g')/gamma2, g') the tangent, so
+   that the Poisson equations of (1) hold; psidot from f, gamma1dot^2 from
+   h.  Returns 0, or 1 if gamma1dot^2 <= 0 there or the point is off the
+   sphere.  For a constant g this is the state of vfy_circle_state. */
+int orb_orbit_state(double y[6], const vfy_system_t sys, const double * gc,
+                    slong deg, double g1, int s2, int sv, double f,
+                    double h);
+
+/* Looks for a real motion on gamma3 = g(gamma1) with constants f, h
+   (gamma1 scanned over (-1, 1) for the largest gamma1dot^2), integrates
+   (1) over [0, tmax] and sets *drift to max |gamma3 - g(gamma1)| over 400
+   sample times, *g1 to the starting gamma1.  Returns 0; 1 if the orbit has
+   an arc on the sphere but no point of it has gamma1dot^2 > 0; 2 if the
+   integrator failed; 3 if no scanned gamma1 has 1 - gamma1^2 - g^2 > 0
+   (the orbit is empty or a point, as far as the scan sees). */
+int orb_orbit_drift(double * drift, double * g1, const vfy_system_t sys,
+                    const double * gc, slong deg, double f, double h,
+                    double tmax);
+
+/* Sets m2 to m with the unknowns of d given the values vals (those that
+   are model parameters; ansatz constants are not); returns 0. */
 int orb_model_set_point(orb_model_t m2, const orb_model_t m,
                         const orb_derived_t d, const fmpq * vals);
 

@@ -7,15 +7,18 @@
 static void usage(FILE * fp)
 {
     fprintf(fp,
-"usage: orbital derive --ansatz 'gamma3 = c' [--model FILE]\n"
+"usage: orbital derive --ansatz 'gamma3 = P(gamma1)' [--model FILE]\n"
 "                      [--set NAME=VALUE,...] [--json | --latex]\n"
 "                      [--circulating]\n"
-"Substitutes the ansatz into (5), clears denominators, reduces gamma2 on\n"
-"the circle and prints the coefficient system in the unknown parameters:\n"
+"Substitutes the ansatz gamma3 = P(gamma1) (P a polynomial whose\n"
+"coefficients are numbers or named constants: gamma3 = c, gamma3 = 1/3,\n"
+"gamma3 = c0 + c1*gamma1) into (5), clears denominators, reduces gamma2\n"
+"on the orbit and prints the coefficient system in the unknown\n"
+"parameters and constants (--set gives constants values too):\n"
 "each equation with its origin, total degree and number of terms, and\n"
 "the non-degeneracy conditions.  --json adds the polynomials.\n"
 "--circulating also derives the system of motions round the whole circle\n"
-"(the perfect-square case; see doc/ansatz-circle.md).\n");
+"(the perfect-square case; see doc/ansatz-circle.md), for a constant P.\n");
 }
 
 static void print_json(const orb_derived_t d, const char * ansatz,
@@ -106,7 +109,11 @@ static void print_text(const orb_derived_t d, const char * ansatz,
     printf("\n  not identically zero on the orbit:");
     for (i = 0; i < d->norbit; i++)
         printf("%s %s", i ? "," : "", d->orbit[i].name);
-    if (d->circ->neqs == 0)
+    if (d->circ->neqs == 0 && d->g_deg > 0)
+        printf("\n  circulating case (rho*2D(U+h) a perfect square on the"
+               " orbit): not derived\n    (derived for a constant g"
+               " only)\n");
+    else if (d->circ->neqs == 0)
         printf("\n  circulating case (lambda1*2D(U+h) a perfect square on"
                " the orbit): not derived\n    (--circulating derives it)\n");
     else
@@ -121,9 +128,11 @@ int orb_cmd_derive(int argc, char ** argv)
     const char * file = NULL, * set = NULL, * ansatz = NULL;
     int json = 0, latex = 0, flags = 0, i, bad;
     orb_model_t m;
+    orb_ansatz_t a;
     orb_derived_t d;
     orb_err_t err;
 
+    err->msg[0] = '\0';
     for (i = 1; i < argc; i++)
     {
         const char * a = argv[i];
@@ -170,18 +179,27 @@ int orb_cmd_derive(int argc, char ** argv)
         return 2;
     }
     orb_model_init(m);
-    if (cli_model(m, file, set))
+    orb_ansatz_init(a);
+    if (orb_ansatz_parse_poly(a, ansatz, err) || cli_model(m, file, NULL)
+        || (set != NULL && orb_ansatz_set_list(a, m, set, err))
+        || orb_ansatz_bind(a, m, err))
     {
+        if (err->msg[0])
+            fprintf(stderr, "orbital: %s\n", err->msg);
+        orb_ansatz_clear(a);
         orb_model_clear(m);
         return 2;
     }
-    if (orb_ansatz_parse(m, ansatz, err))
+    if ((flags & ORB_DERIVE_CIRCULATING) && a->degree > 0)
     {
-        fprintf(stderr, "orbital: %s\n", err->msg);
+        fprintf(stderr, "orbital: derive: --circulating: the perfect-square"
+                " case is derived for gamma3 = constant only, not for"
+                " gamma3 = %s (doc/ansatz.md)\n", a->rhs);
+        orb_ansatz_clear(a);
         orb_model_clear(m);
         return 2;
     }
-    bad = orb_derive_circle(d, m, flags, err);
+    bad = orb_derive(d, m, a, flags, err);
     if (bad)
         fprintf(stderr, "orbital: %s\n", err->msg);
     else
@@ -192,6 +210,7 @@ int orb_cmd_derive(int argc, char ** argv)
             print_text(d, ansatz, m, latex);
         orb_derived_clear(d);
     }
+    orb_ansatz_clear(a);
     orb_model_clear(m);
     return bad ? 1 : 0;
 }

@@ -9,15 +9,17 @@
 static void usage(FILE * fp)
 {
     fprintf(fp,
-"usage: orbital solve --ansatz 'gamma3 = c' [--model FILE]\n"
+"usage: orbital solve --ansatz 'gamma3 = P(gamma1)' [--model FILE]\n"
 "                     [--set NAME=VALUE,...] [--json] [--samples N]\n"
 "                     [--seed S] [--no-direct] [--normalise]\n"
 "                     [--circulating]\n"
 "Derives the coefficient system of the ansatz, splits it into branches\n"
 "(every family of solutions, special ones included), checks each branch\n"
 "by exact back-substitution into the system and into the equations of\n"
-"the direct route from (1), and classifies it by sampling: a real motion\n"
-"confirmed by integrating (1), or the reason why not.\n"
+"the direct route from (1) (for gamma3 = c), and classifies it by\n"
+"sampling: a real motion confirmed by integrating (1), or the reason why\n"
+"not.  The ansatz is as for derive (doc/ansatz.md); --set gives values to\n"
+"its constants too.\n"
 "When A = B (both given, equal) the body frame may be turned about the\n"
 "axis of symmetry: --normalise solves modulo that turn, with K23 = 0 (the\n"
 "turn by theta = atan2(K23, K13) maps every member onto one with K23 = 0;\n"
@@ -38,7 +40,7 @@ static double now_ms(void)
 static const char * const class_name[] =
 {
     "genuine", "equilibria", "non-physical", "no real motion",
-    "drifts", "not sampled"
+    "drifts", "not sampled", "no arc"
 };
 
 /* Prints branch b in text or JSON. */
@@ -198,6 +200,7 @@ int orb_cmd_solve(int argc, char ** argv)
     int json = 0, use_direct = 1, normalise = 0, circ = 0, i, bad = 0, st;
     long samples = 40, seed = 1;
     orb_model_t m;
+    orb_ansatz_t a;
     orb_derived_t d;
     orb_err_t err;
     orb_solve_result_t res;
@@ -254,13 +257,30 @@ int orb_cmd_solve(int argc, char ** argv)
         return 2;
     }
     orb_model_init(m);
-    if (cli_model(m, file, set) || orb_ansatz_parse(m, ansatz, err))
+    orb_ansatz_init(a);
+    err->msg[0] = '\0';
+    if (orb_ansatz_parse_poly(a, ansatz, err) || cli_model(m, file, NULL)
+        || (set != NULL && orb_ansatz_set_list(a, m, set, err))
+        || orb_ansatz_bind(a, m, err))
     {
-        if (ansatz != NULL && err->msg[0])
+        if (err->msg[0])
             fprintf(stderr, "orbital: %s\n", err->msg);
+        orb_ansatz_clear(a);
         orb_model_clear(m);
         return 2;
     }
+    if (circ && a->degree > 0)
+    {
+        fprintf(stderr, "orbital: solve: --circulating: the perfect-square"
+                " case is derived for gamma3 = constant only, not for"
+                " gamma3 = %s (doc/ansatz.md)\n", a->rhs);
+        orb_ansatz_clear(a);
+        orb_model_clear(m);
+        return 2;
+    }
+    /* the direct route from (1) is derived for the circle gamma3 = c */
+    if (strcmp(a->rhs, "c") != 0)
+        use_direct = 0;
     if (normalise)
     {
         if (!m->known[ORB_P_A] || !m->known[ORB_P_B]
@@ -268,6 +288,7 @@ int orb_cmd_solve(int argc, char ** argv)
         {
             fprintf(stderr, "orbital: solve: --normalise needs A = B given"
                     " (--set A=...,B=... with equal values)\n");
+            orb_ansatz_clear(a);
             orb_model_clear(m);
             return 2;
         }
@@ -275,14 +296,16 @@ int orb_cmd_solve(int argc, char ** argv)
         {
             fprintf(stderr, "orbital: solve: --normalise sets K23 = 0, but"
                     " K23 is given as %s\n", m->text[ORB_P_K23]);
+            orb_ansatz_clear(a);
             orb_model_clear(m);
             return 2;
         }
         orb_model_set(m, "K23", "0", err);
     }
-    if (orb_derive_circle(d, m, circ ? ORB_DERIVE_CIRCULATING : 0, err))
+    if (orb_derive(d, m, a, circ ? ORB_DERIVE_CIRCULATING : 0, err))
     {
         fprintf(stderr, "orbital: %s\n", err->msg);
+        orb_ansatz_clear(a);
         orb_model_clear(m);
         return 1;
     }
@@ -328,6 +351,9 @@ int orb_cmd_solve(int argc, char ** argv)
                st == ORB_SOLVE_COMPLETE ? "complete" : "INCOMPLETE",
                (long) res->len, (long) res->steps, (long) res->nredundant,
                t1 - t0, t2 - t1);
+    if (!json && strcmp(a->rhs, "c") != 0)
+        printf("  the direct route from (1) is derived for gamma3 = c only:"
+               " not applied to gamma3 = %s\n\n", a->rhs);
     if (!json && normalise)
         printf("  modulo the turn about the axis of symmetry (A = B):"
                " normalised by K23 = 0;\n  a member with (K13, K23) is"
@@ -357,6 +383,7 @@ int orb_cmd_solve(int argc, char ** argv)
         orb_polysys_clear(D);
     orb_solve_result_clear(res);
     orb_derived_clear(d);
+    orb_ansatz_clear(a);
     orb_model_clear(m);
     return (bad || st != ORB_SOLVE_COMPLETE) ? 1 : 0;
 }

@@ -23,29 +23,84 @@ typedef struct
 }
 orb_orbit_cond_struct;
 
-/* The derivation for the ansatz gamma3 = c.
+/* An ansatz gamma3 = g(gamma1): g a polynomial in gamma1 whose
+   coefficients are polynomials over Q in named constants (gamma3 = c,
+   gamma3 = 1/3, gamma3 = c0 + c1*gamma1 + c2*gamma1^2, ...).  The
+   constants become unknowns of the system unless given a value; a
+   constant called c is the model's parameter c (its value, if given,
+   comes from the model), so that gamma3 = c is the circle of
+   doc/ansatz-circle.md. */
+typedef struct
+{
+    char * rhs;             /* the right side as given, trimmed */
+    size_t rhs_col;         /* its 1-based column in the ansatz text */
+    slong nconst;           /* constants, in order of first appearance */
+    char ** names;
+    int * known;            /* a value given by orb_ansatz_set_list */
+    fmpq * value;
+    slong degree;           /* degree of g in gamma1 as written */
+    int is_number;          /* the right side is a number (in number) */
+    fmpq_t number;
+}
+orb_ansatz_struct;
+typedef orb_ansatz_struct orb_ansatz_t[1];
 
-   On the orbit (gamma3 = c, gamma3' = gamma3'' = 0) equation (5) reads
-       Pn/Pd + sigma sqrt(R) F = 0,   R = lambda1^3 / (D^2 W),
-   with W = 2 D (U + h) a polynomial and sigma = sign(gamma2 gamma1dot).
+void orb_ansatz_init(orb_ansatz_t a);
+void orb_ansatz_clear(orb_ansatz_t a);
+
+/* Sets a to the ansatz text "gamma3 = P".  Refuses, with err naming the
+   1-based column: another left side, a function, gamma2 or gamma3 (or a
+   symbol of (5)) on the right, a model parameter other than c used as a
+   constant, a division by anything but a number, a power other than a
+   non-negative integer, a zero denominator, a syntax error.  Returns 0 or
+   1. */
+int orb_ansatz_parse_poly(orb_ansatz_t a, const char * text, orb_err_t err);
+
+/* Sets a to gamma3 = c (the constant c, value from the model if given). */
+void orb_ansatz_set_circle(orb_ansatz_t a);
+
+/* Returns the index of the constant called name in a, or -1. */
+slong orb_ansatz_const_index(const orb_ansatz_t a, const char * name);
+
+/* Applies a --set list: a name that is a constant of a (and not a model
+   parameter) gives that constant a value, every other name goes to m
+   (orb_model_set).  Errors name the column in the list.  Returns 0 or 1
+   with err set. */
+int orb_ansatz_set_list(orb_ansatz_t a, orb_model_t m, const char * list,
+                        orb_err_t err);
+
+/* If the right side of a is a number, sets the model's c to it and a to
+   gamma3 = c (as orb_ansatz_parse did); else does nothing.  Returns 0, or
+   1 with err set. */
+int orb_ansatz_bind(orb_ansatz_t a, orb_model_t m, orb_err_t err);
+
+/* The derivation for an ansatz gamma3 = g(gamma1) (doc/ansatz.md; the
+   circle gamma3 = c in doc/ansatz-circle.md is the case deg g = 0).
+
+   On the orbit (gamma3 = g, gamma3' = g', gamma3'' = g'') equation (5)
+   reads
+       Pn/Pd + sigma sqrt(R) F = 0,   R = rho^3 / (D^2 W),
+   with W = 2 D (U + h) a polynomial, rho = lambda1 + 2 g' lambda2 +
+   g'^2 lambda3 (= lambda1 on a circle) and sigma = sign(gamma2 gamma1dot).
    Generic split: sqrt(R) is not a rational function on the orbit unless
-   lambda1 W is a perfect square there; when it is not, Pn = 0 and F = 0
+   rho W is a perfect square there; when it is not, Pn = 0 and F = 0
    separately (a rational expression equal to sigma F sqrt(R) forces
    F = 0 when sqrt(R) is irrational).  Reducing gamma2^2 = 1 - gamma1^2 -
-   c^2 gives Pn = P0 + gamma2 P1, F = F0 + gamma2 F1 with P0, P1, F0, F1
+   g^2 gives Pn = P0 + gamma2 P1, F = F0 + gamma2 F1 with P0, P1, F0, F1
    polynomials in gamma1; since gamma2 is not a rational function of
-   gamma1 on the circle, each of the four vanishes identically, i.e. every
-   coefficient of every power of gamma1 vanishes.  Those coefficients are
-   the equations of sys.
+   gamma1 on a real arc of the orbit (1 - gamma1^2 - g^2 has a negative
+   leading coefficient, so it is no square), each of the four vanishes
+   identically, i.e. every coefficient of every power of gamma1 vanishes.
+   Those coefficients are the equations of sys.
 
-   The circulating case.  On a motion that goes round the whole circle,
-   gamma2 gamma1dot keeps its sign, so sigma is constant; then the split is
-   not forced where lambda1 W is the square of a polynomial
-   S = r0 + r1 g1 + r2 g1^2 + r3 g1^3 + gamma2 (t0 + t1 g1 + t2 g1^2) on
-   the circle (degree 3 suffices: lambda1 W has degree 6), and (5) becomes
-   the single identity  Pn D W + Pd lambda1 S F = 0  (the sign of S absorbs
-   sigma).  circ holds, in the unknowns plus r0..r3, t0..t2, the
-   coefficients of that identity and of S^2 - lambda1 W, reduced on the
+   The circulating case (g constant only).  On a motion that goes round
+   the whole circle, gamma2 gamma1dot keeps its sign, so sigma is
+   constant; then the split is not forced where lambda1 W is the square of
+   a polynomial S = r0 + r1 g1 + r2 g1^2 + r3 g1^3 + gamma2 (t0 + t1 g1 +
+   t2 g1^2) on the circle (degree 3 suffices: lambda1 W has degree 6), and
+   (5) becomes the single identity  Pn D W + Pd lambda1 S F = 0  (the sign
+   of S absorbs sigma).  circ holds, in the unknowns plus r0..r3, t0..t2,
+   the coefficients of that identity and of S^2 - lambda1 W, reduced on the
    circle.  Lagrange's regular precession lies here and not in sys. */
 typedef struct
 {
@@ -54,13 +109,20 @@ typedef struct
     orb_polysys_t circ;         /* the circulating case, see below */
     fmpq_mpoly_ctx_t full_ctx;  /* unknowns, then gamma1, gamma2 */
     fmpq_mpoly_t P, Pd, F;      /* Pn, Pd and F (numerator) */
-    fmpq_mpoly_t D, W, lambda1, lambda1W;  /* W = 2D(U + h) */
+    fmpq_mpoly_t D, W, lambda1, lambda1W;  /* W = 2D(U + h); lambda1
+                                   holds rho on the orbit (lambda1 itself
+                                   when g is constant) */
     slong norbit;
     orb_orbit_cond_struct * orbit;  /* factors cleared: nonzero on orbit */
-    int c_known;                /* c has a value (then in c_value) */
+    int c_known;                /* g is a number (then in c_value) */
     fmpq_t c_value;
     double build_ms, split_ms;  /* time to build (5) and substitute;
                                    time to clear, reduce and split */
+    fmpq_mpoly_t g;             /* the orbit gamma3 = g, in full_ctx (free
+                                   of gamma2), known constants by value */
+    slong g_deg;                /* degree of g in gamma1 (0: a circle) */
+    slong nmodel;               /* the unknowns 0..nmodel-1 are the
+                                   model's, the others ansatz constants */
 }
 orb_derived_struct;
 typedef orb_derived_struct orb_derived_t[1];
@@ -68,14 +130,36 @@ typedef orb_derived_struct orb_derived_t[1];
 #define ORB_DERIVE_CIRCULATING 1   /* also fill d->circ */
 
 /* Derives the coefficient system of gamma3 = c for the model m (c and
-   every parameter without a value are unknowns); with flags containing
+   every parameter without a value are unknowns): orb_derive with the
+   ansatz of orb_ansatz_set_circle.  With flags containing
    ORB_DERIVE_CIRCULATING also the circulating system (costly when many
    parameters are symbolic), else d->circ has no equations.  Returns 0, or
    1 with err set (for example c^2 = 1 given, or a zero moment of
    inertia). */
 int orb_derive_circle(orb_derived_t d, const orb_model_t m, int flags,
                       orb_err_t err);
+/* Derives the coefficient system of the ansatz a for the model m: the
+   parameters without a value and the constants of a without one are the
+   unknowns (the model's first, in the order of orb_derive_circle, then
+   the constants in order of first appearance).  Records the moments of
+   inertia and, when g has degree <= 1 in gamma1 (g = a0 + a1 gamma1),
+   1 + a1^2 - a0^2 as parameter conditions (where it vanishes the plane
+   gamma3 = g touches the sphere: the orbit is a point); refuses given
+   values that leave no such circle.  ORB_DERIVE_CIRCULATING is refused for
+   a g that is not constant.  Returns 0, or 1 with err set. */
+int orb_derive(orb_derived_t d, const orb_model_t m, const orb_ansatz_t a,
+               int flags, orb_err_t err);
 void orb_derived_clear(orb_derived_t d);
+
+/* Internal: fills d->circ (the circulating case) for a constant g. */
+void _orb_derive_circulating(orb_derived_t d);
+
+/* Reduces p (in ctx, variables: unknowns..., gamma1, gamma2) modulo
+   gamma2^2 = 1 - gamma1^2 - g^2, g in ctx free of gamma2: sets p0, p1
+   with p = p0 + gamma2 p1, both free of gamma2. */
+void orb_reduce_orbit(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
+                      const fmpq_mpoly_t p, const fmpq_mpoly_t g,
+                      const fmpq_mpoly_ctx_t ctx);
 
 /* Reduces p (in full_ctx, variables: unknowns..., gamma1, gamma2) modulo
    gamma2^2 = 1 - gamma1^2 - c^2 (c a variable of index cvar, or the value
@@ -93,8 +177,9 @@ slong orb_polysys_add_coeffs(orb_polysys_t S, const fmpq_mpoly_t p,
                              const fmpq_mpoly_ctx_t fctx, int parity,
                              const char * prefix);
 
-/* Parses an ansatz text; at present only "gamma3 = c" or "gamma3 = VALUE"
-   (a constant).  Sets m's c to VALUE in the second form.  Returns 0, or 1
+/* Parses an ansatz text for the jobs that handle the circle only:
+   "gamma3 = c" or "gamma3 = VALUE" (a constant); orb_ansatz_parse_poly
+   reads the general ansatz.  Sets m's c to VALUE in the second form.  Returns 0, or 1
    with err set naming the column. */
 int orb_ansatz_parse(orb_model_t m, const char * text, orb_err_t err);
 

@@ -1,42 +1,35 @@
-/* derive_reduce.c: reduction modulo the circle and ansatz parsing. */
+/* derive_reduce.c: reduction modulo the orbit, the coefficients in gamma1,
+   and the ansatz parsing of the jobs that handle the circle only. */
 #include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "derive.h"
 
-void orb_reduce_circle(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
-                       const fmpq_mpoly_t p, slong cvar, const fmpq_t cval,
-                       const fmpq_mpoly_ctx_t ctx)
+void orb_reduce_orbit(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
+                      const fmpq_mpoly_t p, const fmpq_mpoly_t g,
+                      const fmpq_mpoly_ctx_t ctx)
 {
     slong nv = ctx->zctx->minfo->nvars, g1 = nv - 2, g2 = nv - 1, i, len;
     ulong * e = malloc(sizeof(ulong) * nv);
-    fmpq_mpoly_t r, term, rp;
+    fmpq_mpoly_t r, term, rp, s0, s1;
     fmpq_t co;
 
     fmpq_mpoly_init(r, ctx);
     fmpq_mpoly_init(term, ctx);
     fmpq_mpoly_init(rp, ctx);
+    fmpq_mpoly_init(s0, ctx);
+    fmpq_mpoly_init(s1, ctx);
     fmpq_init(co);
-    /* r = 1 - gamma1^2 - c^2 */
+    /* r = 1 - gamma1^2 - g^2 */
     fmpq_mpoly_gen(r, g1, ctx);
     fmpq_mpoly_mul(r, r, r, ctx);
-    if (cvar >= 0)
-    {
-        fmpq_mpoly_gen(term, cvar, ctx);
-        fmpq_mpoly_mul(term, term, term, ctx);
-        fmpq_mpoly_add(r, r, term, ctx);
-    }
-    else
-    {
-        fmpq_mul(co, cval, cval);
-        fmpq_mpoly_add_fmpq(r, r, co, ctx);
-    }
+    fmpq_mpoly_mul(term, g, g, ctx);
+    fmpq_mpoly_add(r, r, term, ctx);
     fmpq_mpoly_neg(r, r, ctx);
     fmpq_mpoly_add_si(r, r, 1, ctx);
 
-    fmpq_mpoly_zero(p0, ctx);
-    fmpq_mpoly_zero(p1, ctx);
+    /* built in s0, s1 so that p0 or p1 may be p */
     len = fmpq_mpoly_length(p, ctx);
     for (i = 0; i < len; i++)
     {
@@ -51,15 +44,33 @@ void orb_reduce_circle(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
         fmpq_mpoly_pow_ui(rp, r, k / 2, ctx);
         fmpq_mpoly_mul(term, term, rp, ctx);
         if (k % 2 == 0)
-            fmpq_mpoly_add(p0, p0, term, ctx);
+            fmpq_mpoly_add(s0, s0, term, ctx);
         else
-            fmpq_mpoly_add(p1, p1, term, ctx);
+            fmpq_mpoly_add(s1, s1, term, ctx);
     }
+    fmpq_mpoly_swap(p0, s0, ctx);
+    fmpq_mpoly_swap(p1, s1, ctx);
     fmpq_clear(co);
     fmpq_mpoly_clear(r, ctx);
     fmpq_mpoly_clear(term, ctx);
     fmpq_mpoly_clear(rp, ctx);
+    fmpq_mpoly_clear(s0, ctx);
+    fmpq_mpoly_clear(s1, ctx);
     free(e);
+}
+
+void orb_reduce_circle(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
+                       const fmpq_mpoly_t p, slong cvar, const fmpq_t cval,
+                       const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_t g;
+    fmpq_mpoly_init(g, ctx);
+    if (cvar >= 0)
+        fmpq_mpoly_gen(g, cvar, ctx);
+    else
+        fmpq_mpoly_set_fmpq(g, cval, ctx);
+    orb_reduce_orbit(p0, p1, p, g, ctx);
+    fmpq_mpoly_clear(g, ctx);
 }
 
 slong orb_polysys_add_coeffs(orb_polysys_t S, const fmpq_mpoly_t p,

@@ -86,6 +86,43 @@ expect_status 2 "derive refuses another ansatz" \
     "$tool" derive --ansatz 'gamma2 = c'
 expect_text "column 1: expected 'gamma3 = ...'" "ansatz message"
 
+# the general ansatz gamma3 = P(gamma1) (doc/ansatz.md)
+expect_status 0 "derive, degree-1 ansatz, heavy gyrostat" \
+    "$tool" derive --ansatz 'gamma3 = c0 + c1*gamma1' \
+    --model data/models/heavy-gyrostat.model --set A=1,B=1,C=17/10
+expect_text "10 unknowns: s1 s2 s3 k1 k2 k3 f h c0 c1" "degree 1: constants after the model's unknowns"
+expect_text "nonzero: 1 + c1^2 - c0^2" "degree 1: the plane meets the sphere in a circle"
+"$tool" derive --ansatz 'gamma3 = c0 + c1*gamma1' --set A=1,B=1,C=17/10,c1=0 \
+    | sed 's/c0/c/g; s/ms/ms/' | grep -v " ms" >"$tmp/lin"
+"$tool" derive --ansatz 'gamma3 = c' --set A=1,B=1,C=17/10 | grep -v " ms" \
+    | sed 's/ansatz gamma3 = c,/ansatz gamma3 = c + c1*gamma1,/' >"$tmp/circ"
+if diff "$tmp/lin" "$tmp/circ" >/dev/null; then pass "degree 1 at c1 = 0 (--set) is gamma3 = c"
+else fail "degree 1 at c1 = 0 (--set) is gamma3 = c"; diff "$tmp/lin" "$tmp/circ" | head -5; fi
+expect_status 0 "solve, degree-1 ansatz, heavy gyrostat, A = B = C" \
+    "$tool" solve --ansatz 'gamma3 = c0 + c1*gamma1' \
+    --model data/models/heavy-gyrostat.model --set A=1,B=1,C=1
+expect_text "complete: 2 branches" "degree 1, A = B = C: two branches"
+expect_text "keeps |gamma3 - g(gamma1)| <=" "degree 1: a genuine motion off the circles gamma3 = c"
+expect_text "k1 = -k3*c1" "degree 1: k along the normal of the plane"
+expect_status 1 "derive refuses a plane that misses the sphere" \
+    "$tool" derive --ansatz 'gamma3 = 2 + 1/2*gamma1'
+expect_text "degenerate, 1 + (1/2)^2 - (2)^2 = -11/4" "plane message"
+expect_status 2 "derive refuses a function in the ansatz" \
+    "$tool" derive --ansatz 'gamma3 = c0 + sin(gamma1)'
+expect_text "column 15: unknown function 'sin'" "function message"
+expect_status 2 "derive refuses a non-polynomial ansatz" \
+    "$tool" derive --ansatz 'gamma3 = 1/(1 + gamma1)'
+expect_text "column 11: division by an expression" "non-polynomial message"
+expect_status 2 "derive refuses a model parameter as a constant" \
+    "$tool" derive --ansatz 'gamma3 = f*gamma1'
+expect_text "column 10: 'f' is a parameter of the model" "name clash message"
+expect_status 2 "derive refuses gamma3 on the right" \
+    "$tool" derive --ansatz 'gamma3 = gamma3^2'
+expect_text "column 10: gamma3 on the right side" "gamma3 on the right message"
+expect_status 2 "derive refuses --circulating for a non-constant g" \
+    "$tool" derive --ansatz 'gamma3 = c0 + c1*gamma1' --circulating
+expect_text "derived for gamma3 = constant only" "--circulating message"
+
 # the branches of gamma3 = c
 expect_status 0 "solve, A = B = 1, C = 17/10, c = 1/3" \
     "$tool" solve --ansatz 'gamma3 = 1/3' --set A=1,B=1,C=17/10

@@ -1,0 +1,149 @@
+/*
+    classify_orbit.c: motions on an orbit gamma3 = g(gamma1) of the sphere,
+    g a polynomial, from the integrals alone, and their check by
+    integrating (1).  The circle (verify/circle_motion.c) is the case of a
+    constant g; this file is its generalisation and does not use (5).
+*/
+#include <math.h>
+#include <stdlib.h>
+#include "classify.h"
+
+/* g(x) and g'(x) for g = gc[0] + gc[1] x + ... + gc[deg] x^deg. */
+static void g_eval(double * g, double * gp, const double * gc, slong deg,
+                   double x)
+{
+    slong k;
+    *g = 0.0;
+    *gp = 0.0;
+    for (k = deg; k >= 0; k--)
+    {
+        *gp = *gp * x + *g;
+        *g = *g * x + gc[k];
+    }
+}
+
+double orb_orbit_g(const double * gc, slong deg, double x)
+{
+    double g, gp;
+    g_eval(&g, &gp, gc, deg, x);
+    return g;
+}
+
+/* energy - h at the state with gamma1dot = v: omega = psidot gamma +
+   v N1 with N1 = T x gamma (T the tangent per unit gamma1dot), psidot
+   from the cyclic constant (b = f - l.gamma). */
+static double energy_at(double w[3], const vfy_system_t sys,
+                        const double g[3], const double N1[3], double b,
+                        double D, double v, double h)
+{
+    double in[3], y[6], gIN = 0.0, psid;
+    int i;
+    for (i = 0; i < 3; i++)
+        gIN += g[i] * fmpq_get_d(sys->I + i) * N1[i];
+    psid = (b - v * gIN) / D;
+    for (i = 0; i < 3; i++)
+    {
+        w[i] = psid * g[i] + v * N1[i];
+        y[i] = g[i];
+        y[3 + i] = w[i];
+    }
+    vfy_integrals_d(in, sys, y);
+    return in[0] - h;
+}
+
+int orb_orbit_state(double y[6], const vfy_system_t sys, const double * gc,
+                    slong deg, double g1, int s2, int sv, double f,
+                    double h)
+{
+    double g[3], T[3], N1[3], w[3], g3, gp, r2, D = 0.0, lg = 0.0;
+    double e0, ep, em, a, v2, v;
+    int i, j;
+
+    g_eval(&g3, &gp, gc, deg, g1);
+    r2 = 1.0 - g1 * g1 - g3 * g3;
+    if (!(r2 > 0.0))
+        return 1;
+    g[0] = g1;
+    g[1] = (s2 < 0 ? -1.0 : 1.0) * sqrt(r2);
+    g[2] = g3;
+    /* d gamma/dt = gamma1dot T on the orbit (gamma.T = 0) */
+    T[0] = 1.0;
+    T[1] = -(g1 + g3 * gp) / g[1];
+    T[2] = gp;
+    /* gamma x (T x gamma) = T on the unit sphere: the Poisson equations
+       d gamma/dt = gamma x omega hold with omega = psidot gamma + v N1 */
+    for (i = 0; i < 3; i++)
+    {
+        int p = (i + 1) % 3, q = (i + 2) % 3;
+        N1[i] = T[p] * g[q] - T[q] * g[p];
+    }
+    for (i = 0; i < 3; i++)
+    {
+        double li = fmpq_get_d(sys->k + i);
+        for (j = 0; j < 3; j++)
+            li += fmpq_get_d(&sys->L[i][j]) * g[j];
+        lg += li * g[i];
+        D += fmpq_get_d(sys->I + i) * g[i] * g[i];
+    }
+    /* the energy at fixed cyclic constant is even in v: a v^2 + e0 */
+    e0 = energy_at(w, sys, g, N1, f - lg, D, 0.0, h);
+    ep = energy_at(w, sys, g, N1, f - lg, D, 1.0, h);
+    em = energy_at(w, sys, g, N1, f - lg, D, -1.0, h);
+    a = 0.5 * (ep + em) - e0;
+    if (!(a > 0.0) || fabs(ep - em) > 1e-9 * (fabs(ep) + fabs(em) + 1.0))
+        return 1;
+    v2 = -e0 / a;
+    if (!(v2 > 0.0))
+        return 1;
+    v = (sv < 0 ? -1.0 : 1.0) * sqrt(v2);
+    energy_at(w, sys, g, N1, f - lg, D, v, h);
+    for (i = 0; i < 3; i++)
+    {
+        y[i] = g[i];
+        y[3 + i] = w[i];
+    }
+    return 0;
+}
+
+int orb_orbit_drift(double * drift, double * g1, const vfy_system_t sys,
+                    const double * gc, slong deg, double f, double h,
+                    double tmax)
+{
+    enum { NSCAN = 399, NT = 400 };
+    double best = 0.0, bestg = 0.0, y0[6], * ts, * ys;
+    vfy_stats_t stats;
+    int i, found = 0, arc = 0, bad;
+
+    for (i = 1; i <= NSCAN; i++)
+    {
+        double g = 2.0 * i / (NSCAN + 1) - 1.0, y[6], v, g3;
+        g3 = orb_orbit_g(gc, deg, g);
+        if (1.0 - g * g - g3 * g3 > 0.0)
+            arc = 1;
+        if (orb_orbit_state(y, sys, gc, deg, g, 1, 1, f, h))
+            continue;
+        v = fabs(y[1] * y[5] - y[2] * y[4]);    /* |gamma1dot| */
+        if (!found || v > best)
+        {
+            best = v;
+            bestg = g;
+            found = 1;
+        }
+    }
+    if (!found)
+        return arc ? 1 : 3;
+    *g1 = bestg;
+    orb_orbit_state(y0, sys, gc, deg, bestg, 1, 1, f, h);
+    ts = malloc(sizeof(double) * NT);
+    ys = malloc(sizeof(double) * 6 * NT);
+    for (i = 0; i < NT; i++)
+        ts[i] = tmax * (i + 1) / NT;
+    bad = vfy_ode_d(ys, sys, y0, ts, NT, 1e-14, stats);
+    *drift = 0.0;
+    for (i = 0; i < NT && !bad; i++)
+        *drift = fmax(*drift, fabs(ys[6 * i + 2]
+                                   - orb_orbit_g(gc, deg, ys[6 * i])));
+    free(ts);
+    free(ys);
+    return bad ? 2 : 0;
+}

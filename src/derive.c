@@ -1,0 +1,301 @@
+/*
+    derive.c: the coefficient system of an ansatz gamma3 = g(gamma1).
+    derive.h and doc/ansatz.md explain why each split keeps every
+    solution; gamma3 = c (doc/ansatz-circle.md) is the case deg g = 0.
+*/
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include "derive_impl.h"
+
+/* GCC 12 at -O2 warns, wrongly, that the one-element FLINT arrays inside
+   orb_derived_struct are 8 bytes long when passed on. */
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12
+#pragma GCC diagnostic ignored "-Wstringop-overflow"
+#pragma GCC diagnostic ignored "-Wstringop-overread"
+#endif
+
+static double now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+static char * dup_str(const char * s)
+{
+    size_t n = strlen(s) + 1;
+    char * r = malloc(n);
+    memcpy(r, s, n);
+    return r;
+}
+
+/* Adds an orbit condition (copied). */
+static void add_orbit(orb_derived_t d, const char * name,
+                      const fmpq_mpoly_t p)
+{
+    d->orbit = realloc(d->orbit, sizeof(orb_orbit_cond_struct)
+                       * (d->norbit + 1));
+    d->orbit[d->norbit].name = dup_str(name);
+    fmpq_mpoly_init(d->orbit[d->norbit].poly, d->full_ctx);
+    fmpq_mpoly_set(d->orbit[d->norbit].poly, p, d->full_ctx);
+    d->norbit++;
+}
+
+/* Sets p to the polynomial of e in the variables of d->full_ctx. */
+static int to_full(fmpq_mpoly_t p, const sym_expr e, const sym_expr * vars,
+                   const orb_derived_t d, const char * what, orb_err_t err)
+{
+    if (sym_get_fmpq_mpoly(p, e, vars, d->full_ctx->zctx->minfo->nvars,
+                           d->full_ctx) != SYM_OK)
+        return orb_err_set(err, "%s is not polynomial: %s", what,
+                           sym_last_error());
+    return 0;
+}
+
+/* Sets N to 1 + a1^2 - a0^2 for g = a0 + a1 gamma1 (in full_ctx) and name
+   to its printed form ("1 - c^2" for g = c). */
+static void plane_condition(fmpq_mpoly_t N, char * name, size_t len,
+                            const orb_derived_t d, const char * const * nm)
+{
+    slong g1 = d->full_ctx->zctx->minfo->nvars - 2;
+    fmpq_mpoly_t a0, a1;
+    ulong e;
+    char * s0, * s1;
+    int p0, p1;
+    fmpq_mpoly_init(a0, d->full_ctx);
+    fmpq_mpoly_init(a1, d->full_ctx);
+    e = 0;
+    fmpq_mpoly_get_coeff_vars_ui(a0, d->g, &g1, &e, 1, d->full_ctx);
+    e = 1;
+    fmpq_mpoly_get_coeff_vars_ui(a1, d->g, &g1, &e, 1, d->full_ctx);
+    s0 = fmpq_mpoly_get_str_pretty(a0, (const char **) nm, d->full_ctx);
+    s1 = fmpq_mpoly_get_str_pretty(a1, (const char **) nm, d->full_ctx);
+    p0 = !fmpq_mpoly_is_gen(a0, -1, d->full_ctx);
+    p1 = !fmpq_mpoly_is_gen(a1, -1, d->full_ctx);
+    if (fmpq_mpoly_is_zero(a1, d->full_ctx))
+        snprintf(name, len, "1 - %s%s%s^2", p0 ? "(" : "", s0,
+                 p0 ? ")" : "");
+    else
+        snprintf(name, len, "1 + %s%s%s^2 - %s%s%s^2", p1 ? "(" : "", s1,
+                 p1 ? ")" : "", p0 ? "(" : "", s0, p0 ? ")" : "");
+    fmpq_mpoly_mul(N, a1, a1, d->full_ctx);
+    fmpq_mpoly_mul(a0, a0, a0, d->full_ctx);
+    fmpq_mpoly_sub(N, N, a0, d->full_ctx);
+    fmpq_mpoly_add_si(N, N, 1, d->full_ctx);
+    flint_free(s0);
+    flint_free(s1);
+    fmpq_mpoly_clear(a0, d->full_ctx);
+    fmpq_mpoly_clear(a1, d->full_ctx);
+}
+
+/* Records in S the parameter-only nonzero conditions: the moments of
+   inertia, and N (name) unless it is a number. */
+static void parameter_conditions(orb_polysys_t S, const orb_derived_t d,
+                                 const fmpq_mpoly_t N, const char * name)
+{
+    static const char * const abc[3] = { "A", "B", "C" };
+    slong nu = d->sys->nvars, i, v;
+    slong * map = malloc(sizeof(slong) * (nu + 2));
+    fmpq_mpoly_t p;
+    fmpq_mpoly_init(p, S->ctx);
+    for (i = 0; i < 3; i++)
+        if ((v = orb_polysys_var(S, abc[i])) >= 0)
+        {
+            fmpq_mpoly_gen(p, v, S->ctx);
+            orb_polysys_add_nonzero(S, p, abc[i]);
+        }
+    if (name != NULL && !fmpq_mpoly_is_fmpq(N, d->full_ctx))
+    {
+        for (i = 0; i < nu; i++)
+            map[i] = i;
+        map[nu] = map[nu + 1] = -1;
+        fmpq_mpoly_compose_fmpq_mpoly_gen(p, N, map, d->full_ctx, S->ctx);
+        orb_polysys_add_nonzero(S, p, name);
+    }
+    fmpq_mpoly_clear(p, S->ctx);
+    free(map);
+}
+
+/* The work of orb_derive. */
+static int derive(orb_derived_struct * d, const orb_model_t m,
+                  const orb_ansatz_t a, int flags, orb_err_t err)
+{
+    const char ** names = malloc(sizeof(char *) * (ORB_NPARAMS + 9
+                                                   + a->nconst));
+    slong nu, i;
+    sym_expr * vars, subv[3], subx[3];
+    sym_expr rat, fac, W, rho, Dx, Pn, Pd, Fn, Fd, hx;
+    orb_orbital_t eq;
+    fmpq_mpoly_t p0, p1, t, N;
+    fmpq_mpoly_factor_t fz;
+    double t0 = now_ms();
+    char nname[256];
+    xb_t b;
+    int bad = 0;
+
+    nu = _orb_derive_unknown_names(names, &i, m, a);
+    _orb_derived_init(d, names, nu);
+    d->nmodel = i;
+    vars = malloc(sizeof(sym_expr) * (nu + 2));
+    for (i = 0; i < nu + 2; i++)
+        sym_symbol(vars + i, names[i]);
+    fmpq_mpoly_init(p0, d->full_ctx);
+    fmpq_mpoly_init(p1, d->full_ctx);
+    fmpq_mpoly_init(t, d->full_ctx);
+    fmpq_mpoly_init(N, d->full_ctx);
+    fmpq_mpoly_factor_init(fz, d->full_ctx);
+    xb_init(b);
+    _orb_derive_ansatz_exprs(b, subx, subx + 1, subx + 2, m, a);
+    if (b->status != SYM_OK)
+        bad = orb_err_set(err, "the ansatz: %s", b->msg);
+    else if (to_full(d->g, subx[0], vars, d, "the ansatz", err))
+        bad = 1;
+    if (!bad)
+    {
+        d->g_deg = fmpq_mpoly_degree_si(d->g, nu, d->full_ctx);
+        if (d->g_deg < 0)
+            d->g_deg = 0;
+        d->c_known = fmpq_mpoly_is_fmpq(d->g, d->full_ctx);
+        if (d->c_known)
+            fmpq_mpoly_get_fmpq(d->c_value, d->g, d->full_ctx);
+        if (d->g_deg <= 1)
+            plane_condition(N, nname, sizeof(nname), d, names);
+        bad = _orb_derive_check_values(m, a, err);
+    }
+    if (!bad && d->g_deg <= 1 && fmpq_mpoly_is_fmpq(N, d->full_ctx))
+    {
+        fmpq_t v;
+        fmpq_init(v);
+        fmpq_mpoly_get_fmpq(v, N, d->full_ctx);
+        if (fmpq_sgn(v) <= 0)
+        {
+            char * s = fmpq_get_str(NULL, 10, v);
+            bad = orb_err_set(err, "gamma3 = %s: degenerate, %s = %s leaves"
+                              " no circle on the sphere (= 0: the plane"
+                              " touches it, the orbit is a point)", a->rhs,
+                              nname, s);
+            flint_free(s);
+        }
+        fmpq_clear(v);
+    }
+    if (!bad && (flags & ORB_DERIVE_CIRCULATING) && d->g_deg > 0)
+        bad = orb_err_set(err, "--circulating: the perfect-square case is"
+                          " derived for a constant g only (gamma3 = %s has"
+                          " degree %ld in gamma1)", a->rhs, (long) d->g_deg);
+    if (!bad)
+        bad = orb_orbital_build(eq, m, ORB_U_ROUTH, err);
+    if (bad)
+    {
+        for (i = 0; i < 3; i++)
+            sym_free(subx[i]);
+        goto cleanup;
+    }
+
+    /* on the orbit: gamma3 = g, gamma3' = g', gamma3'' = g'' */
+    subv[0] = xb_sym(b, ORB_GAMMA3);
+    subv[1] = xb_sym(b, ORB_G3P);
+    subv[2] = xb_sym(b, ORB_G3PP);
+    hx = NULL;
+    if (orb_model_param_expr(&hx, m, ORB_P_H, 1) != SYM_OK)
+        b->status = SYM_ERR_OTHER;
+    rat = xb_subs(b, xb_copy(b, eq->rational_part), 3, subv, subx);
+    fac = xb_subs(b, xb_copy(b, eq->radical_factor), 3, subv, subx);
+    rho = xb_subs(b, xb_copy(b, eq->rho), 3, subv, subx);
+    Dx = xb_subs(b, xb_copy(b, eq->D), 3, subv, subx);
+    W = xb_subs(b, xb_mul(b, xb_mul(b, xb_parse(b, "2"),
+                                    xb_copy(b, eq->D)),
+                          xb_add(b, xb_copy(b, eq->U), hx)),
+                3, subv, subx);
+    W = xb_normal(b, W);
+    rho = xb_expand(b, rho);
+    for (i = 0; i < 3; i++)
+    {
+        sym_free(subv[i]);
+        sym_free(subx[i]);
+    }
+    orb_orbital_clear(eq);
+    Pn = Pd = Fn = Fd = NULL;
+    if (b->status == SYM_OK
+        && (sym_numer_denom(&Pn, &Pd, rat) != SYM_OK
+            || sym_numer_denom(&Fn, &Fd, fac) != SYM_OK))
+        orb_err_set(err, "normal form: %s", sym_last_error()), bad = 1;
+    sym_free(rat);
+    sym_free(fac);
+    d->build_ms = now_ms() - t0;
+    t0 = now_ms();
+    if (b->status != SYM_OK && !bad)
+        bad = orb_err_set(err, "on the orbit: %s", b->msg);
+    if (!bad)
+        bad = to_full(d->P, Pn, vars, d, "the rational part", err)
+              || to_full(d->F, Fn, vars, d, "the radical factor", err)
+              || to_full(d->W, W, vars, d, "2D(U + h)", err)
+              || to_full(d->lambda1, rho, vars, d, "rho", err)
+              || to_full(d->D, Dx, vars, d, "D", err)
+              || to_full(t, Fd, vars, d, "the radical factor", err);
+    /* the radical factor is a polynomial: its denominator is a number */
+    if (!bad && !fmpq_mpoly_is_fmpq(t, d->full_ctx))
+        bad = orb_err_set(err, "the radical factor of (5) has a"
+                          " non-constant denominator");
+    if (!bad)
+    {
+        fmpq_mpoly_div(d->F, d->F, t, d->full_ctx);
+        fmpq_mpoly_mul(d->lambda1W, d->W, d->lambda1, d->full_ctx);
+        add_orbit(d, d->g_deg == 0 ? "lambda1" : "rho", d->lambda1);
+        add_orbit(d, "2D(U + h)", d->W);
+        /* the cleared denominators: each irreducible factor must not
+           vanish identically on the orbit */
+        bad = to_full(d->Pd, Pd, vars, d, "the denominator", err);
+    }
+    if (!bad && fmpq_mpoly_factor(fz, d->Pd, d->full_ctx))
+    {
+        for (i = 0; i < fz->num; i++)
+        {
+            char name[64];
+            snprintf(name, sizeof(name), "denominator factor %ld", i + 1);
+            add_orbit(d, name, fz->poly + i);
+        }
+    }
+    if (!bad)
+    {
+        /* the four parts and their coefficients */
+        orb_reduce_orbit(p0, p1, d->P, d->g, d->full_ctx);
+        d->neq_from[0] = orb_polysys_add_coeffs(d->sys, p0, d->full_ctx,
+                                                -1, "P0");
+        d->neq_from[1] = orb_polysys_add_coeffs(d->sys, p1, d->full_ctx,
+                                                -1, "P1");
+        orb_reduce_orbit(p0, p1, d->F, d->g, d->full_ctx);
+        d->neq_from[2] = orb_polysys_add_coeffs(d->sys, p0, d->full_ctx,
+                                                -1, "F0");
+        d->neq_from[3] = orb_polysys_add_coeffs(d->sys, p1, d->full_ctx,
+                                                -1, "F1");
+        parameter_conditions(d->sys, d, N, d->g_deg <= 1 ? nname : NULL);
+        if (flags & ORB_DERIVE_CIRCULATING)
+        {
+            _orb_derive_circulating(d);
+            parameter_conditions(d->circ, d, N, nname);
+        }
+    }
+    d->split_ms = now_ms() - t0;
+    sym_free(W); sym_free(rho); sym_free(Dx);
+    sym_free(Pn); sym_free(Pd); sym_free(Fn); sym_free(Fd);
+cleanup:
+    fmpq_mpoly_factor_clear(fz, d->full_ctx);
+    fmpq_mpoly_clear(p0, d->full_ctx);
+    fmpq_mpoly_clear(p1, d->full_ctx);
+    fmpq_mpoly_clear(t, d->full_ctx);
+    fmpq_mpoly_clear(N, d->full_ctx);
+    for (i = 0; i < nu + 2; i++)
+        sym_free(vars[i]);
+    free(vars);
+    free(names);
+    if (bad)
+        orb_derived_clear(d);
+    return bad;
+}
+
+int orb_derive(orb_derived_t d, const orb_model_t m, const orb_ansatz_t a,
+               int flags, orb_err_t err)
+{
+    return derive(d, m, a, flags, err);
+}

@@ -1,0 +1,30 @@
+/*
+    derive_impl.h: internal functions shared by the files of the
+    derivation (derive.c, derive_setup.c); not part of the interface.
+*/
+#ifndef DERIVE_IMPL_H
+#define DERIVE_IMPL_H
+
+#include "derive.h"
+#include "expr_build.h"
+
+/* Writes to names[] the unknowns of the derivation of a for m (the
+   model's first, *nmodel of them, then the constants of a without a
+   value); names must have room for ORB_NPARAMS + 9 + a->nconst entries.
+   Returns their number. */
+slong _orb_derive_unknown_names(const char ** names, slong * nmodel,
+                                const orb_model_t m, const orb_ansatz_t a);
+/* Returns 1 with err set if m gives a non-positive moment of inertia, or
+   c with c^2 >= 1 while a uses c; else 0. */
+int _orb_derive_check_values(const orb_model_t m, const orb_ansatz_t a,
+                             orb_err_t err);
+/* Sets *g, *g1, *g2 to g, g', g'' of a (known constants by value). */
+void _orb_derive_ansatz_exprs(xb_t b, sym_expr * g, sym_expr * g1,
+                              sym_expr * g2, const orb_model_t m,
+                              const orb_ansatz_t a);
+/* Initialises d for the nu unknowns names[] (names must have room for
+   nu + 7 entries; on return names[nu], names[nu + 1] are gamma1, gamma2). */
+void _orb_derived_init(orb_derived_struct * d, const char ** names,
+                       slong nu);
+
+#endif
