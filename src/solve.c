@@ -119,6 +119,7 @@ int orb_solve(orb_solve_result_t res, const orb_polysys_t S,
         opts = def;
     }
     orb_solve_pvec_init(fac);
+    orb_solve_factor_cache_start(ctx);
 
     orb_branch_init(b, S->nvars);
     for (i = 0; i < S->neqs; i++)
@@ -188,5 +189,6 @@ int orb_solve(orb_solve_result_t res, const orb_polysys_t S,
     }
     free(st.b);
     orb_solve_pvec_clear(fac, ctx);
+    orb_solve_factor_cache_stop();
     return res->status;
 }

@@ -55,6 +55,16 @@ void orb_solve_pvec_remove(orb_solve_pvec_t v, slong i,
 void orb_solve_pvec_set(orb_solve_pvec_t v, const orb_solve_pvec_t w,
                         const fmpq_mpoly_ctx_t ctx);
 
+/* Sets out to the distinct monic irreducible non-constant factors of p
+   (p nonzero), in FLINT's order.  While a factor cache is started for
+   ctx, results are remembered and reused (checked by exact equality). */
+void orb_solve_factors(orb_solve_pvec_t out, const fmpq_mpoly_t p,
+                       const fmpq_mpoly_ctx_t ctx);
+/* Starts (discarding any previous one) or stops the cache of
+   orb_solve_factors; orb_solve starts one for its run and stops it. */
+void orb_solve_factor_cache_start(const fmpq_mpoly_ctx_t ctx);
+void orb_solve_factor_cache_stop(void);
+
 typedef struct
 {
     slong nvars;

@@ -135,33 +135,26 @@ static int is_nz_factor(const orb_branch_t b, const fmpq_mpoly_t g,
 int orb_branch_add_nonzero(orb_branch_t b, const fmpq_mpoly_t p,
                            const fmpq_mpoly_ctx_t ctx)
 {
-    fmpq_mpoly_factor_t f;
-    fmpq_mpoly_t g;
+    orb_solve_pvec_t f;
     slong i;
 
     if (fmpq_mpoly_is_zero(p, ctx))
         return 0;
     if (fmpq_mpoly_is_fmpq(p, ctx))
         return 1;
-    fmpq_mpoly_factor_init(f, ctx);
-    fmpq_mpoly_init(g, ctx);
-    if (!fmpq_mpoly_factor(f, p, ctx))
-        flint_abort();
-    for (i = 0; i < f->num; i++)
-    {
-        fmpq_mpoly_make_monic(g, f->poly + i, ctx);
-        if (!is_nz_factor(b, g, ctx))
-            orb_solve_pvec_push(b->nz, g, ctx);
-    }
-    fmpq_mpoly_clear(g, ctx);
-    fmpq_mpoly_factor_clear(f, ctx);
+    orb_solve_pvec_init(f);
+    orb_solve_factors(f, p, ctx);
+    for (i = 0; i < f->len; i++)
+        if (!is_nz_factor(b, f->p + i, ctx))
+            orb_solve_pvec_push(b->nz, f->p + i, ctx);
+    orb_solve_pvec_clear(f, ctx);
     return 1;
 }
 
 int orb_branch_known_nonzero(const orb_branch_t b, const fmpq_mpoly_t p,
                              const fmpq_mpoly_ctx_t ctx)
 {
-    fmpq_mpoly_factor_t f;
+    orb_solve_pvec_t f;
     fmpq_mpoly_t g;
     slong i;
     int ok = 1;
@@ -172,21 +165,16 @@ int orb_branch_known_nonzero(const orb_branch_t b, const fmpq_mpoly_t p,
         return 1;
     fmpq_mpoly_init(g, ctx);
     fmpq_mpoly_make_monic(g, p, ctx);
-    if (is_nz_factor(b, g, ctx))
-    {
-        fmpq_mpoly_clear(g, ctx);
-        return 1;
-    }
-    fmpq_mpoly_factor_init(f, ctx);
-    if (!fmpq_mpoly_factor(f, p, ctx))
-        flint_abort();
-    for (i = 0; i < f->num && ok; i++)
-    {
-        fmpq_mpoly_make_monic(g, f->poly + i, ctx);
-        ok = is_nz_factor(b, g, ctx);
-    }
+    ok = is_nz_factor(b, g, ctx);
     fmpq_mpoly_clear(g, ctx);
-    fmpq_mpoly_factor_clear(f, ctx);
+    if (ok)
+        return 1;
+    ok = 1;
+    orb_solve_pvec_init(f);
+    orb_solve_factors(f, p, ctx);
+    for (i = 0; i < f->len && ok; i++)
+        ok = is_nz_factor(b, f->p + i, ctx);
+    orb_solve_pvec_clear(f, ctx);
     return ok;
 }
 

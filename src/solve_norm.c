@@ -46,16 +46,14 @@ static int in_list(const orb_solve_pvec_t v, const fmpq_mpoly_t p,
 int orb_solve_normalise(orb_branch_t b, orb_solve_pvec_t fac,
                         const fmpq_mpoly_ctx_t ctx)
 {
-    orb_solve_pvec_t out;
-    fmpq_mpoly_factor_t f;
-    fmpq_mpoly_t r, g;
+    orb_solve_pvec_t out, flist;
+    fmpq_mpoly_t r;
     slong i, j, split = -1;
     int status = ORB_NORM_OK;
 
     fmpq_mpoly_init(r, ctx);
-    fmpq_mpoly_init(g, ctx);
-    fmpq_mpoly_factor_init(f, ctx);
     orb_solve_pvec_init(out);
+    orb_solve_pvec_init(flist);
 
     if (b->tri->len > 0)
     {
@@ -80,12 +78,11 @@ int orb_solve_normalise(orb_branch_t b, orb_solve_pvec_t fac,
             status = ORB_NORM_DEAD;
             goto cleanup;
         }
-        if (!fmpq_mpoly_factor(f, r, ctx))
-            flint_abort();
+        orb_solve_factors(flist, r, ctx);
         orb_solve_pvec_clear(fac, ctx);
-        for (j = 0; j < f->num; j++)
+        for (j = 0; j < flist->len; j++)
         {
-            fmpq_mpoly_make_monic(g, f->poly + j, ctx);
+            const fmpq_mpoly_struct * g = flist->p + j;
             if (!orb_branch_known_nonzero(b, g, ctx) && !in_list(fac, g, ctx))
                 orb_solve_pvec_push(fac, g, ctx);
         }
@@ -126,8 +123,7 @@ cleanup:
     if (status == ORB_NORM_DEAD)
         orb_solve_pvec_clear(fac, ctx);
     orb_solve_pvec_clear(out, ctx);
-    fmpq_mpoly_factor_clear(f, ctx);
+    orb_solve_pvec_clear(flist, ctx);
     fmpq_mpoly_clear(r, ctx);
-    fmpq_mpoly_clear(g, ctx);
     return status;
 }
