@@ -104,21 +104,24 @@ int orb_model_set_point(orb_model_t m2, const orb_model_t m,
 static int zero_on_orbit(const fmpq_mpoly_t p, const orb_branch_t b,
                          const orb_derived_t d)
 {
+    static const char * const part[4] = { "even part", "gamma2 part",
+                                          "gamma3 part",
+                                          "gamma2 gamma3 part" };
     orb_polysys_t S;
-    fmpq_mpoly_t p0, p1;
-    slong nu = d->sys->nvars;
+    fmpq_mpoly_struct q[4];
+    slong nu = d->sys->nvars, k, n;
     int z;
 
     orb_polysys_init(S, nu, (const char * const *) d->sys->names);
-    fmpq_mpoly_init(p0, d->full_ctx);
-    fmpq_mpoly_init(p1, d->full_ctx);
-    orb_reduce_orbit(p0, p1, p, d->g, d->full_ctx);
-    orb_polysys_add_coeffs(S, p0, d->full_ctx, -1, "even part");
-    orb_polysys_add_coeffs(S, p1, d->full_ctx, -1, "gamma2 part");
+    for (k = 0; k < 4; k++)
+        fmpq_mpoly_init(q + k, d->full_ctx);
+    n = orb_derived_reduce(q, p, d);
+    for (k = 0; k < n; k++)
+        orb_polysys_add_coeffs(S, q + k, d->full_ctx, -1, part[k]);
     z = orb_branch_check(b, S->eqs, S->neqs, S->ctx);
     orb_polysys_clear(S);
-    fmpq_mpoly_clear(p0, d->full_ctx);
-    fmpq_mpoly_clear(p1, d->full_ctx);
+    for (k = 0; k < 4; k++)
+        fmpq_mpoly_clear(q + k, d->full_ctx);
     return z;
 }
 
@@ -209,7 +212,10 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
         st = orb_model_get_system(sys, m2, err);
         f = fmpq_get_d(m2->value + ORB_P_F);
         h = fmpq_get_d(m2->value + ORB_P_H);
-        if (st == 0 && d->g_deg == 0)
+        if (st == 0 && d->square)
+            st = orb_orbit_drift_sq(&drift, &g1, sys, gc, d->g_deg, f, h,
+                                    30.0);
+        else if (st == 0 && d->g_deg == 0)
             st = vfy_circle_drift(&drift, &g1, sys, gc[0], f, h, 30.0);
         else if (st == 0)
             st = orb_orbit_drift(&drift, &g1, sys, gc, d->g_deg, f, h,
@@ -238,9 +244,10 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
     }
     if (cl->kind == ORB_CLASS_GENUINE)
         snprintf(cl->reason, sizeof(cl->reason), "real motion at a sample"
-                 " point: (1) integrated over t in [0, 30] keeps |gamma3 -"
-                 " %s| <= %.1e", d->g_deg == 0 ? "c" : "g(gamma1)",
-                 cl->drift);
+                 " point: (1) integrated over t in [0, 30] keeps |gamma3%s -"
+                 " %s| <= %.1e%s", d->square ? "^2" : "",
+                 d->g_deg == 0 && !d->square ? "c" : "g(gamma1)", cl->drift,
+                 d->square ? " (from gamma3 = +-sqrt(g))" : "");
     else if (moving > 0)
     {
         cl->kind = ORB_CLASS_DRIFT;

@@ -85,6 +85,23 @@ int orb_orbit_drift(double * drift, double * g1, const vfy_system_t sys,
                     const double * gc, slong deg, double f, double h,
                     double tmax);
 
+/* orb_orbit_state on the orbit gamma3^2 = g(gamma1): gamma3 = s3
+   sqrt(g(g1)), dgamma3/dgamma1 = g'/(2 gamma3).  Returns 0, or 1 if
+   g(g1) <= 0, gamma1dot^2 <= 0 there or the point is off the sphere. */
+int orb_orbit_state_sq(double y[6], const vfy_system_t sys,
+                       const double * gc, slong deg, double g1, int s2,
+                       int s3, int sv, double f, double h);
+
+/* orb_orbit_drift on gamma3^2 = g(gamma1): a motion from each sign of
+   gamma3 (gamma3 = +sqrt(g) and -sqrt(g), each started where gamma1dot^2
+   is largest); sets *drift to max |gamma3^2 - g(gamma1)| over the runs
+   made, *g1 to the start of the gamma3 > 0 run if made.  Returns 0 if at
+   least one sign gave a run, else as orb_orbit_drift (3: no scanned gamma1
+   has 0 < g < 1 - gamma1^2). */
+int orb_orbit_drift_sq(double * drift, double * g1, const vfy_system_t sys,
+                       const double * gc, slong deg, double f, double h,
+                       double tmax);
+
 /* Sets m2 to m with the unknowns of d given the values vals (those that
    are model parameters; ansatz constants are not); returns 0. */
 int orb_model_set_point(orb_model_t m2, const orb_model_t m,

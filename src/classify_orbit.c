@@ -1,8 +1,9 @@
 /*
-    classify_orbit.c: motions on an orbit gamma3 = g(gamma1) of the sphere,
-    g a polynomial, from the integrals alone, and their check by
-    integrating (1).  The circle (verify/circle_motion.c) is the case of a
-    constant g; this file is its generalisation and does not use (5).
+    classify_orbit.c: motions on an orbit gamma3 = g(gamma1) (or gamma3^2 =
+    g(gamma1)) of the sphere, g a polynomial, from the integrals alone,
+    and their check by integrating (1).  The circle
+    (verify/circle_motion.c) is the case of a constant g; this file is
+    its generalisation and does not use (5).
 */
 #include <math.h>
 #include <stdlib.h>
@@ -51,15 +52,16 @@ static double energy_at(double w[3], const vfy_system_t sys,
     return in[0] - h;
 }
 
-int orb_orbit_state(double y[6], const vfy_system_t sys, const double * gc,
-                    slong deg, double g1, int s2, int sv, double f,
+/* The state at gamma1 = g1, gamma3 = g3 with dgamma3/dgamma1 = gp (see
+   orb_orbit_state). */
+static int state_at(double y[6], const vfy_system_t sys, double g1,
+                    double g3, double gp, int s2, int sv, double f,
                     double h)
 {
-    double g[3], T[3], N1[3], w[3], g3, gp, r2, D = 0.0, lg = 0.0;
+    double g[3], T[3], N1[3], w[3], r2, D = 0.0, lg = 0.0;
     double e0, ep, em, a, v2, v;
     int i, j;
 
-    g_eval(&g3, &gp, gc, deg, g1);
     r2 = 1.0 - g1 * g1 - g3 * g3;
     if (!(r2 > 0.0))
         return 1;
@@ -105,9 +107,41 @@ int orb_orbit_state(double y[6], const vfy_system_t sys, const double * gc,
     return 0;
 }
 
-int orb_orbit_drift(double * drift, double * g1, const vfy_system_t sys,
-                    const double * gc, slong deg, double f, double h,
-                    double tmax)
+int orb_orbit_state(double y[6], const vfy_system_t sys, const double * gc,
+                    slong deg, double g1, int s2, int sv, double f,
+                    double h)
+{
+    double g3, gp;
+    g_eval(&g3, &gp, gc, deg, g1);
+    return state_at(y, sys, g1, g3, gp, s2, sv, f, h);
+}
+
+int orb_orbit_state_sq(double y[6], const vfy_system_t sys,
+                       const double * gc, slong deg, double g1, int s2,
+                       int s3, int sv, double f, double h)
+{
+    double P, Pp, g3;
+    g_eval(&P, &Pp, gc, deg, g1);
+    if (!(P > 0.0))
+        return 1;
+    g3 = (s3 < 0 ? -1.0 : 1.0) * sqrt(P);
+    return state_at(y, sys, g1, g3, Pp / (2.0 * g3), s2, sv, f, h);
+}
+
+/* The distance of y from the orbit: |gamma3 - g(gamma1)|, or |gamma3^2 -
+   g(gamma1)| when sq. */
+static double off_orbit(const double * y, const double * gc, slong deg,
+                        int sq)
+{
+    double g = orb_orbit_g(gc, deg, y[0]);
+    return fabs((sq ? y[2] * y[2] : y[2]) - g);
+}
+
+/* orb_orbit_drift (sq = 0, s3 ignored) and one sign s3 of gamma3 for
+   orb_orbit_drift_sq. */
+static int drift_run(double * drift, double * g1, const vfy_system_t sys,
+                     const double * gc, slong deg, double f, double h,
+                     double tmax, int sq, int s3)
 {
     enum { NSCAN = 399, NT = 400 };
     double best = 0.0, bestg = 0.0, y0[6], * ts, * ys;
@@ -118,9 +152,11 @@ int orb_orbit_drift(double * drift, double * g1, const vfy_system_t sys,
     {
         double g = 2.0 * i / (NSCAN + 1) - 1.0, y[6], v, g3;
         g3 = orb_orbit_g(gc, deg, g);
-        if (1.0 - g * g - g3 * g3 > 0.0)
+        if (sq ? (g3 > 0.0 && 1.0 - g * g - g3 > 0.0)
+               : 1.0 - g * g - g3 * g3 > 0.0)
             arc = 1;
-        if (orb_orbit_state(y, sys, gc, deg, g, 1, 1, f, h))
+        if (sq ? orb_orbit_state_sq(y, sys, gc, deg, g, 1, s3, 1, f, h)
+               : orb_orbit_state(y, sys, gc, deg, g, 1, 1, f, h))
             continue;
         v = fabs(y[1] * y[5] - y[2] * y[4]);    /* |gamma1dot| */
         if (!found || v > best)
@@ -133,7 +169,10 @@ int orb_orbit_drift(double * drift, double * g1, const vfy_system_t sys,
     if (!found)
         return arc ? 1 : 3;
     *g1 = bestg;
-    orb_orbit_state(y0, sys, gc, deg, bestg, 1, 1, f, h);
+    if (sq)
+        orb_orbit_state_sq(y0, sys, gc, deg, bestg, 1, s3, 1, f, h);
+    else
+        orb_orbit_state(y0, sys, gc, deg, bestg, 1, 1, f, h);
     ts = malloc(sizeof(double) * NT);
     ys = malloc(sizeof(double) * 6 * NT);
     for (i = 0; i < NT; i++)
@@ -141,9 +180,38 @@ int orb_orbit_drift(double * drift, double * g1, const vfy_system_t sys,
     bad = vfy_ode_d(ys, sys, y0, ts, NT, 1e-14, stats);
     *drift = 0.0;
     for (i = 0; i < NT && !bad; i++)
-        *drift = fmax(*drift, fabs(ys[6 * i + 2]
-                                   - orb_orbit_g(gc, deg, ys[6 * i])));
+        *drift = fmax(*drift, off_orbit(ys + 6 * i, gc, deg, sq));
     free(ts);
     free(ys);
     return bad ? 2 : 0;
+}
+
+int orb_orbit_drift(double * drift, double * g1, const vfy_system_t sys,
+                    const double * gc, slong deg, double f, double h,
+                    double tmax)
+{
+    return drift_run(drift, g1, sys, gc, deg, f, h, tmax, 0, 1);
+}
+
+int orb_orbit_drift_sq(double * drift, double * g1, const vfy_system_t sys,
+                       const double * gc, slong deg, double f, double h,
+                       double tmax)
+{
+    double dr[2], gs[2];
+    int st[2], k;
+    for (k = 0; k < 2; k++)
+        st[k] = drift_run(dr + k, gs + k, sys, gc, deg, f, h, tmax, 1,
+                          k == 0 ? 1 : -1);
+    if (st[0] == 2 || st[1] == 2)
+        return 2;
+    if (st[0] != 0 && st[1] != 0)
+        return st[0] == 1 || st[1] == 1 ? 1 : 3;
+    *drift = 0.0;
+    for (k = 1; k >= 0; k--)
+        if (st[k] == 0)
+        {
+            *drift = fmax(*drift, dr[k]);
+            *g1 = gs[k];
+        }
+    return 0;
 }

@@ -17,6 +17,7 @@ static void usage(FILE * fp)
 "parameters and constants (--set gives constants values too):\n"
 "each equation with its origin, total degree and number of terms, and\n"
 "the non-degeneracy conditions.  --json adds the polynomials.\n"
+"'gamma3^2 = P(gamma1)' is read too (doc/ansatz.md).\n"
 "--circulating also derives the system of motions round the whole circle\n"
 "(the perfect-square case; see doc/ansatz-circle.md), for a constant P.\n");
 }
@@ -76,9 +77,20 @@ static void print_text(const orb_derived_t d, const char * ansatz,
         printf(" %s", S->names[i]);
     printf("\n  (5) on the orbit: %.1f ms; cleared, reduced, split: %.1f ms\n",
            d->build_ms, d->split_ms);
-    printf("  %ld equations (P0: %ld, P1: %ld, F0: %ld, F1: %ld)\n",
-           (long) S->neqs, (long) d->neq_from[0], (long) d->neq_from[1],
-           (long) d->neq_from[2], (long) d->neq_from[3]);
+    if (d->note != NULL)
+        printf("  %s\n", d->note);
+    if (d->square)
+        printf("  %ld equations (P00: %ld, P10: %ld, P01: %ld, P11: %ld,"
+               " F00: %ld, F10: %ld, F01: %ld, F11: %ld;\n    Pij, Fij:"
+               " the part of gamma2^i gamma3^j)\n", (long) S->neqs,
+               (long) d->neq_from[0], (long) d->neq_from[1],
+               (long) d->neq_from[2], (long) d->neq_from[3],
+               (long) d->neq_from[4], (long) d->neq_from[5],
+               (long) d->neq_from[6], (long) d->neq_from[7]);
+    else
+        printf("  %ld equations (P0: %ld, P1: %ld, F0: %ld, F1: %ld)\n",
+               (long) S->neqs, (long) d->neq_from[0], (long) d->neq_from[1],
+               (long) d->neq_from[2], (long) d->neq_from[3]);
     for (i = 0; i < S->neqs; i++)
     {
         printf("  %3ld  %-16s degree %2ld, %6ld terms", (long) i + 1,
@@ -109,7 +121,11 @@ static void print_text(const orb_derived_t d, const char * ansatz,
     printf("\n  not identically zero on the orbit:");
     for (i = 0; i < d->norbit; i++)
         printf("%s %s", i ? "," : "", d->orbit[i].name);
-    if (d->circ->neqs == 0 && d->g_deg > 0)
+    if (d->circ->neqs == 0 && d->square)
+        printf("\n  circulating case (rho*2D(U+h) a perfect square on the"
+               " orbit): not derived\n    (derived for gamma3 = constant"
+               " only)\n");
+    else if (d->circ->neqs == 0 && d->g_deg > 0)
         printf("\n  circulating case (rho*2D(U+h) a perfect square on the"
                " orbit): not derived\n    (derived for a constant g"
                " only)\n");
@@ -190,11 +206,12 @@ int orb_cmd_derive(int argc, char ** argv)
         orb_model_clear(m);
         return 2;
     }
-    if ((flags & ORB_DERIVE_CIRCULATING) && a->degree > 0)
+    if ((flags & ORB_DERIVE_CIRCULATING) && (a->degree > 0 || a->square))
     {
         fprintf(stderr, "orbital: derive: --circulating: the perfect-square"
                 " case is derived for gamma3 = constant only, not for"
-                " gamma3 = %s (doc/ansatz.md)\n", a->rhs);
+                " gamma3%s = %s (doc/ansatz.md)\n", a->square ? "^2" : "",
+                a->rhs);
         orb_ansatz_clear(a);
         orb_model_clear(m);
         return 2;

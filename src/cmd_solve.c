@@ -269,17 +269,18 @@ int orb_cmd_solve(int argc, char ** argv)
         orb_model_clear(m);
         return 2;
     }
-    if (circ && a->degree > 0)
+    if (circ && (a->degree > 0 || a->square))
     {
         fprintf(stderr, "orbital: solve: --circulating: the perfect-square"
                 " case is derived for gamma3 = constant only, not for"
-                " gamma3 = %s (doc/ansatz.md)\n", a->rhs);
+                " gamma3%s = %s (doc/ansatz.md)\n", a->square ? "^2" : "",
+                a->rhs);
         orb_ansatz_clear(a);
         orb_model_clear(m);
         return 2;
     }
     /* the direct route from (1) is derived for the circle gamma3 = c */
-    if (strcmp(a->rhs, "c") != 0)
+    if (strcmp(a->rhs, "c") != 0 || a->square)
         use_direct = 0;
     if (normalise)
     {
@@ -351,9 +352,12 @@ int orb_cmd_solve(int argc, char ** argv)
                st == ORB_SOLVE_COMPLETE ? "complete" : "INCOMPLETE",
                (long) res->len, (long) res->steps, (long) res->nredundant,
                t1 - t0, t2 - t1);
-    if (!json && strcmp(a->rhs, "c") != 0)
+    if (!json && d->note != NULL)
+        printf("  %s\n\n", d->note);
+    if (!json && (strcmp(a->rhs, "c") != 0 || a->square))
         printf("  the direct route from (1) is derived for gamma3 = c only:"
-               " not applied to gamma3 = %s\n\n", a->rhs);
+               " not applied to gamma3%s = %s\n\n", a->square ? "^2" : "",
+               a->rhs);
     if (!json && normalise)
         printf("  modulo the turn about the axis of symmetry (A = B):"
                " normalised by K23 = 0;\n  a member with (K13, K23) is"

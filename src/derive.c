@@ -30,9 +30,8 @@ static char * dup_str(const char * s)
     return r;
 }
 
-/* Adds an orbit condition (copied). */
-static void add_orbit(orb_derived_t d, const char * name,
-                      const fmpq_mpoly_t p)
+void _orb_derived_add_orbit(orb_derived_t d, const char * name,
+                            const fmpq_mpoly_t p)
 {
     d->orbit = realloc(d->orbit, sizeof(orb_orbit_cond_struct)
                        * (d->norbit + 1));
@@ -42,9 +41,9 @@ static void add_orbit(orb_derived_t d, const char * name,
     d->norbit++;
 }
 
-/* Sets p to the polynomial of e in the variables of d->full_ctx. */
-static int to_full(fmpq_mpoly_t p, const sym_expr e, const sym_expr * vars,
-                   const orb_derived_t d, const char * what, orb_err_t err)
+int _orb_derive_to_full(fmpq_mpoly_t p, const sym_expr e,
+                        const sym_expr * vars, const orb_derived_t d,
+                        const char * what, orb_err_t err)
 {
     if (sym_get_fmpq_mpoly(p, e, vars, d->full_ctx->zctx->minfo->nvars,
                            d->full_ctx) != SYM_OK)
@@ -89,14 +88,12 @@ static void plane_condition(fmpq_mpoly_t N, char * name, size_t len,
     fmpq_mpoly_clear(a1, d->full_ctx);
 }
 
-/* Records in S the parameter-only nonzero conditions: the moments of
-   inertia, and N (name) unless it is a number. */
-static void parameter_conditions(orb_polysys_t S, const orb_derived_t d,
-                                 const fmpq_mpoly_t N, const char * name)
+void _orb_derive_param_conds(orb_polysys_t S, const orb_derived_t d,
+                             const fmpq_mpoly_t N, const char * name)
 {
     static const char * const abc[3] = { "A", "B", "C" };
-    slong nu = d->sys->nvars, i, v;
-    slong * map = malloc(sizeof(slong) * (nu + 2));
+    slong nu = d->sys->nvars, nv = d->full_ctx->zctx->minfo->nvars, i, v;
+    slong * map = malloc(sizeof(slong) * nv);
     fmpq_mpoly_t p;
     fmpq_mpoly_init(p, S->ctx);
     for (i = 0; i < 3; i++)
@@ -107,15 +104,16 @@ static void parameter_conditions(orb_polysys_t S, const orb_derived_t d,
         }
     if (name != NULL && !fmpq_mpoly_is_fmpq(N, d->full_ctx))
     {
-        for (i = 0; i < nu; i++)
-            map[i] = i;
-        map[nu] = map[nu + 1] = -1;
+        for (i = 0; i < nv; i++)
+            map[i] = i < nu ? i : -1;
         fmpq_mpoly_compose_fmpq_mpoly_gen(p, N, map, d->full_ctx, S->ctx);
         orb_polysys_add_nonzero(S, p, name);
     }
     fmpq_mpoly_clear(p, S->ctx);
     free(map);
 }
+
+#define TO_FULL(p, e, what) _orb_derive_to_full(p, e, vars, d, what, err)
 
 /* The work of orb_derive. */
 static int derive(orb_derived_struct * d, const orb_model_t m,
@@ -135,7 +133,7 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
     int bad = 0;
 
     nu = _orb_derive_unknown_names(names, &i, m, a);
-    _orb_derived_init(d, names, nu);
+    _orb_derived_init(d, names, nu, 0);
     d->nmodel = i;
     vars = malloc(sizeof(sym_expr) * (nu + 2));
     for (i = 0; i < nu + 2; i++)
@@ -149,7 +147,7 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
     _orb_derive_ansatz_exprs(b, subx, subx + 1, subx + 2, m, a);
     if (b->status != SYM_OK)
         bad = orb_err_set(err, "the ansatz: %s", b->msg);
-    else if (to_full(d->g, subx[0], vars, d, "the ansatz", err))
+    else if (TO_FULL(d->g, subx[0], "the ansatz"))
         bad = 1;
     if (!bad)
     {
@@ -227,12 +225,12 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
     if (b->status != SYM_OK && !bad)
         bad = orb_err_set(err, "on the orbit: %s", b->msg);
     if (!bad)
-        bad = to_full(d->P, Pn, vars, d, "the rational part", err)
-              || to_full(d->F, Fn, vars, d, "the radical factor", err)
-              || to_full(d->W, W, vars, d, "2D(U + h)", err)
-              || to_full(d->lambda1, rho, vars, d, "rho", err)
-              || to_full(d->D, Dx, vars, d, "D", err)
-              || to_full(t, Fd, vars, d, "the radical factor", err);
+        bad = TO_FULL(d->P, Pn, "the rational part")
+              || TO_FULL(d->F, Fn, "the radical factor")
+              || TO_FULL(d->W, W, "2D(U + h)")
+              || TO_FULL(d->lambda1, rho, "rho")
+              || TO_FULL(d->D, Dx, "D")
+              || TO_FULL(t, Fd, "the radical factor");
     /* the radical factor is a polynomial: its denominator is a number */
     if (!bad && !fmpq_mpoly_is_fmpq(t, d->full_ctx))
         bad = orb_err_set(err, "the radical factor of (5) has a"
@@ -241,11 +239,12 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
     {
         fmpq_mpoly_div(d->F, d->F, t, d->full_ctx);
         fmpq_mpoly_mul(d->lambda1W, d->W, d->lambda1, d->full_ctx);
-        add_orbit(d, d->g_deg == 0 ? "lambda1" : "rho", d->lambda1);
-        add_orbit(d, "2D(U + h)", d->W);
+        _orb_derived_add_orbit(d, d->g_deg == 0 ? "lambda1" : "rho",
+                               d->lambda1);
+        _orb_derived_add_orbit(d, "2D(U + h)", d->W);
         /* the cleared denominators: each irreducible factor must not
            vanish identically on the orbit */
-        bad = to_full(d->Pd, Pd, vars, d, "the denominator", err);
+        bad = TO_FULL(d->Pd, Pd, "the denominator");
     }
     if (!bad && fmpq_mpoly_factor(fz, d->Pd, d->full_ctx))
     {
@@ -253,7 +252,7 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
         {
             char name[64];
             snprintf(name, sizeof(name), "denominator factor %ld", i + 1);
-            add_orbit(d, name, fz->poly + i);
+            _orb_derived_add_orbit(d, name, fz->poly + i);
         }
     }
     if (!bad)
@@ -269,11 +268,12 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
                                                 -1, "F0");
         d->neq_from[3] = orb_polysys_add_coeffs(d->sys, p1, d->full_ctx,
                                                 -1, "F1");
-        parameter_conditions(d->sys, d, N, d->g_deg <= 1 ? nname : NULL);
+        _orb_derive_param_conds(d->sys, d, N,
+                                d->g_deg <= 1 ? nname : NULL);
         if (flags & ORB_DERIVE_CIRCULATING)
         {
             _orb_derive_circulating(d);
-            parameter_conditions(d->circ, d, N, nname);
+            _orb_derive_param_conds(d->circ, d, N, nname);
         }
     }
     d->split_ms = now_ms() - t0;
@@ -297,5 +297,7 @@ cleanup:
 int orb_derive(orb_derived_t d, const orb_model_t m, const orb_ansatz_t a,
                int flags, orb_err_t err)
 {
+    if (a->square)
+        return _orb_derive_square(d, m, a, flags, err);
     return derive(d, m, a, flags, err);
 }

@@ -41,6 +41,7 @@ typedef struct
     slong degree;           /* degree of g in gamma1 as written */
     int is_number;          /* the right side is a number (in number) */
     fmpq_t number;
+    int square;             /* the text is gamma3^2 = P (doc/ansatz.md) */
 }
 orb_ansatz_struct;
 typedef orb_ansatz_struct orb_ansatz_t[1];
@@ -48,12 +49,13 @@ typedef orb_ansatz_struct orb_ansatz_t[1];
 void orb_ansatz_init(orb_ansatz_t a);
 void orb_ansatz_clear(orb_ansatz_t a);
 
-/* Sets a to the ansatz text "gamma3 = P".  Refuses, with err naming the
-   1-based column: another left side, a function, gamma2 or gamma3 (or a
-   symbol of (5)) on the right, a model parameter other than c used as a
-   constant, a division by anything but a number, a power other than a
-   non-negative integer, a zero denominator, a syntax error.  Returns 0 or
-   1. */
+/* Sets a to the ansatz text "gamma3 = P" or "gamma3^2 = P" (then
+   a->square is 1).  Refuses, with err naming the 1-based column: a number
+   P in gamma3^2 = P (the orbit is two circles or none), another left
+   side, a function, gamma2 or gamma3 (or a symbol of (5)) on the right,
+   a model parameter other than c used as a constant, a division by
+   anything but a number, a power other than a non-negative integer, a
+   zero denominator, a syntax error.  Returns 0 or 1. */
 int orb_ansatz_parse_poly(orb_ansatz_t a, const char * text, orb_err_t err);
 
 /* Sets a to gamma3 = c (the constant c, value from the model if given). */
@@ -105,7 +107,9 @@ int orb_ansatz_bind(orb_ansatz_t a, orb_model_t m, orb_err_t err);
 typedef struct
 {
     orb_polysys_t sys;          /* the equations in the unknowns */
-    slong neq_from[4];          /* how many came from P0, P1, F0, F1 */
+    slong neq_from[8];          /* how many came from P0, P1, F0, F1; for
+                                   gamma3^2 = g from P00, P10, P01, P11,
+                                   F00, F10, F01, F11 */
     orb_polysys_t circ;         /* the circulating case, see below */
     fmpq_mpoly_ctx_t full_ctx;  /* unknowns, then gamma1, gamma2 */
     fmpq_mpoly_t P, Pd, F;      /* Pn, Pd and F (numerator) */
@@ -123,11 +127,18 @@ typedef struct
     slong g_deg;                /* degree of g in gamma1 (0: a circle) */
     slong nmodel;               /* the unknowns 0..nmodel-1 are the
                                    model's, the others ansatz constants */
+    int square;                 /* the orbit is gamma3^2 = g: full_ctx has
+                                   a last variable gamma3 after gamma2 */
+    char * note;                /* NULL, or how the ansatz was read (a
+                                   square g = S^2: derived as gamma3 = S) */
 }
 orb_derived_struct;
 typedef orb_derived_struct orb_derived_t[1];
 
 #define ORB_DERIVE_CIRCULATING 1   /* also fill d->circ */
+#define ORB_DERIVE_SPLIT_ALWAYS 2  /* gamma3^2 = g with g = S^2: split
+                                      into four parts all the same (for
+                                      tests: the split is then wrong) */
 
 /* Derives the coefficient system of gamma3 = c for the model m (c and
    every parameter without a value are unknowns): orb_derive with the
@@ -150,6 +161,24 @@ int orb_derive_circle(orb_derived_t d, const orb_model_t m, int flags,
 int orb_derive(orb_derived_t d, const orb_model_t m, const orb_ansatz_t a,
                int flags, orb_err_t err);
 void orb_derived_clear(orb_derived_t d);
+
+/* The derivation of gamma3^2 = g (doc/ansatz.md), called by orb_derive
+   for a square ansatz.  Returns 0, or 1 with err set. */
+int _orb_derive_square(orb_derived_t d, const orb_model_t m,
+                       const orb_ansatz_t a, int flags, orb_err_t err);
+
+/* Reduces p (in ctx: unknowns..., gamma1, gamma2, gamma3) modulo
+   gamma3^2 = g and gamma2^2 = 1 - gamma1^2 - g (g in ctx, free of gamma2
+   and gamma3): sets q[0..3] (free of gamma2, gamma3) with p = q[0] +
+   gamma2 q[1] + gamma3 q[2] + gamma2 gamma3 q[3]. */
+void orb_reduce_orbit_sq(fmpq_mpoly_struct * q, const fmpq_mpoly_t p,
+                         const fmpq_mpoly_t g, const fmpq_mpoly_ctx_t ctx);
+
+/* Sets q[0..] to the parts of p (in d->full_ctx) on the orbit of d: two
+   (orb_reduce_orbit) for gamma3 = g, four (orb_reduce_orbit_sq) for
+   gamma3^2 = g; returns their number.  q must have room for four. */
+slong orb_derived_reduce(fmpq_mpoly_struct * q, const fmpq_mpoly_t p,
+                         const orb_derived_t d);
 
 /* Internal: fills d->circ (the circulating case) for a constant g. */
 void _orb_derive_circulating(orb_derived_t d);
@@ -179,8 +208,8 @@ slong orb_polysys_add_coeffs(orb_polysys_t S, const fmpq_mpoly_t p,
 
 /* Parses an ansatz text for the jobs that handle the circle only:
    "gamma3 = c" or "gamma3 = VALUE" (a constant); orb_ansatz_parse_poly
-   reads the general ansatz.  Sets m's c to VALUE in the second form.  Returns 0, or 1
-   with err set naming the column. */
+   reads the general ansatz.  Sets m's c to VALUE in the second form.
+   Returns 0, or 1 with err set naming the column. */
 int orb_ansatz_parse(orb_model_t m, const char * text, orb_err_t err);
 
 #ifdef __cplusplus

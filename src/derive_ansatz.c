@@ -243,6 +243,21 @@ int orb_ansatz_parse_poly(orb_ansatz_t a, const char * text, orb_err_t err)
     p += 6;
     while (isspace((unsigned char) *p))
         p++;
+    if (*p == '^')
+    {
+        /* gamma3^2 = P */
+        p++;
+        while (isspace((unsigned char) *p))
+            p++;
+        if (*p != '2' || isalnum((unsigned char) p[1]) || p[1] == '.')
+            return orb_err_set(err, "--ansatz, column %zu: only gamma3 = P"
+                               " and gamma3^2 = P are supported",
+                               (size_t) (p - text) + 1);
+        a->square = 1;
+        p++;
+        while (isspace((unsigned char) *p))
+            p++;
+    }
     if (*p != '=')
         return orb_err_set(err, "--ansatz, column %zu: expected '='",
                            (size_t) (p - text) + 1);
@@ -259,6 +274,12 @@ int orb_ansatz_parse_poly(orb_ansatz_t a, const char * text, orb_err_t err)
     a->rhs = dup_n(rhs, len);
     a->rhs_col = (size_t) (rhs - text) + 1;
     /* a number, read as an exact decimal or fraction like --set */
+    if (orb_parse_rational(a->number, a->rhs, &col, &why) == 0
+        && a->square)
+        return orb_err_set(err, "--ansatz, column %zu: gamma3^2 = %s: P is"
+                           " a number, the orbit is the two circles gamma3"
+                           " = +-sqrt(P) (or none): use gamma3 = VALUE or"
+                           " gamma3 = c", a->rhs_col, a->rhs);
     if (orb_parse_rational(a->number, a->rhs, &col, &why) == 0)
     {
         a->is_number = 1;

@@ -23,8 +23,23 @@ void _orb_derive_ansatz_exprs(xb_t b, sym_expr * g, sym_expr * g1,
                               sym_expr * g2, const orb_model_t m,
                               const orb_ansatz_t a);
 /* Initialises d for the nu unknowns names[] (names must have room for
-   nu + 7 entries; on return names[nu], names[nu + 1] are gamma1, gamma2). */
+   nu + 7 entries; on return names[nu], names[nu + 1] are gamma1, gamma2,
+   and names[nu + 2] is gamma3 when square is nonzero: full_ctx then has
+   the variable gamma3 last). */
 void _orb_derived_init(orb_derived_struct * d, const char ** names,
-                       slong nu);
+                       slong nu, int square);
+/* Adds to d an orbit condition (copied). */
+void _orb_derived_add_orbit(orb_derived_t d, const char * name,
+                            const fmpq_mpoly_t p);
+/* Sets p to the polynomial of e in the variables vars of d->full_ctx;
+   returns 0, or 1 with err set (what names e). */
+int _orb_derive_to_full(fmpq_mpoly_t p, const sym_expr e,
+                        const sym_expr * vars, const orb_derived_t d,
+                        const char * what, orb_err_t err);
+/* Records in S the moments of inertia as nonzero conditions, and N
+   (name, in d->full_ctx, free of gamma1..) unless name is NULL or N is a
+   number. */
+void _orb_derive_param_conds(orb_polysys_t S, const orb_derived_t d,
+                             const fmpq_mpoly_t N, const char * name);
 
 #endif

@@ -59,6 +59,91 @@ void orb_reduce_orbit(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
     free(e);
 }
 
+void orb_reduce_orbit_sq(fmpq_mpoly_struct * q, const fmpq_mpoly_t p,
+                         const fmpq_mpoly_t g, const fmpq_mpoly_ctx_t ctx)
+{
+    slong nv = ctx->zctx->minfo->nvars, g3 = nv - 1, i, len;
+    ulong * e = malloc(sizeof(ulong) * nv);
+    fmpq_mpoly_t term, gp, s[2];
+    fmpq_t co;
+
+    fmpq_mpoly_init(term, ctx);
+    fmpq_mpoly_init(gp, ctx);
+    fmpq_init(co);
+    fmpq_mpoly_init(s[0], ctx);
+    fmpq_mpoly_init(s[1], ctx);
+    /* first gamma3^k = gamma3^(k mod 2) g^(k div 2) */
+    len = fmpq_mpoly_length(p, ctx);
+    for (i = 0; i < len; i++)
+    {
+        ulong k;
+        fmpq_mpoly_get_term_coeff_fmpq(co, p, i, ctx);
+        fmpq_mpoly_get_term_exp_ui(e, p, i, ctx);
+        k = e[g3];
+        e[g3] = 0;
+        fmpq_mpoly_zero(term, ctx);
+        fmpq_mpoly_set_coeff_fmpq_ui(term, co, e, ctx);
+        fmpq_mpoly_pow_ui(gp, g, k / 2, ctx);
+        fmpq_mpoly_mul(term, term, gp, ctx);
+        fmpq_mpoly_add(s[k % 2], s[k % 2], term, ctx);
+    }
+    /* then gamma2^k = gamma2^(k mod 2) r^(k div 2), r = 1 - gamma1^2 - g;
+       q may be p: p is not read any more */
+    for (i = 0; i < 2; i++)
+    {
+        fmpq_mpoly_t r, rp, t0, t1;
+        slong j, l2, g2 = nv - 2;
+        fmpq_mpoly_init(r, ctx);
+        fmpq_mpoly_init(rp, ctx);
+        fmpq_mpoly_init(t0, ctx);
+        fmpq_mpoly_init(t1, ctx);
+        fmpq_mpoly_gen(r, nv - 3, ctx);
+        fmpq_mpoly_mul(r, r, r, ctx);
+        fmpq_mpoly_add(r, r, g, ctx);
+        fmpq_mpoly_neg(r, r, ctx);
+        fmpq_mpoly_add_si(r, r, 1, ctx);
+        l2 = fmpq_mpoly_length(s[i], ctx);
+        for (j = 0; j < l2; j++)
+        {
+            ulong k;
+            fmpq_mpoly_get_term_coeff_fmpq(co, s[i], j, ctx);
+            fmpq_mpoly_get_term_exp_ui(e, s[i], j, ctx);
+            k = e[g2];
+            e[g2] = 0;
+            fmpq_mpoly_zero(term, ctx);
+            fmpq_mpoly_set_coeff_fmpq_ui(term, co, e, ctx);
+            fmpq_mpoly_pow_ui(rp, r, k / 2, ctx);
+            fmpq_mpoly_mul(term, term, rp, ctx);
+            fmpq_mpoly_add(k % 2 ? t1 : t0, k % 2 ? t1 : t0, term, ctx);
+        }
+        /* s[i] = t0 + gamma2 t1: parts 2i (1 or gamma3) and 2i + 1 */
+        fmpq_mpoly_swap(q + 2 * i, t0, ctx);
+        fmpq_mpoly_swap(q + 2 * i + 1, t1, ctx);
+        fmpq_mpoly_clear(r, ctx);
+        fmpq_mpoly_clear(rp, ctx);
+        fmpq_mpoly_clear(t0, ctx);
+        fmpq_mpoly_clear(t1, ctx);
+    }
+    fmpq_mpoly_clear(s[0], ctx);
+    fmpq_mpoly_clear(s[1], ctx);
+    fmpq_mpoly_clear(term, ctx);
+    fmpq_mpoly_clear(gp, ctx);
+    fmpq_clear(co);
+    free(e);
+}
+
+slong orb_derived_reduce(fmpq_mpoly_struct * q, const fmpq_mpoly_t p,
+                         const orb_derived_t d)
+{
+    if (d->square)
+    {
+        orb_reduce_orbit_sq(q, p, d->g, d->full_ctx);
+        return 4;
+    }
+    orb_reduce_orbit(q, q + 1, p, d->g, d->full_ctx);
+    return 2;
+}
+
 void orb_reduce_circle(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
                        const fmpq_mpoly_t p, slong cvar, const fmpq_t cval,
                        const fmpq_mpoly_ctx_t ctx)
@@ -78,13 +163,13 @@ slong orb_polysys_add_coeffs(orb_polysys_t S, const fmpq_mpoly_t p,
                              const char * prefix)
 {
     slong nu = S->nvars, k, deg, added = 0, g1 = nu, i;
-    slong * map = malloc(sizeof(slong) * (nu + 2));
+    slong nv = fctx->zctx->minfo->nvars;
+    slong * map = malloc(sizeof(slong) * nv);
     fmpq_mpoly_t coef, small;
     char origin[96];
 
-    for (i = 0; i < nu; i++)
-        map[i] = i;
-    map[nu] = map[nu + 1] = -1;     /* gamma1, gamma2 do not occur */
+    for (i = 0; i < nv; i++)
+        map[i] = i < nu ? i : -1;   /* gamma1, gamma2 (gamma3) do not occur */
     fmpq_mpoly_init(coef, fctx);
     fmpq_mpoly_init(small, S->ctx);
     deg = fmpq_mpoly_degree_si(p, g1, fctx);

@@ -34,6 +34,8 @@ void orb_derived_clear(orb_derived_t d)
     orb_polysys_clear(d->sys);
     orb_polysys_clear(d->circ);
     fmpq_clear(d->c_value);
+    free(d->note);
+    d->note = NULL;
 }
 
 /* Sets occurs[i] to 1 for the parameters that occur in V or l of m. */
@@ -150,7 +152,7 @@ void _orb_derive_ansatz_exprs(xb_t b, sym_expr * g, sym_expr * g1,
 
 /* Sets up d (contexts, systems, polynomials) for the unknowns names. */
 void _orb_derived_init(orb_derived_struct * d, const char ** names,
-                       slong nu)
+                       slong nu, int square)
 {
     memset(d, 0, sizeof(*d));
     fmpq_init(d->c_value);
@@ -161,7 +163,9 @@ void _orb_derived_init(orb_derived_struct * d, const char ** names,
     orb_polysys_init(d->circ, nu + 7, names);
     names[nu] = ORB_GAMMA1;
     names[nu + 1] = ORB_GAMMA2;
-    fmpq_mpoly_ctx_init(d->full_ctx, nu + 2, ORD_LEX);
+    names[nu + 2] = ORB_GAMMA3;
+    d->square = square != 0;
+    fmpq_mpoly_ctx_init(d->full_ctx, nu + 2 + d->square, ORD_LEX);
     fmpq_mpoly_init(d->P, d->full_ctx);
     fmpq_mpoly_init(d->Pd, d->full_ctx);
     fmpq_mpoly_init(d->F, d->full_ctx);

@@ -122,6 +122,33 @@ expect_text "column 10: gamma3 on the right side" "gamma3 on the right message"
 expect_status 2 "derive refuses --circulating for a non-constant g" \
     "$tool" derive --ansatz 'gamma3 = c0 + c1*gamma1' --circulating
 expect_text "derived for gamma3 = constant only" "--circulating message"
+# the ansatz gamma3^2 = P(gamma1) (doc/ansatz.md); the Bobylev-Steklov
+# body (data/known/bobylev-steklov.txt): A = 2C, centre of mass on e1, k = 0
+expect_status 0 "solve, gamma3^2 = a0 + a1*gamma1, heavy body A = 2C" \
+    "$tool" solve --ansatz 'gamma3^2 = a0 + a1*gamma1' \
+    --model data/models/heavy-gyrostat.model \
+    --set A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0
+expect_text "complete: 2 branches" "gamma3^2 affine, A = 2C: two branches"
+expect_text "keeps |gamma3^2 - g(gamma1)| <=" "gamma3^2 affine: a genuine motion, both signs of gamma3"
+expect_text "h = -1/2*s1*a1" "gamma3^2 affine: the Bobylev-Steklov member a0 = 0, f = 0"
+expect_text "a1 != 0" "gamma3^2 affine: P not constant (Res(P, P') = a1) recorded"
+"$tool" derive --ansatz 'gamma3^2 = c^2' --set A=1,B=1,C=17/10 | grep -v " ms" \
+    | grep -v "is (c)^2" | sed 's/gamma3^2 = c^2,/gamma3 = c,/' >"$tmp/sq"
+"$tool" derive --ansatz 'gamma3 = c' --set A=1,B=1,C=17/10 | grep -v " ms" >"$tmp/circ"
+if diff "$tmp/sq" "$tmp/circ" >/dev/null; then pass "gamma3^2 = c^2 is derived as gamma3 = c"
+else fail "gamma3^2 = c^2 is derived as gamma3 = c"; diff "$tmp/sq" "$tmp/circ" | head -5; fi
+expect_status 2 "derive refuses gamma3^2 = a number" \
+    "$tool" derive --ansatz 'gamma3^2 = 1/9'
+expect_text "column 12: gamma3^2 = 1/9: P is a number" "gamma3^2 = number message"
+expect_status 1 "derive refuses gamma3^2 = a constant not a square" \
+    "$tool" derive --ansatz 'gamma3^2 = a0'
+expect_text "use gamma3 = c (c^2 = P)" "gamma3^2 = a0 message"
+expect_status 2 "derive refuses another power of gamma3" \
+    "$tool" derive --ansatz 'gamma3^3 = a0'
+expect_text "column 8: only gamma3 = P and gamma3^2 = P" "gamma3^3 message"
+expect_status 2 "derive refuses --circulating for gamma3^2 = P" \
+    "$tool" derive --ansatz 'gamma3^2 = a0 + a1*gamma1' --circulating
+expect_text "not for gamma3^2 = a0 + a1*gamma1" "--circulating gamma3^2 message"
 
 # the branches of gamma3 = c
 expect_status 0 "solve, A = B = 1, C = 17/10, c = 1/3" \
