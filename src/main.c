@@ -2,6 +2,7 @@
 #include <string.h>
 #include "orbital.h"
 #include "emit.h"
+#include "explore.h"
 
 static void usage(FILE * fp)
 {
@@ -15,6 +16,7 @@ static void usage(FILE * fp)
 "  equation        print (5)-(6) for a model\n"
 "  derive          the coefficient system of an ansatz\n"
 "  solve           its branches, checked and classified\n"
+"  explore         a full run of an ansatz with a report (known solutions)\n"
 "  compare         the paper's conditions (12)-(19) against them\n"
 "  eval            a branch at given values of its free unknowns\n"
 "  certify         a certified parameter set of a branch\n"
@@ -44,6 +46,8 @@ int main(int argc, char ** argv)
         return orb_cmd_emit(argc - 1, argv + 1);
     if (strcmp(argv[1], "compare") == 0)
         return orb_cmd_compare(argc - 1, argv + 1);
+    if (strcmp(argv[1], "explore") == 0)
+        return orb_cmd_explore(argc - 1, argv + 1);
     if (strcmp(argv[1], "solve") == 0)
         return orb_cmd_solve(argc - 1, argv + 1);
     if (strcmp(argv[1], "derive") == 0)

@@ -423,6 +423,85 @@ if [ -e "$tmp/never.c" ] || ls "$tmp"/never.c.tmp.* > /dev/null 2>&1; then
 else pass "a refused emit leaves no file"; fi
 
 # ------------------------------------------------------------------
+# explore: a full run with a report, known solutions of data/known/
+# (src/explore*.c, doc/explore.md, doc/known.md)
+xset="A=1,B=1,C=17/10,s1=0,s2=0,k1=0,k2=0"
+expect_status 0 "explore: heavy gyrostat, A = B, gamma3 = c, circulating" \
+    "$tool" explore --ansatz 'gamma3 = c' --model heavy-gyrostat \
+    --set "$xset" --circulating -o "$tmp/x.md" --latex "$tmp/x.tex"
+expect_text "explore: gamma3 = c on heavy-gyrostat" "explore names its run"
+cp "$tmp/x.md" "$tmp/out"
+expect_text "| circulating (S^2 = lambda1 W) | 20 | 12 |" \
+    "explore: the size of the circulating system"
+expect_text "lagrange-precession: equal" "explore: the Lagrange match"
+expect_text "lagrange-precession (data/known/lagrange-precession.txt," \
+    "explore: the Lagrange file is compared"
+expect_text "staude-symmetric: subfamily: the known family lies in" \
+    "explore: Staude's rotations inside the S = 0 branch"
+expect_text "not compared: needs the ansatz gamma3^2" \
+    "explore: Bobylev-Steklov not compared, and why"
+expect_text "6 proven" "explore: a certificate with statement 6 proven"
+if [ "$(grep -c '^### Branch ' "$tmp/x.md")" -eq 10 ]; then
+    pass "explore: every branch has its section"
+else fail "explore: branch sections"; fi
+# the LaTeX fragment: environments balanced and properly nested, braces
+# balanced (pdflatex is not assumed)
+if awk '{ line = $0; gsub(/\\[{}]/, "", line)
+          nb += gsub(/{/, "{", line); nb -= gsub(/}/, "}", line)
+          while (match(line, /\\(begin|end){[a-z*]+}/)) {
+              t = substr(line, RSTART, RLENGTH); line = substr(line, RSTART + RLENGTH)
+              e = t; sub(/.*{/, "", e); sub(/}/, "", e)
+              if (t ~ /begin/) st[++d] = e
+              else if (d == 0 || st[d--] != e) bad = 1 } }
+        END { exit !(bad == 0 && d == 0 && nb == 0 && NR > 10) }' "$tmp/x.tex"
+then pass "explore: the LaTeX fragment is balanced"
+else fail "explore: the LaTeX fragment is unbalanced"; fi
+if grep -q '\\begin{align\*}' "$tmp/x.tex" && grep -q '\\begin{tabular}' "$tmp/x.tex"
+then pass "explore: the LaTeX has a table and align*"
+else fail "explore: LaTeX table or align* missing"; fi
+printf '\\begin{align*}\nx &= 1\n' > "$tmp/unbal.tex"
+if awk '{ while (match($0, /\\(begin|end){[a-z*]+}/)) { t = substr($0, RSTART, RLENGTH)
+          $0 = substr($0, RSTART + RLENGTH); if (t ~ /begin/) d++; else d-- } }
+        END { exit d == 0 }' "$tmp/unbal.tex"
+then pass "explore: the balance check sees an unbalanced fragment"
+else fail "explore: the balance check is blind"; fi
+expect_status 0 "explore: fluid model, A = B = 1, C = 17/10, gamma3 = 1/3" \
+    "$tool" explore --ansatz 'gamma3 = 1/3' --set A=1,B=1,C=17/10
+expect_text "| generic | 16 | 20 |" "explore: the size of the fluid system"
+expect_text "1 proven; 2 proven; 3 proven; 4 proven; 5 proven; 6 proven" \
+    "explore: the genuine branch certified"
+expect_text "not compared: its ansatz is gamma3 = c0 + c1*gamma1" \
+    "explore: the paper file needs its ansatz"
+expect_status 0 "explore: the paper's family as gamma3 = c0 + c1*gamma1, c1 = 0" \
+    "$tool" explore --ansatz 'gamma3 = c0 + c1*gamma1' \
+    --set A=1,B=1,C=17/10,c1=0,c0=1/3 --normalise
+expect_text "paper-symmetric: inside: the branch satisfies every relation" \
+    "explore: the paper's symmetric family matched"
+# refusals: exit 2, the reason, no file written
+expect_status 2 "explore refuses a bad ansatz" \
+    "$tool" explore --ansatz 'gamma3 = sin(gamma1)' -o "$tmp/never.md"
+expect_text "column" "explore: the ansatz message names the column"
+expect_status 2 "explore refuses a bad model file" \
+    "$tool" explore --ansatz 'gamma3 = c' \
+    --model tests/data/bad/zero-denominator.model -o "$tmp/never.md"
+expect_text "zero-denominator.model:3:7:" "explore: file, line and column"
+expect_status 2 "explore refuses --circulating for a curve" \
+    "$tool" explore --ansatz 'gamma3 = c0 + c1*gamma1' --circulating
+expect_status 2 "explore refuses --normalise without A = B" \
+    "$tool" explore --ansatz 'gamma3 = c' --normalise
+expect_status 2 "explore without --ansatz" "$tool" explore
+expect_status 2 "explore: an unknown option" \
+    "$tool" explore --ansatz 'gamma3 = c' --frobnicate
+expect_status 2 "explore: a bad --set" \
+    "$tool" explore --ansatz 'gamma3 = c' --set A=1/0 -o "$tmp/never.md"
+expect_status 1 "explore: an unwritable report" \
+    "$tool" explore --ansatz 'gamma3 = 1/3' --set A=1,B=1,C=17/10 \
+    -o "$tmp/nodir/r.md"
+if [ -e "$tmp/never.md" ] || ls "$tmp"/never.md.tmp.* "$tmp"/nodir > /dev/null 2>&1
+then fail "a refused explore left a file"
+else pass "a refused explore leaves no file"; fi
+
+# ------------------------------------------------------------------
 # the main job (make run) end to end, in a scratch directory with data/
 abstool=$(cd "$(dirname "$tool")" && pwd)/$(basename "$tool")
 mkdir -p "$tmp/job" && ln -s "$(pwd)/data" "$tmp/job/data"

@@ -1,0 +1,314 @@
+/* explore.c: a full run of one ansatz (explore.h, doc/explore.md). */
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include "certify.h"
+#include "explore.h"
+
+static double now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+void orb_explore_opts_init(orb_explore_opts_struct * o)
+{
+    memset(o, 0, sizeof(orb_explore_opts_struct));
+    o->known_dir = "data/known";
+    o->samples = 40;
+    o->seed = 1;
+    o->digits = 30;
+    o->cert_tries = 6;
+}
+
+void orb_explore_init(orb_explore_t x)
+{
+    memset(x, 0, sizeof(orb_explore_struct));
+}
+
+void orb_explore_clear(orb_explore_t x)
+{
+    slong i;
+    for (i = 0; i < x->nb; i++)
+        _orb_xbranch_clear(x->b + i);
+    free(x->b);
+    for (i = 0; i < x->known.n; i++)
+        free(x->known.s[i]);
+    free(x->known.s);
+    for (i = 0; i < x->notes.n; i++)
+        free(x->notes.s[i]);
+    free(x->notes.s);
+    free(x->ansatz); free(x->model); free(x->set);
+    orb_explore_init(x);
+}
+
+static void sys_size(orb_xsys_struct * z, const orb_polysys_t S)
+{
+    slong i;
+    z->neqs = S->neqs;
+    z->nvars = S->nvars;
+    z->maxdeg = z->maxterms = z->terms = 0;
+    for (i = 0; i < S->neqs; i++)
+    {
+        slong dg = fmpq_mpoly_total_degree_si(S->eqs + i, S->ctx),
+              t = fmpq_mpoly_length(S->eqs + i, S->ctx);
+        z->maxdeg = dg > z->maxdeg ? dg : z->maxdeg;
+        z->maxterms = t > z->maxterms ? t : z->maxterms;
+        z->terms += t;
+    }
+}
+
+static void solve_timed(orb_solve_result_t res, orb_xsys_struct * z,
+                        const orb_polysys_t S, const char * what, int tty)
+{
+    double t0 = now_ms();
+    sys_size(z, S);
+    if (tty)
+        fprintf(stderr, "explore: solving the %s system (%ld equations in"
+                " %ld unknowns)...\n", what, (long) S->neqs,
+                (long) S->nvars);
+    orb_solve_result_init(res, S);
+    z->status = orb_solve(res, S, NULL);
+    z->ms = now_ms() - t0;
+    z->steps = res->steps;
+    z->nbranches = res->len;
+    if (tty)
+        fprintf(stderr, "explore: %s system: %ld branches closed, %ld open"
+                " (%.0f ms)\n", what, (long) (res->len - res->nopen),
+                (long) res->nopen, z->ms);
+}
+
+/* Tries points of the genuine branch b until statement 4 proves a motion;
+   fills xb->cert. */
+static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
+                           const orb_derived_t d, const orb_model_t m,
+                           const orb_explore_opts_struct * o, orb_rand_t r)
+{
+    fmpq * vals = _fmpq_vec_init(d->sys->nvars);
+    slong t, i, k;
+    size_t n = 0;
+    char * cert = xb->cert;
+    const size_t cap = sizeof(xb->cert);
+    cert[0] = '\0';
+    static const char * const odd[] = {"s2", "k2", "K12", "K23", "J12",
+                                       "J23"};
+    int * fixed = calloc(d->sys->nvars, sizeof(int));
+    for (t = 0; t < o->cert_tries && !xb->cert_motion; t++)
+    {
+        orb_cert_t c;
+        /* every second try: the free unknowns odd in gamma2 set to 0 (W
+           even in gamma2, as statement 4 needs) */
+        for (i = 0; i < d->sys->nvars; i++)
+        {
+            fixed[i] = 0;
+            for (k = 0; k < 6 && t % 2 == 1; k++)
+                if (strcmp(d->sys->names[i], odd[k]) == 0)
+                {
+                    fixed[i] = 1;
+                    fmpq_zero(vals + i);
+                }
+        }
+        if (orb_branch_point(vals, fixed, b,
+                             (const char * const *) d->sys->names,
+                             d->sys->ctx, r))
+            continue;
+        xb->cert_tried++;
+        orb_cert_init(c);
+        c->in.digits = o->digits;
+        c->in.branch = b->id;
+        if (orb_cert_point(c, b, d, vals, "explore") == 0)
+        {
+            orb_certify(c, m, d, b);
+            xb->cert_motion = c->st[3].status == ORB_CERT_PROVEN;
+            n = 0;
+            n += snprintf(cert + n, cap - n, "point %ld of seed %lu%s, free",
+                          (long) t + 1, (unsigned long) o->seed, t % 2
+                          ? " (s2, k2, K12, K23, J12, J23 set to 0 where"
+                          " free)" : "");
+            for (i = 0; i < d->sys->nvars && n < cap; i++)
+                if (!orb_branch_is_dependent(b, i))
+                {
+                    char * s = fmpq_get_str(NULL, 10, vals + i);
+                    n += snprintf(cert + n, cap - n, " %s=%s",
+                                  d->sys->names[i], s);
+                    flint_free(s);
+                }
+            for (k = 0; k < ORB_CERT_NSTMT && n < cap; k++)
+                n += snprintf(cert + n, cap - n, "%s %ld %s", k ? ";" : ":",
+                              (long) k + 1,
+                              orb_cert_status_names[c->st[k].status]);
+            for (k = 0; k < c->st[4].nballs && n < cap; k++)
+                if (strcmp(c->st[4].balls[k].name, "T") == 0)
+                {
+                    char * s = arb_get_str(c->st[4].balls[k].ball, 20, 0);
+                    n += snprintf(cert + n, cap - n, "; period T = %s", s);
+                    flint_free(s);
+                }
+            for (k = 0; k < ORB_CERT_NSTMT && n < cap; k++)
+                if (c->st[k].status != ORB_CERT_PROVEN)
+                    n += snprintf(cert + n, cap - n, " (statement %ld:"
+                                  " %.200s)", (long) k + 1,
+                                  c->st[k].reason);
+        }
+        orb_cert_clear(c);
+    }
+    if (xb->cert_tried == 0)
+        snprintf(cert, cap, "no certificate: no sample point of the branch"
+                 " was found (%ld tries)", (long) o->cert_tries);
+    else if (!xb->cert_motion && n < cap)
+        snprintf(cert + n, cap - n, "; no motion proven at %d points",
+                 xb->cert_tried);
+    _fmpq_vec_clear(vals, d->sys->nvars);
+    free(fixed);
+}
+
+/* Sets m, a from the options; returns 0 or 2 (err). */
+static int read_input(orb_model_t m, orb_ansatz_t a,
+                      const orb_explore_opts_struct * o, orb_err_t err)
+{
+    if (orb_ansatz_parse_poly(a, o->ansatz, err))
+        return 2;
+    if (o->model != NULL)
+    {
+        char path[1024];
+        FILE * fp;
+        const char * p = o->model;
+        if (strchr(p, '/') == NULL && strstr(p, ".model") == NULL
+            && (fp = fopen(p, "r")) == NULL)
+        {
+            snprintf(path, sizeof(path), "data/models/%s.model", p);
+            p = path;
+        }
+        else if (strchr(p, '/') == NULL && strstr(p, ".model") == NULL)
+            fclose(fp);
+        if (orb_model_read_file(m, p, err))
+            return 2;
+    }
+    if ((o->set != NULL && orb_ansatz_set_list(a, m, o->set, err))
+        || orb_ansatz_bind(a, m, err))
+        return 2;
+    if (o->normalise)
+    {
+        if (!m->known[ORB_P_A] || !m->known[ORB_P_B]
+            || !fmpq_equal(m->value + ORB_P_A, m->value + ORB_P_B))
+        {
+            orb_err_set(err, "explore: --normalise needs A = B given"
+                        " (--set A=...,B=... with equal values)");
+            return 2;
+        }
+        if (m->known[ORB_P_K23] && !fmpq_is_zero(m->value + ORB_P_K23))
+        {
+            orb_err_set(err, "explore: --normalise sets K23 = 0, but K23"
+                        " is given as %s", m->text[ORB_P_K23]);
+            return 2;
+        }
+        orb_model_set(m, "K23", "0", err);
+    }
+    if (o->circulating && a->degree > 0)
+    {
+        orb_err_set(err, "explore: --circulating: the perfect-square case"
+                    " is derived for gamma3 = constant only, not for"
+                    " gamma3 = %s (doc/ansatz.md)", a->rhs);
+        return 2;
+    }
+    return 0;
+}
+
+int orb_explore_run(orb_explore_t x, const orb_explore_opts_struct * o,
+                    orb_err_t err)
+{
+    orb_model_t m;
+    orb_ansatz_t a;
+    orb_derived_t d;
+    orb_solve_result_t rs, rc;
+    orb_rand_t r;
+    double t0 = now_ms();
+    slong i;
+    int st, circle;
+
+    orb_model_init(m);
+    orb_ansatz_init(a);
+    if ((st = read_input(m, a, o, err)) != 0)
+    {
+        orb_ansatz_clear(a);
+        orb_model_clear(m);
+        return st;
+    }
+    x->ansatz = strdup(o->ansatz);
+    x->model = strdup(m->name);
+    x->set = strdup(o->set ? o->set : "");
+    x->seed = o->seed;
+    if (o->normalise)
+        orb_xstrs_push(&x->notes, "Normalised (--normalise): K23 = 0, the"
+                       " turn about the axis of symmetry fixed as orbital"
+                       " solve --normalise does; what remains is the turn"
+                       " by pi.");
+    if (o->progress)
+        fprintf(stderr, "explore: deriving %s on %s...\n", o->ansatz,
+                m->name);
+    if (orb_derive(d, m, a, o->circulating ? ORB_DERIVE_CIRCULATING : 0,
+                   err))
+    {
+        orb_ansatz_clear(a);
+        orb_model_clear(m);
+        return 1;
+    }
+    x->derive_ms = now_ms() - t0;
+    solve_timed(rs, &x->sys, d->sys, "generic", o->progress);
+    x->has_circ = o->circulating;
+    if (x->has_circ)
+        solve_timed(rc, &x->circ, d->circ, "circulating", o->progress);
+    x->nb = rs->len + (x->has_circ ? rc->len : 0);
+    x->b = calloc(x->nb > 0 ? x->nb : 1, sizeof(orb_xbranch_struct));
+    orb_rand_init(r, o->seed);
+    circle = (d->g_deg == 0 && strncmp(o->ansatz + strspn(o->ansatz, " "),
+                                       "gamma3^", 7) != 0);
+    for (i = 0; i < rs->len; i++)
+    {
+        orb_xbranch_struct * xb = x->b + i;
+        orb_class_t cl;
+        _orb_xbranch_set(xb, rs->b + i, d->sys, 0);
+        orb_class_init(cl, d->sys->nvars);
+        orb_classify(cl, rs->b + i, d, m, o->samples, r);
+        xb->cls = cl->kind;
+        snprintf(xb->reason, sizeof(xb->reason), "%s", cl->reason);
+        orb_class_clear(cl);
+        if (xb->cls != ORB_CLASS_GENUINE)
+            snprintf(xb->cert, sizeof(xb->cert), "no certificate: not"
+                     " genuine");
+        else if (!circle)
+            snprintf(xb->cert, sizeof(xb->cert), "no certificate: the"
+                     " certify API decides its statements on the circle"
+                     " gamma3 = c; this ansatz is gamma3 = %s", a->rhs);
+        else
+            certify_branch(xb, rs->b + i, d, m, o, r);
+        if (o->progress)
+            fprintf(stderr, "explore: branch %ld/%ld %s: %s%s\n",
+                    (long) i + 1, (long) x->nb, xb->id, cl->kind
+                    == ORB_CLASS_GENUINE ? "genuine" : "classified",
+                    xb->cert_motion ? ", certified" : "");
+    }
+    for (i = 0; x->has_circ && i < rc->len; i++)
+    {
+        orb_xbranch_struct * xb = x->b + rs->len + i;
+        _orb_xbranch_set(xb, rc->b + i, d->circ, 1);
+        snprintf(xb->reason, sizeof(xb->reason), "%s", xb->szero
+                 ? "S = 0: lambda1 W vanishes on the circle, U + h = 0"
+                 " there (gamma1dot = 0)" : "a motion round the whole"
+                 " circle if real: not classified (the classification"
+                 " samples the generic system)");
+        snprintf(xb->cert, sizeof(xb->cert), "no certificate: the"
+                 " certificate is for branches of the generic system");
+    }
+    st = _orb_explore_known(x, o, m, a, d, rs, x->has_circ ? rc : NULL,
+                            err);
+    orb_solve_result_clear(rs);
+    if (x->has_circ)
+        orb_solve_result_clear(rc);
+    orb_derived_clear(d);
+    orb_ansatz_clear(a);
+    orb_model_clear(m);
+    x->total_ms = now_ms() - t0;
+    return st;
+}
