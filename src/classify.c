@@ -130,8 +130,9 @@ static int zero_on_orbit(const fmpq_mpoly_t p, const orb_branch_t b,
 static int g_at(double * gc, fmpq * gq, const orb_derived_t d,
                 const fmpq * vals)
 {
-    slong nu = d->sys->nvars, g1 = nu, k;
-    fmpq * pt = _fmpq_vec_init(nu + 2);
+    slong nu = d->sys->nvars, g1 = nu, k,
+          nall = fmpq_mpoly_ctx_nvars(d->full_ctx);  /* with gamma1, ... */
+    fmpq * pt = _fmpq_vec_init(nall);
     fmpq_mpoly_t co;
     int bad = 0;
     for (k = 0; k < nu; k++)
@@ -145,7 +146,7 @@ static int g_at(double * gc, fmpq * gq, const orb_derived_t d,
         gc[k] = fmpq_get_d(gq + k);
     }
     fmpq_mpoly_clear(co, d->full_ctx);
-    _fmpq_vec_clear(pt, nu + 2);
+    _fmpq_vec_clear(pt, nall);
     return bad;
 }
 
@@ -164,9 +165,11 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
     {
         cl->kind = ORB_CLASS_EQUILIBRIA;
         snprintf(cl->reason, sizeof(cl->reason), "U + h vanishes"
-                 " identically on the orbit (proven): gamma1 cannot move,"
-                 " the %s is a set of equilibria", d->g_deg == 0 ? "circle"
-                 : "orbit");
+                 " identically on the orbit (proven): gamma1dot = 0 there,"
+                 " no motion runs along the %s; its points are equilibria"
+                 " (permanent rotations) only where the whole gradient of U"
+                 " vanishes too, which is not checked", d->g_deg == 0
+                 ? "circle" : "orbit");
         _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
         _fmpq_vec_clear(gq, d->g_deg + 1);
         free(gc);

@@ -58,8 +58,8 @@ void orb_cmp_report(FILE * out, const orb_paper_t p,
             " points); do not edit.\n\n", (unsigned long) seed, npoints);
     fprintf(out, "Derivation: the coefficient system of gamma3 = c from (5)"
             " (doc/ansatz-circle.md), solved exactly by case splitting; its"
-            " branches (other than circles of equilibria) are compared with"
-            " each printed formula, read as recorded in"
+            " branches (other than circles with U + h = 0 on them) are"
+            " compared with each printed formula, read as recorded in"
             " `data/paper/conditions.txt`.  f is the cyclic constant"
             " (I omega + l).gamma; (18) is also tried as the printed (4),"
             " f_(4) = f + (tr K)/4.\n\n");
@@ -72,7 +72,7 @@ void orb_cmp_report(FILE * out, const orb_paper_t p,
             " take random rational values and K23 = 0 (the turn about the"
             " axis of symmetry that the paper uses when B = A); the"
             " system is solved exactly there and each formula evaluated on"
-            " the derived family of largest dimension (circles of equilibria"
+            " the derived family of largest dimension (circles with U + h = 0"
             " set aside).  Verdicts: *agrees* (lhs -"
             " rhs vanishes exactly at every point),"
             " *contradicted* (a non-zero exact value of lhs - rhs, which"
