@@ -72,6 +72,14 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
             printf("  %s\n", s);
             free(s);
         }
+        for (i = 0; i < b->tri->len; i++)
+        {
+            char * s = fmpq_mpoly_get_str_pretty(b->tri->p + i,
+                                                 (const char **) names,
+                                                 S->ctx);
+            printf("  %s = 0  (in %s)\n", s, names[b->tri_var[i]]);
+            flint_free(s);
+        }
         for (i = 0; i < b->nz->len; i++)
         {
             char * s = fmpq_mpoly_get_str_pretty(b->nz->p + i,
@@ -119,7 +127,16 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
         cli_json_str(stdout, eq ? eq + 3 : s);
         free(s);
     }
-    printf("},\n   \"nonzero\": [");
+    printf("},\n   \"triangular\": [");
+    for (i = 0; i < b->tri->len; i++)
+    {
+        char * s = fmpq_mpoly_get_str_pretty(b->tri->p + i,
+                                             (const char **) names, S->ctx);
+        printf(i ? ", " : "");
+        cli_json_str(stdout, s);
+        flint_free(s);
+    }
+    printf("],\n   \"nonzero\": [");
     for (i = 0; i < b->nz->len; i++)
     {
         char * s = fmpq_mpoly_get_str_pretty(b->nz->p + i,
