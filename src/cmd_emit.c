@@ -19,48 +19,9 @@ static char * dup_str(const char * s)
     return r;
 }
 
-static char * read_all(const char * path)
-{
-    FILE * fp = fopen(path, "rb");
-    char * s;
-    long n;
-    if (fp == NULL)
-        return NULL;
-    if (fseek(fp, 0, SEEK_END) != 0 || (n = ftell(fp)) < 0
-        || fseek(fp, 0, SEEK_SET) != 0)
-    {
-        fclose(fp);
-        return NULL;
-    }
-    s = malloc(n + 1);
-    if (fread(s, 1, n, fp) != (size_t) n)
-        n = 0;
-    s[n] = '\0';
-    fclose(fp);
-    return s;
-}
-
-/* The string member key of j (NULL if absent or null); *bad set, with a
-   message, if it has another type. */
-static const char * str_of(const vfy_json_struct * j, const char * key,
-                           const char * path, int * bad)
-{
-    const vfy_json_struct * v = vfy_json_get(j, key);
-    if (v == NULL || v->type == VFY_JSON_NULL)
-        return NULL;
-    if (v->type != VFY_JSON_STRING)
-    {
-        fprintf(stderr, "orbital: emit: %s:%ld: \"%s\" must be a string\n",
-                path, v->line, key);
-        *bad = 1;
-        return NULL;
-    }
-    return v->str;
-}
-
 static int problem(const char * path, long line, const char * what, int rc)
 {
-    fprintf(stderr, "orbital: emit: %s:%ld: %s\n", path, line, what);
+    vfy_cert_problem("emit", path, line, what);
     return rc;
 }
 
@@ -69,38 +30,11 @@ static int problem(const char * path, long line, const char * what, int rc)
 static int read_cert(orb_cert_t c, const char ** hash,
                      const vfy_json_struct * j, const char * path)
 {
-    const vfy_json_struct * in = vfy_json_get(j, "inputs"), * v, * sts;
-    const char * s;
+    const vfy_json_struct * v, * sts;
     char msg[700];
-    int bad = 0, k;
-    v = vfy_json_get(j, "schema");
-    if (j->type != VFY_JSON_OBJECT || v == NULL || v->type != VFY_JSON_STRING
-        || strcmp(v->str, "orbital-certificate") != 0)
-        return problem(path, j->line, "not an orbital certificate (schema)",
-                       2);
-    v = vfy_json_get(j, "version");
-    if (v == NULL || v->type != VFY_JSON_NUMBER || strcmp(v->str, "1"))
-        return problem(path, v ? v->line : j->line, "unsupported version"
-                       " (schema version 1 is known)", 2);
-    if (in == NULL || in->type != VFY_JSON_OBJECT)
-        return problem(path, j->line, "no inputs object", 2);
-    c->in.branch = str_of(in, "branch", path, &bad);
-    c->in.fix = str_of(in, "fix", path, &bad);
-    c->in.ansatz = str_of(in, "ansatz", path, &bad);
-    c->in.model = str_of(in, "model", path, &bad);
-    c->in.set = str_of(in, "set", path, &bad);
-    c->in.force = str_of(in, "force", path, &bad);
-    c->in.perturb = str_of(in, "perturb", path, &bad);
-    s = str_of(in, "digits", path, &bad);
-    c->in.digits = s ? strtol(s, NULL, 10) : 0;
-    s = str_of(in, "prec", path, &bad);
-    c->in.prec = s ? strtol(s, NULL, 10) : 0;
-    if (bad)
+    int k;
+    if (vfy_cert_inputs(&c->in, j, path, "emit"))
         return 2;
-    if (c->in.branch == NULL || c->in.set == NULL || c->in.ansatz == NULL
-        || c->in.digits <= 0 || c->in.prec < 0)
-        return problem(path, in->line, "inputs need branch, set, ansatz and"
-                       " digits", 2);
     v = vfy_json_get(j, "box");
     if (v != NULL && v->type != VFY_JSON_NULL)
         return problem(path, v->line, "refused: a certificate of a box of"
@@ -144,22 +78,12 @@ int orb_emit_load(orb_timesol_t ts, orb_emit_info_t info, const char * path,
     orb_solve_result_t res;
     const orb_branch_struct * b;
     const char * hash = NULL;
-    char msg[600], * text = read_all(path);
+    char msg[600];
     fmpq * vals;
     int * given, bad, k;
 
-    if (text == NULL)
-    {
-        fprintf(stderr, "orbital: emit: cannot read %s\n", path);
+    if (vfy_cert_parse_file(&j, path, "emit"))
         return 2;
-    }
-    if (vfy_json_parse(&j, text, msg, sizeof(msg)))
-    {
-        fprintf(stderr, "orbital: emit: %s: %s\n", path, msg);
-        free(text);
-        return 2;
-    }
-    free(text);
     orb_cert_init(c);
     if ((bad = read_cert(c, &hash, &j, path)) != 0)
         goto out;

@@ -62,9 +62,11 @@ void orb_timesol_clear(orb_timesol_t ts);
 /* Sets ts from the certified point c of the derived system d of model m
    (statements 4 and 5 of c proven), computing every constant at prec bits.
    A return value of 0 guarantees the constants are balls containing the
-   exact values and that the closed form satisfies gamma1dot^2 = G(gamma1)
-   (checked in balls at sample times); 1 means the motion is not of a
-   handled form, with the reason written to why (len bytes). */
+   exact values of the formulas above; as a consistency check (evidence,
+   not a proof of the identity), gamma1dot^2 - G(gamma1) and |gamma|^2 - 1
+   were found to contain 0 in balls at 5 sample times.  1 means the motion
+   is not of a handled form or failed that check, with the reason written
+   to why (len bytes). */
 int orb_timesol_set_cert(orb_timesol_t ts, const orb_cert_t c,
                          const orb_model_t m, const orb_derived_t d,
                          slong prec, char * why, size_t len);

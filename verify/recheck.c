@@ -13,46 +13,9 @@
 #include "branch_find.h"
 #include "certify.h"
 
-static char * read_all(const char * path)
-{
-    FILE * fp = fopen(path, "rb");
-    char * s;
-    long n;
-    if (fp == NULL)
-        return NULL;
-    fseek(fp, 0, SEEK_END);
-    n = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    s = malloc(n + 1);
-    if (n < 0 || fread(s, 1, n, fp) != (size_t) n)
-        n = 0;
-    s[n] = '\0';
-    fclose(fp);
-    return s;
-}
-
-/* The string member key of j, NULL if absent or null; *bad set (and a
-   message printed) if present with another type. */
-static const char * str_of(const vfy_json_struct * j, const char * key,
-                           const char * path, int * bad)
-{
-    const vfy_json_struct * v = vfy_json_get(j, key);
-    if (v == NULL || v->type == VFY_JSON_NULL)
-        return NULL;
-    if (v->type != VFY_JSON_STRING)
-    {
-        fprintf(stderr, "orbital: recheck: %s:%ld: \"%s\" must be a"
-                " string\n", path, v->line, key);
-        *bad = 1;
-        return NULL;
-    }
-    return v->str;
-}
-
 static int problem(const char * path, long line, const char * what)
 {
-    fprintf(stderr, "orbital: recheck: %s:%ld: %s\n", path, line, what);
-    return 1;
+    return vfy_cert_problem("recheck", path, line, what);
 }
 
 /* Compares one stated ball (JSON object e) with the recomputed one. */
@@ -194,7 +157,7 @@ static int check_agm(const orb_cert_stmt_struct * st, slong prec)
 
 static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
 {
-    const vfy_json_struct * in = vfy_json_get(j, "inputs"), * v, * sts,
+    const vfy_json_struct * v, * sts,
         * pt;
     orb_cert_t c;
     orb_model_t m;
@@ -206,39 +169,21 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
     int bad = 0;
     long dg, pb = 0, stated_prec;
     slong i, k, nballs = 0;
-    const char * s;
     char msg[300];
 
-    v = vfy_json_get(j, "schema");
-    if (v == NULL || v->type != VFY_JSON_STRING
-        || strcmp(v->str, "orbital-certificate") != 0)
-        return problem(path, j->line, "not an orbital certificate (schema)")
-               + 1;
-    v = vfy_json_get(j, "version");
-    if (v == NULL || v->type != VFY_JSON_NUMBER || strcmp(v->str, "1"))
-        return problem(path, v ? v->line : j->line, "unsupported version"
-                       " (this reader knows schema version 1)") + 1;
-    if (in == NULL || in->type != VFY_JSON_OBJECT)
-        return problem(path, j->line, "no inputs object") + 1;
     orb_cert_init(c);
-    c->in.branch = str_of(in, "branch", path, &bad);
-    c->in.fix = str_of(in, "fix", path, &bad);
-    c->in.ansatz = str_of(in, "ansatz", path, &bad);
-    c->in.model = str_of(in, "model", path, &bad);
-    c->in.set = str_of(in, "set", path, &bad);
-    c->in.force = str_of(in, "force", path, &bad);
-    c->in.perturb = str_of(in, "perturb", path, &bad);
-    s = str_of(in, "digits", path, &bad);
-    dg = s ? strtol(s, NULL, 10) : 0;
-    s = str_of(in, "prec", path, &bad);
-    pb = s ? strtol(s, NULL, 10) : 0;
+    if (vfy_cert_inputs(&c->in, j, path, "recheck"))
+    {
+        orb_cert_clear(c);
+        return 2;
+    }
+    dg = c->in.digits;
+    pb = c->in.prec;
     v = vfy_json_get(j, "precision_bits");
     stated_prec = v && v->type == VFY_JSON_NUMBER ? strtol(v->str, NULL, 10)
                                                   : 0;
-    if (!bad && (c->in.branch == NULL || c->in.set == NULL
-                 || c->in.ansatz == NULL || dg <= 0 || stated_prec < 2))
-        bad = problem(path, in->line, "inputs need branch, set, ansatz,"
-                      " digits and precision_bits");
+    if (stated_prec < 2)
+        bad = problem(path, v ? v->line : j->line, "no precision_bits");
     if (!bad && stated_prec != (pb > 0 ? pb : orb_cert_prec(dg)))
         bad = problem(path, v->line, "precision_bits does not follow from"
                       " the inputs");
@@ -247,7 +192,6 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
         orb_cert_clear(c);
         return 2;
     }
-    c->in.digits = dg;
     c->in.prec = 2 * stated_prec;
     c->sel_prec = stated_prec;      /* a box's samples as certify chose */
     if ((bad = orb_branch_find(m, d, res, &b, c->in.model, c->in.fix,
@@ -355,21 +299,9 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
 int vfy_recheck_file(const char * path, FILE * out)
 {
     vfy_json_struct j;
-    char msg[300];
-    char * text = read_all(path);
     int r;
-    if (text == NULL)
-    {
-        fprintf(stderr, "orbital: recheck: cannot read %s\n", path);
+    if (vfy_cert_parse_file(&j, path, "recheck"))
         return 2;
-    }
-    if (vfy_json_parse(&j, text, msg, sizeof(msg)))
-    {
-        fprintf(stderr, "orbital: recheck: %s: %s\n", path, msg);
-        free(text);
-        return 2;
-    }
-    free(text);
     r = recheck(&j, path, out);
     vfy_json_clear(&j);
     return r;

@@ -10,6 +10,7 @@
 
 #include <stdio.h>
 #include "orbital_libs.h"
+#include "certify.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -43,6 +44,20 @@ void vfy_json_clear(vfy_json_struct * j);
 /* Returns the member key of the object j, or NULL. */
 const vfy_json_struct * vfy_json_get(const vfy_json_struct * j,
                                      const char * key);
+
+/* Reads and parses the file path into j (free with vfy_json_clear).
+   Returns 0, or 2 after printing "orbital: JOB: ..." (unreadable file, or
+   the parse error with its line). */
+int vfy_cert_parse_file(vfy_json_struct * j, const char * path,
+                        const char * job);
+/* Sets in (strings pointing into j) from the inputs of the certificate j
+   after checking its schema and version; requires branch, set, ansatz and
+   digits > 0.  Returns 0, or 2 after printing the problem with its line. */
+int vfy_cert_inputs(orb_cert_input_struct * in, const vfy_json_struct * j,
+                    const char * path, const char * job);
+/* Prints "orbital: JOB: PATH:LINE: WHAT" to stderr; returns 1. */
+int vfy_cert_problem(const char * job, const char * path, long line,
+                     const char * what);
 
 /* Re-checks the certificate in the file path, printing the verdict to
    out and problems to stderr.  A return value of 0 guarantees that the
