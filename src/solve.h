@@ -101,6 +101,12 @@ int orb_branch_add_nonzero(orb_branch_t b, const fmpq_mpoly_t p,
    factors (so p != 0 on b), 0 otherwise. */
 int orb_branch_known_nonzero(const orb_branch_t b, const fmpq_mpoly_t p,
                              const fmpq_mpoly_ctx_t ctx);
+/* Sets r to p (nonzero) with every recorded nonzero factor of b divided
+   out as often as it divides: p = r times a product of recorded nonzero
+   factors, and none of them divides r. */
+void orb_branch_strip_nonzero(fmpq_mpoly_t r, const fmpq_mpoly_t p,
+                              const orb_branch_t b,
+                              const fmpq_mpoly_ctx_t ctx);
 /* Adds the relation x = n/d (d a product of recorded nonzero factors, n,
    d free of dependent unknowns) and substitutes it everywhere in b;
    triangular relations involving x become equations again.  Returns 0 if

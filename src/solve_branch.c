@@ -151,30 +151,70 @@ int orb_branch_add_nonzero(orb_branch_t b, const fmpq_mpoly_t p,
     return 1;
 }
 
+/* Returns 1 if every unknown has degree in g at most its degree in r. */
+static int degrees_fit(const slong * dg, const slong * dr, slong n)
+{
+    slong v;
+    for (v = 0; v < n; v++)
+        if (dg[v] > dr[v])
+            return 0;
+    return 1;
+}
+
+/* Each division is exact, by a recorded nonzero factor, so p is r times
+   a product of them; a factor is divided out until it no longer divides,
+   and dividing by one factor never makes another one divide. */
+void orb_branch_strip_nonzero(fmpq_mpoly_t r, const fmpq_mpoly_t p,
+                              const orb_branch_t b,
+                              const fmpq_mpoly_ctx_t ctx)
+{
+    slong n = ctx->zctx->minfo->nvars, i;
+    slong * dr, * dg;
+    fmpq_mpoly_t q;
+
+    fmpq_mpoly_set(r, p, ctx);
+    if (b->nz->len == 0 || fmpq_mpoly_is_fmpq(r, ctx))
+        return;
+    dr = flint_malloc(sizeof(slong) * n);
+    dg = flint_malloc(sizeof(slong) * n);
+    fmpq_mpoly_init(q, ctx);
+    fmpq_mpoly_degrees_si(dr, r, ctx);
+    for (i = 0; i < b->nz->len && !fmpq_mpoly_is_fmpq(r, ctx); i++)
+    {
+        const fmpq_mpoly_struct * g = b->nz->p + i;
+        fmpq_mpoly_degrees_si(dg, g, ctx);
+        while (degrees_fit(dg, dr, n) && fmpq_mpoly_divides(q, r, g, ctx))
+        {
+            fmpq_mpoly_swap(r, q, ctx);
+            fmpq_mpoly_degrees_si(dr, r, ctx);
+        }
+    }
+    fmpq_mpoly_clear(q, ctx);
+    flint_free(dr);
+    flint_free(dg);
+}
+
+/* The recorded factors are distinct monic irreducibles: p is a product
+   of them times a constant iff dividing them out leaves a constant. */
 int orb_branch_known_nonzero(const orb_branch_t b, const fmpq_mpoly_t p,
                              const fmpq_mpoly_ctx_t ctx)
 {
-    orb_solve_pvec_t f;
-    fmpq_mpoly_t g;
-    slong i;
-    int ok = 1;
+    fmpq_mpoly_t r;
+    int ok;
 
     if (fmpq_mpoly_is_zero(p, ctx))
         return 0;
     if (fmpq_mpoly_is_fmpq(p, ctx))
         return 1;
-    fmpq_mpoly_init(g, ctx);
-    fmpq_mpoly_make_monic(g, p, ctx);
-    ok = is_nz_factor(b, g, ctx);
-    fmpq_mpoly_clear(g, ctx);
-    if (ok)
-        return 1;
-    ok = 1;
-    orb_solve_pvec_init(f);
-    orb_solve_factors(f, p, ctx);
-    for (i = 0; i < f->len && ok; i++)
-        ok = is_nz_factor(b, f->p + i, ctx);
-    orb_solve_pvec_clear(f, ctx);
+    fmpq_mpoly_init(r, ctx);
+    fmpq_mpoly_make_monic(r, p, ctx);
+    ok = is_nz_factor(b, r, ctx);
+    if (!ok)
+    {
+        orb_branch_strip_nonzero(r, p, b, ctx);
+        ok = fmpq_mpoly_is_fmpq(r, ctx);
+    }
+    fmpq_mpoly_clear(r, ctx);
     return ok;
 }
 

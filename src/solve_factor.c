@@ -8,7 +8,9 @@
     are kept in a direct-mapped table keyed by a hash of the polynomial
     and its context; a hit is confirmed by exact equality (same context,
     fmpq_mpoly_equal), so the factors returned are always those of p.
-    Outside orb_solve nothing is kept.
+    Outside orb_solve nothing is kept.  Before FLINT's factorisation a
+    cheap test proves most equations of the solver irreducible: they are
+    of degree 1 in some unknown.
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
@@ -77,6 +79,53 @@ void orb_solve_factor_cache_stop(void)
     table_ctx = NULL;
 }
 
+/* Returns 1 if p is shown irreducible by a cheap test, 0 if not shown.
+   If p = a x + b with a, b free of x and a != 0, any factorisation of p
+   has one factor free of x, which divides a and b: so p is irreducible
+   when gcd(a, b) is a constant.  The x with the shortest a is tried. */
+static int linear_irreducible(const fmpq_mpoly_t p,
+                              const fmpq_mpoly_ctx_t ctx)
+{
+    slong n = ctx->zctx->minfo->nvars, v, x = -1, best = 0;
+    slong * deg = flint_malloc(sizeof(slong) * n);
+    fmpq_mpoly_t a, b, g;
+    ulong e;
+    int irr = 0;
+
+    fmpq_mpoly_degrees_si(deg, p, ctx);
+    fmpq_mpoly_init(a, ctx);
+    fmpq_mpoly_init(b, ctx);
+    fmpq_mpoly_init(g, ctx);
+    for (v = 0; v < n && !irr; v++)
+    {
+        if (deg[v] != 1)
+            continue;
+        e = 1;
+        fmpq_mpoly_get_coeff_vars_ui(a, p, &v, &e, 1, ctx);
+        if (fmpq_mpoly_is_fmpq(a, ctx))
+            irr = 1;
+        else if (x < 0 || fmpq_mpoly_length(a, ctx) < best)
+        {
+            x = v;
+            best = fmpq_mpoly_length(a, ctx);
+        }
+    }
+    if (!irr && x >= 0)
+    {
+        e = 1;
+        fmpq_mpoly_get_coeff_vars_ui(a, p, &x, &e, 1, ctx);
+        e = 0;
+        fmpq_mpoly_get_coeff_vars_ui(b, p, &x, &e, 1, ctx);
+        irr = !fmpq_mpoly_is_zero(b, ctx)
+              && fmpq_mpoly_gcd(g, a, b, ctx) && fmpq_mpoly_is_fmpq(g, ctx);
+    }
+    fmpq_mpoly_clear(a, ctx);
+    fmpq_mpoly_clear(b, ctx);
+    fmpq_mpoly_clear(g, ctx);
+    flint_free(deg);
+    return irr;
+}
+
 /* Sets out to the factors of p, computed. */
 static void compute(orb_solve_pvec_t out, const fmpq_mpoly_t p,
                     const fmpq_mpoly_ctx_t ctx)
@@ -84,6 +133,14 @@ static void compute(orb_solve_pvec_t out, const fmpq_mpoly_t p,
     fmpq_mpoly_factor_t f;
     fmpq_mpoly_t g;
     slong i, j;
+    if (!fmpq_mpoly_is_fmpq(p, ctx) && linear_irreducible(p, ctx))
+    {
+        fmpq_mpoly_init(g, ctx);
+        fmpq_mpoly_make_monic(g, p, ctx);
+        orb_solve_pvec_push(out, g, ctx);
+        fmpq_mpoly_clear(g, ctx);
+        return;
+    }
     fmpq_mpoly_factor_init(f, ctx);
     fmpq_mpoly_init(g, ctx);
     if (!fmpq_mpoly_factor(f, p, ctx))

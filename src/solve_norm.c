@@ -78,12 +78,18 @@ int orb_solve_normalise(orb_branch_t b, orb_solve_pvec_t fac,
             status = ORB_NORM_DEAD;
             goto cleanup;
         }
-        orb_solve_factors(flist, r, ctx);
+        /* the factors of r that are not recorded nonzero are those of r
+           with the recorded ones divided out */
+        orb_branch_strip_nonzero(r, r, b, ctx);
         orb_solve_pvec_clear(fac, ctx);
+        if (!fmpq_mpoly_is_fmpq(r, ctx))
+            orb_solve_factors(flist, r, ctx);
+        else
+            orb_solve_pvec_clear(flist, ctx);
         for (j = 0; j < flist->len; j++)
         {
             const fmpq_mpoly_struct * g = flist->p + j;
-            if (!orb_branch_known_nonzero(b, g, ctx) && !in_list(fac, g, ctx))
+            if (!in_list(b->nz, g, ctx) && !in_list(fac, g, ctx))
                 orb_solve_pvec_push(fac, g, ctx);
         }
         if (fac->len == 0)
