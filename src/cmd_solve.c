@@ -56,6 +56,9 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
         printf("branch %s: %s, dimension %ld\n", b->id,
                class_name[cl->kind], (long) orb_branch_dim(b));
         printf("  %s\n", cl->reason);
+        if (b->limit_of[0] != '\0')
+            printf("  in the closure of branch %s: limits of its points "
+                   "where a denominator of it vanishes\n", b->limit_of);
         printf("  back-substitution into the %ld equations: %s\n",
                (long) S->neqs, exact ? "all vanish (exact)" : "FAILS");
         if (direct >= 0)
@@ -106,9 +109,14 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
            class_name[cl->kind]);
     cli_json_str(stdout, cl->reason);
     printf(", \"dimension\": %ld, \"exact_check\": %s, \"direct_check\": %s,"
-           "\n   \"free\": [", (long) orb_branch_dim(b),
+           " \"closure_of\": ", (long) orb_branch_dim(b),
            exact ? "true" : "false",
            direct < 0 ? "null" : direct ? "true" : "false");
+    if (b->limit_of[0] != '\0')
+        printf("\"%s\"", b->limit_of);
+    else
+        printf("null");
+    printf(",\n   \"free\": [");
     for (i = 0; i < S->nvars; i++)
         if (!orb_branch_is_dependent(b, i))
         {
@@ -363,11 +371,13 @@ int orb_cmd_solve(int argc, char ** argv)
                (long) d->sys->neqs);
     else
         printf("solve: ansatz %s, model %s: %ld equations in %ld unknowns;"
-               " %s: %ld branches (%ld steps, %ld redundant removed)\n"
+               " %s: %ld branches (%ld in the closure of another, %ld steps,"
+               " %ld redundant removed)\n"
                "  derive and solve %.0f ms, direct route %.0f ms\n\n",
                ansatz, m->name, (long) d->sys->neqs, (long) d->sys->nvars,
                st == ORB_SOLVE_COMPLETE ? "complete" : "INCOMPLETE",
-               (long) res->len, (long) res->steps, (long) res->nredundant,
+               (long) res->len, (long) res->nlimit, (long) res->steps,
+               (long) res->nredundant,
                t1 - t0, t2 - t1);
     if (!json && d->note != NULL)
         printf("  %s\n\n", d->note);

@@ -46,6 +46,7 @@ typedef struct
     int circ;                   /* of the circulating system */
     int szero;                  /* circulating with S = 0 */
     char id[17];
+    char limit_of[17];          /* see orb_branch_struct */
     slong dim;
     int exact;                  /* back-substitution into its system */
     int cls;                    /* ORB_CLASS_*, or -1 (not classified) */

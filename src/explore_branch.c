@@ -77,6 +77,7 @@ void _orb_xbranch_set(orb_xbranch_struct * x, const orb_branch_t b,
     x->circ = circ;
     x->cls = -1;
     strcpy(x->id, b->id);
+    strcpy(x->limit_of, b->limit_of);
     x->dim = orb_branch_dim(b);
     x->exact = orb_branch_check(b, S->eqs, S->neqs, S->ctx);
     x->free_names = calloc(1, 1);

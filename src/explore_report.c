@@ -83,6 +83,9 @@ void orb_explore_fprint_md(FILE * fp, const orb_explore_t x)
                 b->id, b->circ ? "circulating" : "generic", cls(b),
                 (long) b->dim);
         fprintf(fp, "- classification: %s\n", b->reason);
+        if (b->limit_of[0] != '\0')
+            fprintf(fp, "- in the closure of branch %s: limits of its points"
+                    " where a denominator of it vanishes\n", b->limit_of);
         fprintf(fp, "- back-substitution into its system: %s\n", b->exact
                 ? "every equation vanishes (exact)" : "FAILS");
         fprintf(fp, "- free: %s\n", b->free_names[0] ? b->free_names

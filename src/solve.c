@@ -35,6 +35,7 @@ void orb_solve_result_init(orb_solve_result_t res, const orb_polysys_t S)
     res->status = ORB_SOLVE_COMPLETE;
     res->steps = 0;
     res->nredundant = 0;
+    res->nlimit = 0;
 }
 
 void orb_solve_result_clear(orb_solve_result_t res)

@@ -77,6 +77,9 @@ typedef struct
     orb_solve_pvec_t eqs;       /* remaining equations */
     int open;                   /* 1 if not solved to the end */
     char id[17];                /* hex hash of the canonical text */
+    char limit_of[17];          /* id of a branch whose closure holds this
+                                   one, shown by an arc only (see
+                                   solve_arc.c), or "" */
 }
 orb_branch_struct;
 typedef orb_branch_struct orb_branch_t[1];
@@ -180,6 +183,7 @@ typedef struct
     int status;
     slong steps;
     slong nredundant;           /* closed branches removed as redundant */
+    slong nlimit;               /* closed branches with limit_of set */
 }
 orb_solve_result_struct;
 typedef orb_solve_result_struct orb_solve_result_t[1];
@@ -201,13 +205,26 @@ int orb_solve(orb_solve_result_t res, const orb_polysys_t S,
    relations and pseudo-reducing by its triangular relations, else 0. */
 int orb_branch_check(const orb_branch_t b, const fmpq_mpoly_struct * p,
                      slong n, const fmpq_mpoly_ctx_t ctx);
-/* Returns 1 if x is shown to lie in Y (mode ORB_CONTAIN_SET) or in its
-   closure (ORB_CONTAIN_CLOSURE); see solve_contain.c.  0 means unknown. */
+/* Returns 1 if x is shown to lie in Y (mode ORB_CONTAIN_SET) or in the
+   part U(Y) of its closure (ORB_CONTAIN_CLOSURE), ORB_CONTAIN_BY_ARC
+   (mode ORB_CONTAIN_CLOSURE) if x is shown to lie in the closure of Y by
+   an arc only; see solve_contain.c.  0 means unknown. */
+#define ORB_CONTAIN_BY_ARC 2
 int orb_branch_contained(const orb_branch_t x, const orb_branch_t y,
                          int mode, const fmpq_mpoly_ctx_t ctx);
+/* Returns 1 if x is shown to lie in the closure of y by an arc of y
+   ending at the generic point of x (the relations and triangular
+   relations of y vanishing on x, the initials of y not); 0 means unknown.
+   See solve_arc.c. */
+int orb_branch_in_closure_by_arc(const orb_branch_t x, const orb_branch_t y,
+                                 const fmpq_mpoly_ctx_t ctx);
 /* Removes from the closed branches of res those contained in another one
    (mode as above), sorts them by dimension (largest first), then id;
-   returns the number removed. */
+   returns the number removed.  A branch shown in the closure of another
+   by an arc only is kept, with limit_of set to that branch's id (it is
+   made of limits of the other's points where a denominator of it
+   vanishes, which the other's relations do not describe); res->nlimit
+   counts them. */
 slong orb_solve_remove_redundant(orb_solve_result_t res, int mode);
 
 /* Sets b->id from the canonical text of b. */

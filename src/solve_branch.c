@@ -70,6 +70,7 @@ void orb_branch_init(orb_branch_t b, slong nvars)
     orb_solve_pvec_init(b->eqs);
     b->open = 1;
     b->id[0] = '\0';
+    b->limit_of[0] = '\0';
 }
 
 void orb_branch_clear(orb_branch_t b, const fmpq_mpoly_ctx_t ctx)
@@ -98,6 +99,7 @@ void orb_branch_set(orb_branch_t b, const orb_branch_t c,
     orb_solve_pvec_set(b->eqs, c->eqs, ctx);
     b->open = c->open;
     memcpy(b->id, c->id, sizeof(b->id));
+    memcpy(b->limit_of, c->limit_of, sizeof(b->limit_of));
 }
 
 slong orb_branch_rel_index(const orb_branch_t b, slong x)

@@ -21,15 +21,24 @@
     over the open set where the denominators and initials do not vanish;
     with triangular relations this assumes, as the solver checks by
     pseudo-reduction, that no condition vanishes on a whole component).
-    This test is sufficient, not necessary: a branch lying in the closure
-    only where a denominator of Y vanishes (e.g. {a = 0, b = 0} next to
-    {x = -b/a}) is kept, as a special branch.
+    When a denominator of Y vanishes on X (e.g. X = {a = 0, b = 0} next
+    to Y = {x = -b/a}) the generic point of X is not in U(Y); it may still
+    be a limit of points of Y, and solve_arc.c looks for an arc of Y
+    ending there (here a = t, b = -x t): X then lies in the closure of Y
+    (ORB_CONTAIN_BY_ARC).  The whole test is sufficient, not necessary: a
+    branch not shown contained is kept, as a special branch.
 
-    A closed branch is redundant if it is contained in a branch of larger
-    or equal dimension listed before it (branches sorted by decreasing
-    dimension, then fewer conditions, then id); equal dimension and
-    containment means both have the same closure (a duplicate).  Removing
-    it does not change the closure of the union of the branches.
+    A closed branch is redundant if it is contained (in Y, or in U(Y)) in
+    a branch Y of larger or equal dimension listed before it (branches
+    sorted by decreasing dimension, then fewer conditions, then id); equal
+    dimension and containment means both have the same closure (a
+    duplicate).  Removing it does not change the closure of the union of
+    the branches, and every point of it is still described by the
+    relations of Y.  A branch shown in the closure of Y by an arc only is
+    not removed: the relations of Y do not describe its points (a
+    denominator vanishes there).  It is kept and marked with the id of Y
+    (limit_of): not an irreducible component of the solution set, but a
+    family of special members of one.
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
@@ -72,8 +81,9 @@ static int nonvanishing(const orb_branch_t b, const fmpq_mpoly_t g,
     return !orb_branch_check(b, g, 1, ctx);
 }
 
-int orb_branch_contained(const orb_branch_t x, const orb_branch_t y,
-                         int mode, const fmpq_mpoly_ctx_t ctx)
+/* orb_branch_contained, with the arc test only if arcs is set. */
+static int contained(const orb_branch_t x, const orb_branch_t y, int mode,
+                     int arcs, const fmpq_mpoly_ctx_t ctx)
 {
     fmpq_mpoly_t r, I;
     slong i, d;
@@ -99,8 +109,9 @@ int orb_branch_contained(const orb_branch_t x, const orb_branch_t y,
     }
     else if (ok)
     {
-        for (i = 0; i < y->nrel && ok; i++)
-            ok = nonvanishing(x, y->rel_den->p + i, ctx);
+        int dens = 1;
+        for (i = 0; i < y->nrel && dens; i++)
+            dens = nonvanishing(x, y->rel_den->p + i, ctx);
         for (i = 0; i < y->tri->len && ok; i++)
         {
             slong v = y->tri_var[i];
@@ -110,10 +121,19 @@ int orb_branch_contained(const orb_branch_t x, const orb_branch_t y,
             fmpq_mpoly_get_coeff_vars_ui(I, y->tri->p + i, &v, &e, 1, ctx);
             ok = nonvanishing(x, I, ctx);
         }
+        if (ok && !dens)
+            ok = arcs && orb_branch_in_closure_by_arc(x, y, ctx)
+                 ? ORB_CONTAIN_BY_ARC : 0;
     }
     fmpq_mpoly_clear(r, ctx);
     fmpq_mpoly_clear(I, ctx);
     return ok;
+}
+
+int orb_branch_contained(const orb_branch_t x, const orb_branch_t y,
+                         int mode, const fmpq_mpoly_ctx_t ctx)
+{
+    return contained(x, y, mode, 1, ctx);
 }
 
 static int cmp_branch(const void * a, const void * b)
@@ -139,9 +159,16 @@ slong orb_solve_remove_redundant(orb_solve_result_t res, int mode)
     dead = calloc(n, 1);
     for (j = 1; j < n; j++)
         for (i = 0; i < j && !dead[j]; i++)
-            if (orb_branch_contained(res->b + j, res->b + i, mode,
-                                     res->ctx))
+        {
+            /* once a limit, only a plain containment changes anything */
+            int r = contained(res->b + j, res->b + i, mode,
+                              res->b[j].limit_of[0] == '\0', res->ctx);
+            if (r == ORB_CONTAIN_BY_ARC)
+                memcpy(res->b[j].limit_of, res->b[i].id,
+                       sizeof(res->b[j].limit_of));
+            else if (r)
                 dead[j] = 1;
+        }
     for (i = k = 0; i < res->len; i++)
     {
         if (i < n && dead[i])
@@ -153,6 +180,9 @@ slong orb_solve_remove_redundant(orb_solve_result_t res, int mode)
             res->b[k++] = res->b[i];
     }
     res->len = k;
+    res->nlimit = 0;
+    for (i = 0; i < res->len; i++)
+        res->nlimit += (!res->b[i].open && res->b[i].limit_of[0] != '\0');
     free(dead);
     return removed;
 }

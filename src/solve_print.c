@@ -160,6 +160,9 @@ void orb_branch_fprint(FILE * fp, const orb_branch_t b,
         if (!orb_branch_is_dependent(b, i))
             fprintf(fp, " %s", names[i]);
     fprintf(fp, "\n");
+    if (b->limit_of[0] != '\0')
+        fprintf(fp, "  in the closure of branch %s (limits of its points "
+                "where a denominator of it vanishes)\n", b->limit_of);
     for (i = 0; i < b->nrel; i++)
     {
         t = orb_branch_rel_str(b, i, names, ctx);
@@ -180,10 +183,12 @@ void orb_branch_fprint(FILE * fp, const orb_branch_t b,
 void orb_solve_result_fprint(FILE * fp, const orb_solve_result_t res)
 {
     slong i;
-    fprintf(fp, "%s: %ld branches (%ld open), %ld steps, %ld redundant "
-            "removed\n", res->status == ORB_SOLVE_COMPLETE ? "complete"
+    fprintf(fp, "%s: %ld branches (%ld open, %ld in the closure of "
+            "another), %ld steps, %ld redundant removed\n",
+            res->status == ORB_SOLVE_COMPLETE ? "complete"
             : "INCOMPLETE (limit reached)", (long) res->len,
-            (long) res->nopen, (long) res->steps, (long) res->nredundant);
+            (long) res->nopen, (long) res->nlimit, (long) res->steps,
+            (long) res->nredundant);
     for (i = 0; i < res->len; i++)
         orb_branch_fprint(fp, res->b + i, (const char * const *) res->names,
                           res->ctx);

@@ -23,10 +23,14 @@
       rational points by construction, by the second test only);
     - distinct branches lie in distinct primes.
     Together these say that the branches are the irreducible components.
-    Found so far: with ORBITAL_SEED=2 the c-unknown case (A = 11/16,
-    B = 17/16, C = 7/8) fails: the solver keeps a branch of dimension 7
-    lying in the closure of its branch of dimension 8 (both with
-    c^2 + 187/9 = 0), which its containment test does not detect.
+    - a branch the solver marks as lying in the closure of another
+      (limit_of, shown by an arc) is no component: it lies in the prime
+      of that other branch and in none of its own dimension, and it is
+      left out of the comparison above.
+    With ORBITAL_SEED=2 the c-unknown case (A = 11/16, B = 17/16,
+    C = 7/8) has such a branch: dimension 7 (K23 = J12 = 0) in the
+    closure of a branch of dimension 8 along K23 -> 0 with J12/K23 fixed
+    (both with c^2 + 187/9 = 0).
 */
 #include <errno.h>
 #include <string.h>
@@ -305,7 +309,7 @@ static void dims_str(char * buf, size_t size, slong * d, slong n)
 
 typedef struct
 {
-    slong nbranches, nprimes, naside;
+    slong nbranches, nlimits, nprimes, naside;
     double derive_ms, solve_ms, sing_ms, sing_wall_ms;
 }
 case_stats;
@@ -322,7 +326,7 @@ static void check_case(case_stats * cs, const fmpq * abcc, int csym,
     orb_derived_t d;
     orb_solve_result_t res;
     primes_struct P;
-    slong i, j, k, np, *bdim, *pdim, *found;
+    slong i, j, k, np, nb, *bdim, *pdim, *found;
     char (*in)[256], why[640];
     int ok;
     fmpq * pts;
@@ -363,10 +367,11 @@ static void check_case(case_stats * cs, const fmpq * abcc, int csym,
        no solution) and those set aside do not count */
     bdim = malloc(sizeof(slong) * (res->len + 1));
     pdim = malloc(sizeof(slong) * (P.len + 1));
-    for (i = 0; i < res->len; i++)
+    for (i = nb = 0; i < res->len; i++)
     {
         TEST_ASSERT(!res->b[i].open, "%s: open branch", label);
-        bdim[i] = orb_branch_dim(res->b + i);
+        if (res->b[i].limit_of[0] == '\0')
+            bdim[nb++] = orb_branch_dim(res->b + i);
     }
     cs->naside = 0;
     for (j = np = 0; j < P.len; j++)
@@ -378,15 +383,18 @@ static void check_case(case_stats * cs, const fmpq * abcc, int csym,
         else
             pdim[np++] = P.p[j].dim;
     }
-    cs->nbranches = res->len;
+    cs->nbranches = nb;
+    cs->nlimits = res->len - nb;
     cs->nprimes = np;
-    dims_str(bd, sizeof(bd), bdim, res->len);
+    dims_str(bd, sizeof(bd), bdim, nb);
     dims_str(pd, sizeof(pd), pdim, np);
     printf("t-complete-singular: %s: %ld equations in %ld unknowns; %ld "
-           "branches (dims %s), %ld primes (dims %s, %ld set aside); "
+           "branches (dims %s) and %ld in the closure of another, %ld primes"
+           " (dims %s, %ld set aside); "
            "derive %.0f ms, solve %.0f ms; Singular %.0f ms (minAssGTZ "
            "%.0f ms)\n", label, (long) d->sys->neqs, (long) d->sys->nvars,
-           (long) res->len, bd, (long) np, pd, (long) cs->naside,
+           (long) nb, bd, (long) (res->len - nb), (long) np, pd,
+           (long) cs->naside,
            cs->derive_ms, cs->solve_ms, cs->sing_wall_ms, cs->sing_ms);
     /* where each branch lies: found[i], the prime of its dimension, and
        in[i], the text of every prime containing it */
@@ -445,12 +453,14 @@ static void check_case(case_stats * cs, const fmpq * abcc, int csym,
 
     /* the comparison: equal dimensions, and a one-to-one correspondence
        of branches and primes of the same dimension by containment */
-    ok = (res->len == np && memcmp(bdim, pdim, sizeof(slong) * np) == 0);
+    ok = (nb == np && memcmp(bdim, pdim, sizeof(slong) * np) == 0);
     if (!ok)
         snprintf(why, sizeof(why), "branch dimensions {%s} differ from those "
                  "of the primes {%s}", bd, pd);
     for (i = 0; i < res->len && ok; i++)
     {
+        if (res->b[i].limit_of[0] != '\0')
+            continue;
         if (found[i] < 0)
         {
             ok = 0;
@@ -467,6 +477,27 @@ static void check_case(case_stats * cs, const fmpq * abcc, int csym,
         }
         else
             P.p[found[i]].branch = i;
+    }
+    /* a branch marked as in the closure of Y lies in the prime of Y, and
+       in none of its own dimension */
+    for (i = 0; i < res->len && ok; i++)
+    {
+        const orb_branch_struct * b = res->b + i;
+        slong y = -1;
+        if (b->limit_of[0] == '\0')
+            continue;
+        for (j = 0; j < res->len; j++)
+            if (strcmp(res->b[j].id, b->limit_of) == 0)
+                y = j;
+        if (found[i] >= 0 || y < 0 || found[y] < 0
+                || !orb_branch_check(b, P.p[found[y]].gens,
+                                     P.p[found[y]].ngens, res->ctx))
+        {
+            ok = 0;
+            snprintf(why, sizeof(why), "branch %s, marked in the closure of "
+                     "%s, does not lie in its prime alone", b->id,
+                     b->limit_of);
+        }
     }
     if (!ok)
     {
@@ -553,6 +584,7 @@ int main(void)
         check_case(&cs, v, csym, r);
         tot.nbranches += cs.nbranches;
         tot.nprimes += cs.nprimes;
+        tot.nlimits += cs.nlimits;
         tot.naside += cs.naside;
         tot.derive_ms += cs.derive_ms;
         tot.solve_ms += cs.solve_ms;
@@ -563,9 +595,11 @@ int main(void)
     fmpq_clear(lim);
     _fmpq_vec_clear(v, 4);
     printf("t-complete-singular: PASS (%d cases, %d with A = B; "
-           "%ld branches = %ld primes, %ld set aside; derive %.0f ms, solve "
+           "%ld branches = %ld primes, %ld set aside; %ld branches in the "
+           "closure of another; derive %.0f ms, solve "
            "%.0f ms, Singular %.0f ms)\n", NCASES, neq, (long) tot.nbranches,
-           (long) tot.nprimes, (long) tot.naside, tot.derive_ms,
+           (long) tot.nprimes, (long) tot.naside, (long) tot.nlimits,
+           tot.derive_ms,
            tot.solve_ms, tot.sing_wall_ms);
     return 0;
 }

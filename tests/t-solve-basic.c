@@ -67,7 +67,8 @@ static int has_rel(const orb_solve_result_t res, const char * rel)
    decreasing, as the result is), number of triangular relations and the
    exact back-substitution of every equation into every branch. */
 static void run(const char * vars, const char * eqs, const char * nz,
-                slong nb, const slong * dims, slong ntri, const char * rel)
+                slong nb, const slong * dims, slong ntri, const char * rel,
+                slong nlimit)
 {
     orb_polysys_t S;
     orb_solve_result_t res;
@@ -95,6 +96,12 @@ static void run(const char * vars, const char * eqs, const char * nz,
         t += res->b[i].tri->len;
     }
     TEST_ASSERT(t == ntri, "%s: %ld triangular relations", eqs, (long) t);
+    if (res->nlimit != nlimit)
+    {
+        orb_solve_result_fprint(stderr, res);
+        TEST_FAIL("%s: %ld branches in the closure of another, expected %ld",
+                  eqs, (long) res->nlimit, (long) nlimit);
+    }
     if (rel != NULL && !has_rel(res, rel))
     {
         orb_solve_result_fprint(stderr, res);
@@ -154,28 +161,37 @@ int main(void)
 {
     static const slong d1[] = { 1 }, d11[] = { 1, 1 }, d111[] = { 1, 1, 1 };
     static const slong d322[] = { 3, 2, 2 }, d0[] = { 0 }, d2[] = { 2 };
+    static const slong d21[] = { 2, 1 };
 
-    run("x,y", "x*y;x*(y-1)", NULL, 1, d1, 0, "x = 0");
-    run("x,y,z", "x*y;y*z;z*x", NULL, 3, d111, 0, NULL);
-    run("x,y", "x^2-y^2", NULL, 2, d11, 0, "x = -y");
-    run("x,y", "x^2-y^2", NULL, 2, d11, 0, "x = y");
+    run("x,y", "x*y;x*(y-1)", NULL, 1, d1, 0, "x = 0", 0);
+    run("x,y,z", "x*y;y*z;z*x", NULL, 3, d111, 0, NULL, 0);
+    run("x,y", "x^2-y^2", NULL, 2, d11, 0, "x = -y", 0);
+    run("x,y", "x^2-y^2", NULL, 2, d11, 0, "x = y", 0);
     /* solved for b (constant coefficient): no split needed */
-    run("a,b,x", "a*x+b", NULL, 1, d2, 0, "b = -a*x");
-    /* solved for a: a = -b*c/x, x != 0, and the special cases x = 0 with
-       b = 0 or c = 0, which only meet the closure where x = 0 */
-    run("a,b,c,x", "a*x+b*c", NULL, 3, d322, 0, "a = -b*c/(x)");
-    run("a,b,c,x", "a*x+b*c", NULL, 3, d322, 0, "b = 0");
-    run("x,y", "x*y", "x", 1, d1, 0, "y = 0");
-    run("x,y", "x*y;x-1", "y", 0, NULL, 0, NULL);
-    run("x,y", "x-1;x-2", NULL, 0, NULL, 0, NULL);
-    run("x,y", "x*y-1;x", NULL, 0, NULL, 0, NULL);
-    run("x,y", "x^2+y^2-1", NULL, 1, d1, 1, NULL);
-    run("x,y", "x^2-2;y^2-3", NULL, 1, d0, 2, NULL);
-    run("x,y,z", "x^2+y^2-1;x*z-1", NULL, 1, d1, 1, "x = 1/(z)");
-    run("x,y,z", "(x^2+y^2-1)*z", "z", 1, d2, 1, NULL);
+    run("a,b,x", "a*x+b", NULL, 1, d2, 0, "b = -a*x", 0);
+    /* solved for a: a = -b*c/x, x != 0; the special cases x = 0 with
+       b = 0 or c = 0 are limits of it (arcs x = t, b = -a t / c): the
+       surface is irreducible, and they are kept, marked as such */
+    run("a,b,c,x", "a*x+b*c", NULL, 3, d322, 0, "a = -b*c/(x)", 2);
+    run("a,b,c,x", "a*x+b*c", NULL, 3, d322, 0, "b = 0", 2);
+    /* x = 0, z = 0 with any y is a limit of y = -1 - z^2/x only along
+       x = t^2 w, z = t v (an arc of order 2 in x) */
+    run("x,y,z", "x*y+x+z^2", NULL, 2, d21, 0, "z = 0", 1);
+    /* y = w, z = x w: its closure meets x = z = 0 in y = w only; the
+       line y = w + 1 there is a component of its own */
+    run("x,y,z,w", "x*y-z;x*w-z;(y-w-1)*(y-w)", NULL, 2, d21, 0,
+        "y = w + 1", 0);
+    run("x,y", "x*y", "x", 1, d1, 0, "y = 0", 0);
+    run("x,y", "x*y;x-1", "y", 0, NULL, 0, NULL, 0);
+    run("x,y", "x-1;x-2", NULL, 0, NULL, 0, NULL, 0);
+    run("x,y", "x*y-1;x", NULL, 0, NULL, 0, NULL, 0);
+    run("x,y", "x^2+y^2-1", NULL, 1, d1, 1, NULL, 0);
+    run("x,y", "x^2-2;y^2-3", NULL, 1, d0, 2, NULL, 0);
+    run("x,y,z", "x^2+y^2-1;x*z-1", NULL, 1, d1, 1, "x = 1/(z)", 0);
+    run("x,y,z", "(x^2+y^2-1)*z", "z", 1, d2, 1, NULL, 0);
     /* the plane x = 0 absorbs the limit points of {y = 0, x != 0} */
     run("x,y,z", "x*y;x*z*(z-1)", NULL, 3, (const slong[]) { 2, 1, 1 }, 0,
-        "x = 0");
+        "x = 0", 0);
     check_ids("x,y,z", "x*y;y*z;z*x", "z*x;x*y;y*z");
     check_limit();
     printf("t-solve-basic: PASS (%ld systems)\n", (long) ntests);
