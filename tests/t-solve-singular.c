@@ -9,8 +9,9 @@
     every prime has exactly one branch of its dimension lying in it, so the
     dimensions of these top branches and of the primes agree as multisets.
     The other branches lie in a prime of larger dimension: special
-    branches, kept because the solver's containment test is only
-    sufficient (counted and printed).
+    branches.  Those the solver marks as in the closure of another
+    (limit_of) must be among them; the rest are kept because its
+    containment test is only sufficient (counted and printed).
 
     A branch with several triangular relations may be reducible over Q
     (e.g. x^2 - 3/2 = 0, y^2 - 3/2 = 0 is x = y or x = -y): the solver
@@ -134,7 +135,7 @@ int main(void)
     slong k, i, j, np = 0, nbr = 0, nspecial = 0, nprimes = 0;
     FILE * fp;
     int fd, skipped = 0;
-    slong nskipped = 0, lspecial = 0, lprimes = 0;
+    slong nskipped = 0, lspecial = 0, lprimes = 0, llimit = 0, nlimit = 0;
     unsigned long seed = test_seed("t-solve-singular");
 
     if (!singular_on_path())
@@ -210,7 +211,16 @@ int main(void)
                         TEST_FAIL("system %ld: branch %s in no prime",
                                   (long) k, b->id);
                     }
-                    lspecial += !istop;
+                    if (b->limit_of[0] != '\0')
+                    {
+                        TEST_ASSERT(!istop, "system %ld: branch %s, marked "
+                                    "in the closure of %s, lies in a prime "
+                                    "of its dimension", (long) k, b->id,
+                                    b->limit_of);
+                        llimit++;
+                    }
+                    else
+                        lspecial += !istop;
                 }
                 for (j = 0; j < np; j++)
                 {
@@ -231,9 +241,10 @@ int main(void)
                 {
                     nbr += res->len;
                     nspecial += lspecial;
+                    nlimit += llimit;
                     nprimes += lprimes;
                 }
-                lspecial = lprimes = 0;
+                lspecial = lprimes = llimit = 0;
                 skipped = 0;
                 free(top);
                 orb_solve_result_clear(res);
@@ -275,8 +286,9 @@ int main(void)
     free(P);
     flint_randclear(st);
     printf("t-solve-singular: PASS (%ld systems compared, %ld skipped, "
-           "%ld primes, %ld branches, %ld special)\n",
+           "%ld primes, %ld branches, %ld in the closure of another, %ld "
+           "other special)\n",
            (long) (NSYS - nskipped), (long) nskipped, (long) nprimes,
-           (long) nbr, (long) nspecial);
+           (long) nbr, (long) nlimit, (long) nspecial);
     return 0;
 }
