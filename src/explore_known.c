@@ -157,8 +157,9 @@ int _orb_explore_known(orb_explore_t x, const orb_explore_opts_struct * o,
         " turn about it, so nothing is lost; a family stated in a"
         " normalised frame (the paper's K23 = 0) is compared with the"
         " run's branches as they are, so run with --normalise (K23 = 0,"
-        " as orbital solve) to compare it modulo the turn.  Other"
-        " symmetries (the turn by pi, a relabelling of the axes, time"
-        " reversal) are not applied.");
+        " as orbital solve) to compare it modulo the turn.  The turns by pi"
+        " about the axes and time reversal are proven symmetries of the"
+        " system, so a family that solves it lies in a branch as stated;"
+        " a relabelling of the axes moves the orbit and is not applied.");
     return 0;
 }
