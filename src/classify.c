@@ -177,9 +177,11 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
     }
     if (b->tri->len > 0)
     {
-        cl->kind = ORB_CLASS_UNSAMPLED;
-        snprintf(cl->reason, sizeof(cl->reason), "triangular relations:"
-                 " no rational point constructed, not sampled");
+        int k = orb_classify_tri(cl->reason, sizeof(cl->reason), b, d);
+        cl->kind = k >= 0 ? k : ORB_CLASS_UNSAMPLED;
+        if (k < 0)
+            snprintf(cl->reason, sizeof(cl->reason), "triangular relations:"
+                     " no rational point constructed, not sampled");
         _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
         _fmpq_vec_clear(gq, d->g_deg + 1);
         free(gc);

@@ -50,9 +50,18 @@ void orb_class_clear(orb_class_t cl);
 
 #define ORB_CLASS_NOARC      6  /* the orbit has no arc on the sphere */
 
+/* For a branch b of d->sys with triangular relations: returns
+   ORB_CLASS_NONPHYSICAL if one of them is univariate with no real root
+   (no real member), ORB_CLASS_NOARC if on a circle gamma3 = c one in c
+   has all its real roots with |c| > 1 (no orbit), both proven by Sturm
+   sequences, with the reason written; -1 if neither is shown. */
+int orb_classify_tri(char * reason, size_t size, const orb_branch_t b,
+                     const orb_derived_t d);
+
 /* Classifies the branch b of d's generic system, for the model m (which
    gives the values of the parameters that are not unknowns): exactly, U +
-   h vanishing identically on the orbit; then by up to nsamples random
+   h vanishing identically on the orbit, and for triangular branches the
+   verdicts of orb_classify_tri; then by up to nsamples random
    points, positivity of A, B, C and a real motion on the circle, which is
    integrated over [0, 30] and must keep |gamma3 - c| <= 1e-8.  Sampling
    is evidence, not proof, and the reason says so. */
