@@ -52,6 +52,19 @@ int _orb_derive_to_full(fmpq_mpoly_t p, const sym_expr e,
     return 0;
 }
 
+int _orb_derive_frac_full(fmpq_mpoly_t num, fmpq_mpoly_t den,
+                          const sym_expr e, const sym_expr * vars,
+                          const orb_derived_t d, const char * what,
+                          orb_err_t err)
+{
+    if (sym_get_fmpq_mpoly_frac(num, den, e, vars,
+                                d->full_ctx->zctx->minfo->nvars,
+                                d->full_ctx) != SYM_OK)
+        return orb_err_set(err, "%s is not a rational function: %s", what,
+                           sym_last_error());
+    return 0;
+}
+
 /* Sets N to 1 + a1^2 - a0^2 for g = a0 + a1 gamma1 (in full_ctx) and name
    to its printed form ("1 - c^2" for g = c). */
 static void plane_condition(fmpq_mpoly_t N, char * name, size_t len,
@@ -114,6 +127,8 @@ void _orb_derive_param_conds(orb_polysys_t S, const orb_derived_t d,
 }
 
 #define TO_FULL(p, e, what) _orb_derive_to_full(p, e, vars, d, what, err)
+#define FRAC_FULL(n, q, e, what) \
+    _orb_derive_frac_full(n, q, e, vars, d, what, err)
 
 /* The work of orb_derive. */
 static int derive(orb_derived_struct * d, const orb_model_t m,
@@ -123,7 +138,7 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
                                                    + a->nconst));
     slong nu, i;
     sym_expr * vars, subv[3], subx[3];
-    sym_expr rat, fac, W, rho, Dx, Pn, Pd, Fn, Fd, hx;
+    sym_expr rat, fac, W, rho, Dx, hx;
     orb_orbital_t eq;
     fmpq_mpoly_t p0, p1, t, N;
     fmpq_mpoly_factor_t fz;
@@ -205,7 +220,6 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
                                     xb_copy(b, eq->D)),
                           xb_add(b, xb_copy(b, eq->U), hx)),
                 3, subv, subx);
-    W = xb_normal(b, W);
     rho = xb_expand(b, rho);
     for (i = 0; i < 3; i++)
     {
@@ -213,39 +227,37 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
         sym_free(subx[i]);
     }
     orb_orbital_clear(eq);
-    Pn = Pd = Fn = Fd = NULL;
-    if (b->status == SYM_OK
-        && (sym_numer_denom(&Pn, &Pd, rat) != SYM_OK
-            || sym_numer_denom(&Fn, &Fd, fac) != SYM_OK))
-        orb_err_set(err, "normal form: %s", sym_last_error()), bad = 1;
+    /* reduced fractions in FLINT: the same up to a constant factor as
+       GiNaC's normal form, which the coefficients do not see (monic) */
+    if (b->status != SYM_OK)
+        bad = orb_err_set(err, "on the orbit: %s", b->msg);
+    else
+        bad = FRAC_FULL(d->P, d->Pd, rat, "the rational part")
+              || FRAC_FULL(d->F, t, fac, "the radical factor")
+              || FRAC_FULL(d->W, p0, W, "2D(U + h)");
     sym_free(rat);
     sym_free(fac);
     d->build_ms = now_ms() - t0;
     t0 = now_ms();
-    if (b->status != SYM_OK && !bad)
-        bad = orb_err_set(err, "on the orbit: %s", b->msg);
+    if (!bad && !fmpq_mpoly_is_one(p0, d->full_ctx))
+        bad = orb_err_set(err, "2D(U + h) on the orbit is not a"
+                          " polynomial");
     if (!bad)
-        bad = TO_FULL(d->P, Pn, "the rational part")
-              || TO_FULL(d->F, Fn, "the radical factor")
-              || TO_FULL(d->W, W, "2D(U + h)")
-              || TO_FULL(d->lambda1, rho, "rho")
-              || TO_FULL(d->D, Dx, "D")
-              || TO_FULL(t, Fd, "the radical factor");
+        bad = TO_FULL(d->lambda1, rho, "rho")
+              || TO_FULL(d->D, Dx, "D");
     /* the radical factor is a polynomial: its denominator is a number */
     if (!bad && !fmpq_mpoly_is_fmpq(t, d->full_ctx))
         bad = orb_err_set(err, "the radical factor of (5) has a"
                           " non-constant denominator");
     if (!bad)
     {
-        fmpq_mpoly_div(d->F, d->F, t, d->full_ctx);
         fmpq_mpoly_mul(d->lambda1W, d->W, d->lambda1, d->full_ctx);
         _orb_derived_add_orbit(d, d->g_deg == 0 ? "lambda1" : "rho",
                                d->lambda1);
         _orb_derived_add_orbit(d, "2D(U + h)", d->W);
-        /* the cleared denominators: each irreducible factor must not
-           vanish identically on the orbit */
-        bad = TO_FULL(d->Pd, Pd, "the denominator");
     }
+    /* the cleared denominators: each irreducible factor must not vanish
+       identically on the orbit */
     if (!bad && fmpq_mpoly_factor(fz, d->Pd, d->full_ctx))
     {
         for (i = 0; i < fz->num; i++)
@@ -278,7 +290,6 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
     }
     d->split_ms = now_ms() - t0;
     sym_free(W); sym_free(rho); sym_free(Dx);
-    sym_free(Pn); sym_free(Pd); sym_free(Fn); sym_free(Fd);
 cleanup:
     fmpq_mpoly_factor_clear(fz, d->full_ctx);
     fmpq_mpoly_clear(p0, d->full_ctx);

@@ -36,6 +36,13 @@ void _orb_derived_add_orbit(orb_derived_t d, const char * name,
 int _orb_derive_to_full(fmpq_mpoly_t p, const sym_expr e,
                         const sym_expr * vars, const orb_derived_t d,
                         const char * what, orb_err_t err);
+/* Sets num/den to e as a reduced fraction (den monic) in the variables
+   vars of d->full_ctx (sym_get_fmpq_mpoly_frac); returns 0, or 1 with
+   err set (what names e). */
+int _orb_derive_frac_full(fmpq_mpoly_t num, fmpq_mpoly_t den,
+                          const sym_expr e, const sym_expr * vars,
+                          const orb_derived_t d, const char * what,
+                          orb_err_t err);
 /* Records in S the moments of inertia as nonzero conditions, and N
    (name, in d->full_ctx, free of gamma1..) unless name is NULL or N is a
    number. */

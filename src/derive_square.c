@@ -20,6 +20,8 @@
 #endif
 
 #define TO_FULL(p, e, what) _orb_derive_to_full(p, e, vars, d, what, err)
+#define FRAC_FULL(n, q, e, what) \
+    _orb_derive_frac_full(n, q, e, vars, d, what, err)
 
 static double now_ms(void)
 {
@@ -193,8 +195,7 @@ static int on_orbit(orb_derived_t d, const orb_model_t m, xb_t b,
                     const sym_expr * vars, sym_expr * gx, orb_err_t err)
 {
     sym_expr subv[2], subx[2], rat, fac, rho, Dx, W, hx;
-    sym_expr Pn = NULL, Pd = NULL, Fn = NULL, Fd = NULL, rn = NULL,
-             rd = NULL;
+    sym_expr rn = NULL, rd = NULL;
     orb_orbital_t eq;
     fmpq_mpoly_t t;
     int bad, i;
@@ -217,9 +218,8 @@ static int on_orbit(orb_derived_t d, const orb_model_t m, xb_t b,
     fac = xb_subs(b, xb_copy(b, eq->radical_factor), 2, subv, subx);
     rho = xb_normal(b, xb_subs(b, xb_copy(b, eq->rho), 2, subv, subx));
     Dx = xb_expand(b, xb_copy(b, eq->D));
-    W = xb_normal(b, xb_mul(b, xb_mul(b, xb_parse(b, "2"),
-                                      xb_copy(b, eq->D)),
-                            xb_add(b, xb_copy(b, eq->U), hx)));
+    W = xb_mul(b, xb_mul(b, xb_parse(b, "2"), xb_copy(b, eq->D)),
+               xb_add(b, xb_copy(b, eq->U), hx));
     for (i = 0; i < 2; i++)
     {
         sym_free(subv[i]);
@@ -227,28 +227,27 @@ static int on_orbit(orb_derived_t d, const orb_model_t m, xb_t b,
     }
     orb_orbital_clear(eq);
     bad = b->status != SYM_OK;
+    fmpq_mpoly_init(t, d->full_ctx);
+    /* rat, fac and W as reduced fractions (the first two are the same up
+       to a constant factor as GiNaC's normal form, which the coefficients
+       do not see); rho, small, through GiNaC, whose scaling of it is
+       kept */
     if (bad)
         orb_err_set(err, "on the orbit: %s", b->msg);
-    else if (sym_numer_denom(&Pn, &Pd, rat) != SYM_OK
-             || sym_numer_denom(&Fn, &Fd, fac) != SYM_OK
-             || sym_numer_denom(&rn, &rd, rho) != SYM_OK)
+    else if (sym_numer_denom(&rn, &rd, rho) != SYM_OK)
         bad = orb_err_set(err, "normal form: %s", sym_last_error());
-    fmpq_mpoly_init(t, d->full_ctx);
-    bad = bad || TO_FULL(d->P, Pn, "the rational part")
-          || TO_FULL(d->F, Fn, "the radical factor")
-          || TO_FULL(d->W, W, "2D(U + h)")
+    bad = bad || FRAC_FULL(d->P, d->Pd, rat, "the rational part")
+          || FRAC_FULL(d->W, t, W, "2D(U + h)");
+    if (!bad && !fmpq_mpoly_is_one(t, d->full_ctx))
+        bad = orb_err_set(err, "2D(U + h) on the orbit is not a"
+                          " polynomial");
+    bad = bad || FRAC_FULL(d->F, t, fac, "the radical factor")
           || TO_FULL(d->lambda1, rn, "rho (numerator)")
-          || TO_FULL(d->D, Dx, "D")
-          || TO_FULL(d->Pd, Pd, "the denominator")
-          || TO_FULL(t, Fd, "the radical factor");
+          || TO_FULL(d->D, Dx, "D");
     if (!bad && !fmpq_mpoly_is_fmpq(t, d->full_ctx))
         bad = orb_err_set(err, "the radical factor of (5) has a"
                           " non-constant denominator");
-    if (!bad)
-    {
-        fmpq_mpoly_div(d->F, d->F, t, d->full_ctx);
-        bad = TO_FULL(t, rd, "rho (denominator)");
-    }
+    bad = bad || TO_FULL(t, rd, "rho (denominator)");
     /* rho = rn/rd with rd a positive number times a square (4 gamma3^2 =
        4 g > 0):
        sqrt(rho W) = sqrt(rn W)/sqrt(rd), and rn > 0 where rho > 0 */
@@ -264,7 +263,6 @@ static int on_orbit(orb_derived_t d, const orb_model_t m, xb_t b,
                           " a positive multiple of a square");
     fmpq_mpoly_clear(t, d->full_ctx);
     sym_free(rat); sym_free(fac); sym_free(rho); sym_free(Dx); sym_free(W);
-    sym_free(Pn); sym_free(Pd); sym_free(Fn); sym_free(Fd);
     sym_free(rn); sym_free(rd);
     return bad;
 }

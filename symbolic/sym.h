@@ -171,6 +171,13 @@ int sym_get_str(char ** out, const sym_expr e, int format);
 int sym_get_fmpq_mpoly(fmpq_mpoly_t res, const sym_expr e,
                        const sym_expr * vars, size_t nvars,
                        const fmpq_mpoly_ctx_t ctx);
+/* Sets num/den (distinct) to e, built of rationals, the symbols vars[],
+   +, * and integer powers, as a fraction over Q in lowest terms with den
+   monic (so unique); anything else is SYM_ERR_NOTPOLY, 0^-k
+   SYM_ERR_DIVZERO. */
+int sym_get_fmpq_mpoly_frac(fmpq_mpoly_t num, fmpq_mpoly_t den,
+                            const sym_expr e, const sym_expr * vars,
+                            size_t nvars, const fmpq_mpoly_ctx_t ctx);
 /* Sets *res to the expression of the polynomial p in the symbols vars[]
    (nvars must match ctx; any expressions may stand for the variables). */
 int sym_set_fmpq_mpoly(sym_expr * res, const fmpq_mpoly_t p,

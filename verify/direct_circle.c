@@ -63,6 +63,48 @@ static void add_parts(orb_polysys_t S, const fmpq_mpoly_t p, slong cvar,
     fmpq_mpoly_clear(q1, fctx);
 }
 
+/* The expression of the polynomial q in the variables vars of ctx. */
+static sym_expr poly_expr(xb_t b, const fmpq_mpoly_t q,
+                          const sym_expr * vars, const fmpq_mpoly_ctx_t ctx)
+{
+    sym_expr e = NULL;
+    if (b->status == SYM_OK
+        && sym_set_fmpq_mpoly(&e, q, vars, fmpq_mpoly_ctx_nvars(ctx), ctx)
+           != SYM_OK)
+    {
+        b->status = SYM_ERR_OTHER;
+        snprintf(b->msg, sizeof(b->msg), "%s", sym_last_error());
+    }
+    return e;
+}
+
+/* Sets c[k] to the coefficient of v^k (v the last variable of vctx) in
+   the numerator of e as a reduced fraction, k = 0, 1, 2; returns the
+   degree of the numerator in v, or -1 with msg set. */
+static slong v_coeffs(fmpq_mpoly_struct * c, const sym_expr e,
+                      const sym_expr * vars, const fmpq_mpoly_ctx_t vctx,
+                      const char * what, char * msg, size_t msglen)
+{
+    slong nv = fmpq_mpoly_ctx_nvars(vctx), vi = nv - 1, deg = -1;
+    ulong k;
+    fmpq_mpoly_t n, d;
+    fmpq_mpoly_init(n, vctx);
+    fmpq_mpoly_init(d, vctx);
+    if (sym_get_fmpq_mpoly_frac(n, d, e, vars, nv, vctx) != SYM_OK)
+        snprintf(msg, msglen, "%s: %s", what, sym_last_error());
+    else
+    {
+        deg = fmpq_mpoly_degree_si(n, vi, vctx);
+        if (deg < 0)
+            deg = 0;
+        for (k = 0; k < 3; k++)
+            fmpq_mpoly_get_coeff_vars_ui(c + k, n, &vi, &k, 1, vctx);
+    }
+    fmpq_mpoly_clear(n, vctx);
+    fmpq_mpoly_clear(d, vctx);
+    return deg;
+}
+
 int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
                       const char * V, const char * const * l,
                       slong nknown, const char * const * known,
@@ -71,17 +113,20 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
     xb_t b;
     sym_expr * kv = malloc(sizeof(sym_expr) * (nknown + 1));
     sym_expr * kx = malloc(sizeof(sym_expr) * (nknown + 1));
-    sym_expr * fv = malloc(sizeof(sym_expr) * (nu + 2));
+    sym_expr * fv = malloc(sizeof(sym_expr) * (nu + 3));
+    slong * map = malloc(sizeof(slong) * (nu + 3));
     sym_expr Vx, lx[3], gV[3], Lm[3][3], g[3], I[3], w[3], M[3], t1[3],
-             t2[3], t3[3], t4[3], cx, g3, D, psid, En, num, den, e[3], G,
-             vdot, vs;
-    fmpq_mpoly_ctx_t fctx;
-    fmpq_mpoly_t p;
+             t2[3], t3[3], t4[3], cx, g3, D, psid, En, G, vdot;
+    fmpq_mpoly_ctx_t fctx, vctx;
+    fmpq_mpoly_t p, Gn, Gd;
+    fmpq_mpoly_struct r[3];
     fmpq_t cval;
     slong i, j, cvar = -1;
     int bad = 0;
 
     fmpq_init(cval);
+    if (msglen > 0)
+        msg[0] = '\0';
     orb_polysys_init(S, nu, names);
     for (i = 0; i < nu; i++)
         if (names[i][0] == 'c' && names[i][1] == '\0')
@@ -148,31 +193,46 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
     for (i = 0; i < 3; i++)
         En = xb_add(b, En, xb_mul(b, xb_parse(b, "1/2"), xb_mul(b,
                     xb_copy(b, I[i]), xb_pow_si(b, xb_copy(b, w[i]), 2))));
-    num = den = NULL;
-    vs = xb_sym(b, "v");
-    if (b->status == SYM_OK && sym_numer_denom(&num, &den, En) != SYM_OK)
-        b->status = SYM_ERR_OTHER;
-    for (i = 0; i < 3 && b->status == SYM_OK; i++)
-        if (sym_coeff(e + i, num, vs, i) != SYM_OK)
-            b->status = SYM_ERR_OTHER;
+    /* fractions in (unknowns, gamma1, gamma2, v): reduced, so the same up
+       to constant factors as GiNaC's normal form, which the monic
+       coefficients do not see */
+    for (i = 0; i < nu; i++)
+        fv[i] = xb_sym(b, names[i]);
+    fv[nu] = xb_sym(b, "gamma1");
+    fv[nu + 1] = xb_sym(b, "gamma2");
+    fv[nu + 2] = xb_sym(b, "v");
+    fmpq_mpoly_ctx_init(fctx, nu + 2, ORD_LEX);
+    fmpq_mpoly_ctx_init(vctx, nu + 3, ORD_LEX);
+    fmpq_mpoly_init(p, fctx);
+    fmpq_mpoly_init(Gn, vctx);
+    fmpq_mpoly_init(Gd, vctx);
+    for (i = 0; i < 3; i++)
+        fmpq_mpoly_init(r + i, vctx);
+    for (i = 0; i < nu + 2; i++)
+        map[i] = i;
+    map[nu + 2] = -1;           /* v does not occur */
+    G = NULL;
     if (b->status == SYM_OK)
     {
-        int z = 0;
-        long deg = 0;
-        sym_is_zero(&z, e[1]);
-        sym_degree(&deg, num, vs);
-        if (!z || deg != 2)
-            bad = 1, snprintf(msg, msglen, "the energy is not even and"
-                              " quadratic in gamma1dot");
-        G = xb_normal(b, xb_neg(b, xb_div(b, xb_copy(b, e[0]),
-                                          xb_copy(b, e[2]))));
-        for (i = 0; i < 3; i++)
-            sym_free(e[i]);
+        /* gamma1dot^2 = G = -r0/r2 from the energy r0 + r1 v + r2 v^2 */
+        if (v_coeffs(r, En, fv, vctx, "the energy", msg, msglen) != 2
+            || !fmpq_mpoly_is_zero(r + 1, vctx))
+        {
+            if (msg[0] == '\0')
+                snprintf(msg, msglen, "the energy is not even and"
+                         " quadratic in gamma1dot");
+            bad = 1;
+        }
+        else
+        {
+            fmpq_mpoly_neg(Gn, r, vctx);
+            fmpq_mpoly_gcd(Gd, Gn, r + 2, vctx);
+            fmpq_mpoly_div(Gn, Gn, Gd, vctx);
+            fmpq_mpoly_div(Gd, r + 2, Gd, vctx);
+            G = xb_div(b, poly_expr(b, Gn, fv, vctx),
+                       poly_expr(b, Gd, fv, vctx));
+        }
     }
-    else
-        G = NULL;
-    sym_free(num);
-    sym_free(den);
     sym_free(En);
     vdot = xb_mul(b, xb_parse(b, "1/2"),
                   xb_sub(b, xb_diff(b, xb_copy(b, G), "gamma1"),
@@ -201,12 +261,6 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
     cross(b, t2, t4, g);        /* (L^T omega) x gamma */
     free3(t4);
     cross(b, t4, g, gV);        /* gamma x grad V */
-    for (i = 0; i < nu; i++)
-        fv[i] = xb_sym(b, names[i]);
-    fv[nu] = xb_sym(b, "gamma1");
-    fv[nu + 1] = xb_sym(b, "gamma2");
-    fmpq_mpoly_ctx_init(fctx, nu + 2, ORD_LEX);
-    fmpq_mpoly_init(p, fctx);
     for (i = 0; i < 3 && !bad; i++)
     {
         sym_expr res = xb_sub(b, xb_mul(b, xb_copy(b, I[i]),
@@ -214,44 +268,29 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
             xb_add(b, xb_add(b, xb_sub(b, xb_copy(b, t1[i]),
                    xb_copy(b, t3[i])), xb_copy(b, t2[i])),
                    xb_copy(b, t4[i])));
-        sym_expr r[3], even, odd;
-        int k;
         char what[16];
-        num = den = NULL;
-        if (b->status == SYM_OK && sym_numer_denom(&num, &den, res) != SYM_OK)
-            b->status = SYM_ERR_OTHER;
+        int k;
+        snprintf(what, sizeof(what), "Euler %ld", i + 1);
+        if (b->status != SYM_OK
+            || v_coeffs(r, res, fv, vctx, what, msg, msglen) < 0)
+            bad = 1;
         sym_free(res);
-        for (k = 0; k < 3; k++)
-            r[k] = NULL;
-        for (k = 0; k < 3 && b->status == SYM_OK; k++)
-            if (sym_coeff(r + k, num, vs, k) != SYM_OK)
-                b->status = SYM_ERR_OTHER;
-        even = xb_add(b, r[0], xb_mul(b, r[2], xb_copy(b, G)));
-        even = xb_normal(b, even);
-        odd = r[1];
-        sym_free(num);
-        sym_free(den);
-        for (k = 0; k < 2 && b->status == SYM_OK; k++)
+        /* even: the numerator of r0 + r2 G reduced; odd: r1 */
+        if (!bad)
         {
-            sym_expr n2 = NULL, d2 = NULL;
-            if (sym_numer_denom(&n2, &d2, k ? odd : even) != SYM_OK
-                || sym_get_fmpq_mpoly(p, n2, fv, nu + 2, fctx) != SYM_OK)
-            {
-                bad = 1;
-                snprintf(msg, msglen, "Euler %ld: %s", i + 1,
-                         sym_last_error());
-            }
-            else
-            {
-                snprintf(what, sizeof(what), "E%ld%s/", i + 1,
-                         k ? "odd" : "even");
-                add_parts(S, p, cvar, cval, fctx, what);
-            }
-            sym_free(n2);
-            sym_free(d2);
+            fmpq_mpoly_mul(r, r, Gd, vctx);
+            fmpq_mpoly_mul(r + 2, r + 2, Gn, vctx);
+            fmpq_mpoly_add(r, r, r + 2, vctx);
+            fmpq_mpoly_gcd(r + 2, r, Gd, vctx);
+            fmpq_mpoly_div(r, r, r + 2, vctx);
         }
-        sym_free(even);
-        sym_free(odd);
+        for (k = 0; k < 2 && !bad; k++)
+        {
+            fmpq_mpoly_compose_fmpq_mpoly_gen(p, r + k, map, vctx, fctx);
+            snprintf(what, sizeof(what), "E%ld%s/", i + 1,
+                     k ? "odd" : "even");
+            add_parts(S, p, cvar, cval, fctx, what);
+        }
     }
     if (b->status != SYM_OK && !bad)
     {
@@ -259,22 +298,27 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
         snprintf(msg, msglen, "direct route: %s", b->msg);
     }
     fmpq_mpoly_clear(p, fctx);
+    fmpq_mpoly_clear(Gn, vctx);
+    fmpq_mpoly_clear(Gd, vctx);
+    for (i = 0; i < 3; i++)
+        fmpq_mpoly_clear(r + i, vctx);
     fmpq_mpoly_ctx_clear(fctx);
-    for (i = 0; i < nu + 2; i++)
+    fmpq_mpoly_ctx_clear(vctx);
+    for (i = 0; i < nu + 3; i++)
         sym_free(fv[i]);
     for (i = 0; i < nknown; i++)
     {
         sym_free(kv[i]);
         sym_free(kx[i]);
     }
-    free(kv); free(kx); free(fv);
+    free(kv); free(kx); free(fv); free(map);
     for (i = 0; i < 3; i++)
         for (j = 0; j < 3; j++)
             sym_free(Lm[i][j]);
     free3(lx); free3(gV); free3(g); free3(I); free3(w); free3(M);
     free3(t1); free3(t2); free3(t3); free3(t4);
     sym_free(cx); sym_free(g3); sym_free(D); sym_free(psid); sym_free(G);
-    sym_free(vdot); sym_free(vs); sym_free(Vx);
+    sym_free(vdot); sym_free(Vx);
     fmpq_clear(cval);
     if (bad)
         orb_polysys_clear(S);
