@@ -49,6 +49,11 @@
     orb_solve is a set of solutions on its own, so this holds even when
     the step limit is hit.
 
+    X is taken with at most one triangular relation: one irreducible
+    polynomial defines an irreducible set over Q, while two or more may
+    not (x^2 = 2, y^2 = 2 is x = y or x = -y), and a dense subset of one
+    part of X would not prove the claim for the other.
+
     The test is sufficient only: arcs of higher order, or other orders,
     are not tried, and a branch not shown contained is kept, which never
     loses solutions.
@@ -641,7 +646,11 @@ int orb_branch_in_closure_by_arc(const orb_branch_t x, const orb_branch_t y,
     ulong s, nsub;
     int found = 0;
 
-    if (x->open || y->open || orb_branch_dim(x) >= orb_branch_dim(y))
+    /* with two or more triangular relations X may be reducible over Q
+       (x^2 = 2, y^2 = 2 is x = y or x = -y), and an arc to one part
+       would not reach the other */
+    if (x->open || y->open || orb_branch_dim(x) >= orb_branch_dim(y)
+            || x->tri->len > 1)
         return 0;
     if (!arc_init(&a, x, y, ctx))
     {
