@@ -187,6 +187,17 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
         free(gc);
         return;
     }
+    {
+        int k = orb_classify_plane(cl->reason, sizeof(cl->reason), b, d, r);
+        if (k >= 0)
+        {
+            cl->kind = k;
+            _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
+            _fmpq_vec_clear(gq, d->g_deg + 1);
+            free(gc);
+            return;
+        }
+    }
     cl->kind = ORB_CLASS_NONPHYSICAL;
     for (s = 0; s < nsamples; s++)
     {

@@ -58,13 +58,23 @@ void orb_class_clear(orb_class_t cl);
 int orb_classify_tri(char * reason, size_t size, const orb_branch_t b,
                      const orb_derived_t d);
 
+/* For a branch b of d->sys without triangular relations on gamma3 = g,
+   g of degree at most 1 and not a number: returns ORB_CLASS_NOARC, with
+   the reason written, if g is the same plane c0 + c1 gamma1 on the whole
+   branch (shown exactly: c_k minus its value at a point of b vanishes on
+   b) and 1 + c1^2 - c0^2 <= 0 (no orbit, or a single point); -1
+   otherwise. */
+int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
+                       const orb_derived_t d, orb_rand_t r);
+
 /* Classifies the branch b of d's generic system, for the model m (which
    gives the values of the parameters that are not unknowns): exactly, U +
-   h vanishing identically on the orbit, and for triangular branches the
-   verdicts of orb_classify_tri; then by up to nsamples random
-   points, positivity of A, B, C and a real motion on the circle, which is
-   integrated over [0, 30] and must keep |gamma3 - c| <= 1e-8.  Sampling
-   is evidence, not proof, and the reason says so. */
+   h vanishing identically on the orbit, then the verdicts of
+   orb_classify_tri (triangular branches) and orb_classify_plane; then by
+   up to nsamples random points, positivity of A, B, C and a real motion
+   on the circle, which is integrated over [0, 30] and must keep
+   |gamma3 - c| <= 1e-8.  Sampling is evidence, not proof, and the reason
+   says so. */
 void orb_classify(orb_class_t cl, const orb_branch_t b,
                   const orb_derived_t d, const orb_model_t m,
                   slong nsamples, orb_rand_t r);

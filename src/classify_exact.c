@@ -1,0 +1,204 @@
+/*
+    classify_exact.c: the exact verdicts of the classification that need
+    no sampling.  On branches with triangular relations, which have no
+    rational points to sample: a univariate triangular relation with no
+    real root leaves no real member, and on a circle gamma3 = c one in c
+    whose real roots all have |c| > 1 leaves no orbit on the sphere
+    (Sturm sequences over Z).  On a plane gamma3 = c0 + c1 gamma1 whose
+    c0, c1 are numbers on the whole branch: 1 + c1^2 - c0^2 < 0 leaves no
+    orbit (the plane misses the sphere), = 0 a single point.
+
+    Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
+*/
+#include <stdlib.h>
+#include <string.h>
+#include <flint/fmpz_poly.h>
+#include <flint/fmpq_poly.h>
+#include "classify.h"
+
+/* Sets z to the primitive integer multiple of T (univariate in x). */
+static int univariate(fmpz_poly_t z, const fmpq_mpoly_t T, slong x,
+                      const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_poly_t q;
+    int ok;
+    fmpq_poly_init(q);
+    ok = fmpq_mpoly_is_fmpq_poly(T, x, ctx)
+         && fmpq_mpoly_get_fmpq_poly(q, T, x, ctx);
+    if (ok)
+    {
+        fmpq_poly_get_numerator(z, q);
+        fmpz_poly_primitive_part(z, z);
+    }
+    fmpq_poly_clear(q);
+    return ok && fmpz_poly_degree(z) > 0;
+}
+
+/* The number of real roots of the squarefree z in (-1, 1), or -1 if z
+   vanishes at 1 or -1: the positive roots of (1 + y)^d z((1 - y)/(1 + y)). */
+static slong roots_in_unit_interval(const fmpz_poly_t z)
+{
+    slong d = fmpz_poly_degree(z), k, nneg, npos;
+    fmpz_poly_t q, a, b, t;
+    fmpz_t v, w;
+    int ends;
+    fmpz_init(v);
+    fmpz_init(w);
+    fmpz_set_si(v, 1);
+    fmpz_poly_evaluate_fmpz(v, z, v);
+    fmpz_set_si(w, -1);
+    fmpz_poly_evaluate_fmpz(w, z, w);
+    ends = fmpz_is_zero(v) || fmpz_is_zero(w);
+    fmpz_clear(v);
+    fmpz_clear(w);
+    if (ends)
+        return -1;
+    fmpz_poly_init(q);
+    fmpz_poly_init(a);
+    fmpz_poly_init(b);
+    fmpz_poly_init(t);
+    for (k = 0; k <= d; k++)
+    {
+        /* z_k (1 - y)^k (1 + y)^(d - k) */
+        fmpz_poly_zero(a);
+        fmpz_poly_zero(b);
+        fmpz_poly_set_coeff_si(a, 0, 1);
+        fmpz_poly_set_coeff_si(a, 1, -1);
+        fmpz_poly_set_coeff_si(b, 0, 1);
+        fmpz_poly_set_coeff_si(b, 1, 1);
+        fmpz_poly_pow(a, a, k);
+        fmpz_poly_pow(b, b, d - k);
+        fmpz_poly_mul(t, a, b);
+        fmpz_poly_scalar_mul_fmpz(t, t, z->coeffs + k);
+        fmpz_poly_add(q, q, t);
+    }
+    /* q(0) = z(1) != 0, and q is squarefree as z is */
+    _fmpz_poly_num_real_roots_sturm(&nneg, &npos, q->coeffs, q->length);
+    fmpz_poly_clear(q);
+    fmpz_poly_clear(a);
+    fmpz_poly_clear(b);
+    fmpz_poly_clear(t);
+    return npos;
+}
+
+int orb_classify_tri(char * reason, size_t size, const orb_branch_t b,
+                     const orb_derived_t d)
+{
+    const orb_polysys_struct * S = d->sys;
+    fmpz_poly_t z;
+    slong j;
+    int kind = -1;
+    fmpz_poly_init(z);
+    for (j = 0; j < b->tri->len && kind < 0; j++)
+    {
+        slong x = b->tri_var[j];
+        char * s;
+        if (!univariate(z, b->tri->p + j, x, S->ctx))
+            continue;
+        s = fmpq_mpoly_get_str_pretty(b->tri->p + j,
+                                      (const char **) S->names, S->ctx);
+        if (fmpz_poly_num_real_roots(z) == 0)
+        {
+            kind = ORB_CLASS_NONPHYSICAL;
+            snprintf(reason, size, "no real member: %s = 0 has no real"
+                     " root (Sturm, exact)", s);
+        }
+        else if (d->g_deg == 0 && !d->square
+                 && strcmp(S->names[x], "c") == 0
+                 && roots_in_unit_interval(z) == 0)
+        {
+            kind = ORB_CLASS_NOARC;
+            snprintf(reason, size, "no orbit on the sphere: every real"
+                     " root of %s = 0 has |c| > 1 (Sturm, exact)", s);
+        }
+        flint_free(s);
+    }
+    fmpz_poly_clear(z);
+    return kind;
+}
+
+int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
+                       const orb_derived_t d, orb_rand_t r)
+{
+    const orb_polysys_struct * S = d->sys;
+    slong nu = S->nvars, nf = fmpq_mpoly_ctx_nvars(d->full_ctx), k, t;
+    slong * map;
+    fmpq * vals;
+    fmpq ** ptr;
+    fmpq q[2];
+    fmpq_t N;
+    fmpq_mpoly_t e, c;
+    int kind = -1, constant = 1, found = 0;
+
+    if (d->square || d->g_deg > 1 || b->tri->len > 0
+            || fmpq_mpoly_is_fmpq(d->g, d->full_ctx))
+        return -1;
+    map = malloc(sizeof(slong) * nf);
+    for (k = 0; k < nf; k++)
+        map[k] = k < nu ? k : -1;
+    vals = _fmpq_vec_init(nu);
+    ptr = malloc(sizeof(fmpq *) * nu);
+    for (k = 0; k < nu; k++)
+        ptr[k] = vals + k;
+    for (t = 0; t < 20 && !found; t++)
+        found = (orb_branch_point(vals, NULL, b,
+                                  (const char * const *) S->names, S->ctx,
+                                  r) == 0);
+    fmpq_init(q + 0);
+    fmpq_init(q + 1);
+    fmpq_init(N);
+    fmpq_mpoly_init(e, d->full_ctx);
+    fmpq_mpoly_init(c, S->ctx);
+    /* c_k is the number q_k on the whole branch: c_k - q_k vanishes on it
+       (exact), q_k its value at one point */
+    for (k = 0; k < 2 && found && constant; k++)
+    {
+        ulong ek = k;
+        fmpq_mpoly_get_coeff_vars_ui(e, d->g, &nu, &ek, 1, d->full_ctx);
+        fmpq_mpoly_compose_fmpq_mpoly_gen(c, e, map, d->full_ctx, S->ctx);
+        fmpq_mpoly_evaluate_all_fmpq(q + k, c, ptr, S->ctx);
+        fmpq_mpoly_sub_fmpq(c, c, q + k, S->ctx);
+        constant = orb_branch_check(b, c, 1, S->ctx);
+    }
+    if (found && constant)
+    {
+        char * s0 = fmpq_get_str(NULL, 10, q + 0);
+        char * s1 = fmpq_get_str(NULL, 10, q + 1);
+        char * sn;
+        fmpq_mul(N, q + 1, q + 1);
+        fmpq_add_si(N, N, 1);
+        fmpq_submul(N, q + 0, q + 0);
+        sn = fmpq_get_str(NULL, 10, N);
+        if (fmpq_sgn(N) <= 0 && d->g_deg == 0)
+        {
+            kind = ORB_CLASS_NOARC;
+            snprintf(reason, size, "gamma3 = %s on the whole branch: 1 -"
+                     " c^2 = %s (exact)%s", s0, sn, fmpq_sgn(N) < 0
+                     ? ", |c| > 1: no orbit on the sphere"
+                     : ", |c| = 1: the orbit is a point (a permanent"
+                     " rotation at most)");
+        }
+        else if (fmpq_sgn(N) <= 0)
+        {
+            kind = ORB_CLASS_NOARC;
+            snprintf(reason, size, "the plane gamma3 = %s + (%s) gamma1 on"
+                     " the whole branch %s the sphere: 1 + c1^2 - c0^2 = %s"
+                     " (exact)%s", s0, s1, fmpq_sgn(N) < 0 ? "misses"
+                     : "touches", sn, fmpq_sgn(N) < 0 ? ", no orbit"
+                     : ", the orbit is a point (a permanent rotation at"
+                     " most)");
+        }
+        flint_free(s0);
+        flint_free(s1);
+        flint_free(sn);
+    }
+    fmpq_clear(q + 0);
+    fmpq_clear(q + 1);
+    fmpq_clear(N);
+    fmpq_mpoly_clear(e, d->full_ctx);
+    fmpq_mpoly_clear(c, S->ctx);
+    _fmpq_vec_clear(vals, nu);
+    free(ptr);
+    free(map);
+    return kind;
+}
