@@ -188,7 +188,7 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
         return;
     }
     {
-        int k = orb_classify_plane(cl->reason, sizeof(cl->reason), b, d, r);
+        int k = orb_classify_plane(cl->reason, sizeof(cl->reason), b, d);
         if (k >= 0)
         {
             cl->kind = k;

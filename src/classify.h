@@ -65,7 +65,7 @@ int orb_classify_tri(char * reason, size_t size, const orb_branch_t b,
    b) and 1 + c1^2 - c0^2 <= 0 (no orbit, or a single point); -1
    otherwise. */
 int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
-                       const orb_derived_t d, orb_rand_t r);
+                       const orb_derived_t d);
 
 /* Classifies the branch b of d's generic system, for the model m (which
    gives the values of the parameters that are not unknowns): exactly, U +

@@ -117,9 +117,23 @@ int orb_classify_tri(char * reason, size_t size, const orb_branch_t b,
     return kind;
 }
 
-int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
-                       const orb_derived_t d, orb_rand_t r)
+/* Returns 1 if p has a variable that b leaves free (b without triangular
+   relations): then p is not constant on b. */
+static int has_free_var(const fmpq_mpoly_t p, const orb_branch_t b,
+                        const fmpq_mpoly_ctx_t ctx)
 {
+    slong x;
+    for (x = 0; x < b->nvars; x++)
+        if (!orb_branch_is_dependent(b, x)
+                && fmpq_mpoly_degree_si(p, x, ctx) > 0)
+            return 1;
+    return 0;
+}
+
+int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
+                       const orb_derived_t d)
+{
+    orb_rand_t r;
     const orb_polysys_struct * S = d->sys;
     slong nu = S->nvars, nf = fmpq_mpoly_ctx_nvars(d->full_ctx), k, t;
     slong * map;
@@ -136,6 +150,25 @@ int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
     map = malloc(sizeof(slong) * nf);
     for (k = 0; k < nf; k++)
         map[k] = k < nu ? k : -1;
+    fmpq_mpoly_init(e, d->full_ctx);
+    fmpq_mpoly_init(c, S->ctx);
+    /* a coefficient in a free unknown of b varies along b */
+    for (k = 0; k < 2 && constant; k++)
+    {
+        ulong ek = k;
+        fmpq_mpoly_get_coeff_vars_ui(e, d->g, &nu, &ek, 1, d->full_ctx);
+        fmpq_mpoly_compose_fmpq_mpoly_gen(c, e, map, d->full_ctx, S->ctx);
+        constant = !has_free_var(c, b, S->ctx);
+    }
+    if (!constant)
+    {
+        fmpq_mpoly_clear(e, d->full_ctx);
+        fmpq_mpoly_clear(c, S->ctx);
+        free(map);
+        return -1;
+    }
+    /* its own stream: the caller's sampling is left as it was */
+    orb_rand_init(r, 1);
     vals = _fmpq_vec_init(nu);
     ptr = malloc(sizeof(fmpq *) * nu);
     for (k = 0; k < nu; k++)
@@ -147,8 +180,6 @@ int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
     fmpq_init(q + 0);
     fmpq_init(q + 1);
     fmpq_init(N);
-    fmpq_mpoly_init(e, d->full_ctx);
-    fmpq_mpoly_init(c, S->ctx);
     /* c_k is the number q_k on the whole branch: c_k - q_k vanishes on it
        (exact), q_k its value at one point */
     for (k = 0; k < 2 && found && constant; k++)

@@ -92,6 +92,9 @@ void orb_branch_set(orb_branch_t b, const orb_branch_t c,
                     const fmpq_mpoly_ctx_t ctx);
 /* Returns 1 if x is a dependent unknown of b. */
 int orb_branch_is_dependent(const orb_branch_t b, slong x);
+/* Returns 1 if x occurs in a triangular relation of b. */
+int orb_branch_in_tri(const orb_branch_t b, slong x,
+                      const fmpq_mpoly_ctx_t ctx);
 /* Returns the index of the relation of x in b, or -1. */
 slong orb_branch_rel_index(const orb_branch_t b, slong x);
 /* Returns the dimension (free unknowns minus triangular relations). */

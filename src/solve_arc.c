@@ -90,16 +90,6 @@ typedef struct
 }
 arc_struct;
 
-/* Returns 1 if x_j occurs in a triangular relation of b. */
-static int in_tri(const orb_branch_t b, slong j, const fmpq_mpoly_ctx_t ctx)
-{
-    slong i;
-    for (i = 0; i < b->tri->len; i++)
-        if (fmpq_mpoly_degree_si(b->tri->p + i, j, ctx) > 0)
-            return 1;
-    return 0;
-}
-
 /* Sets r to f of ctx read in big (the same unknowns x_j). */
 static void to_big(fmpq_mpoly_t r, const fmpq_mpoly_t f, arc_struct * a,
                    const fmpq_mpoly_ctx_t ctx)
@@ -276,7 +266,7 @@ static int arc_init(arc_struct * a, const orb_branch_t x,
         fmpq_mpoly_init(a->xnum + j, a->big);
         fmpq_mpoly_init(a->xden + j, a->big);
         fmpq_mpoly_gen(a->shift + j, j, a->big);
-        a->moves[j] = !orb_branch_is_dependent(y, j) && !in_tri(y, j, ctx);
+        a->moves[j] = !orb_branch_is_dependent(y, j) && !orb_branch_in_tri(y, j, ctx);
         if (a->moves[j])
         {
             /* + t v_j + t^2 w_j */

@@ -102,6 +102,16 @@ void orb_branch_set(orb_branch_t b, const orb_branch_t c,
     memcpy(b->limit_of, c->limit_of, sizeof(b->limit_of));
 }
 
+int orb_branch_in_tri(const orb_branch_t b, slong x,
+                      const fmpq_mpoly_ctx_t ctx)
+{
+    slong j;
+    for (j = 0; j < b->tri->len; j++)
+        if (fmpq_mpoly_degree_si(b->tri->p + j, x, ctx) > 0)
+            return 1;
+    return 0;
+}
+
 slong orb_branch_rel_index(const orb_branch_t b, slong x)
 {
     slong i;

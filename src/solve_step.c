@@ -94,15 +94,6 @@ static int choose_linear(slong * ei, slong * xi, int * cls,
     return found;
 }
 
-/* Returns 1 if x occurs in a triangular relation of b. */
-static int in_tri(const orb_branch_t b, slong x, const fmpq_mpoly_ctx_t ctx)
-{
-    slong j;
-    for (j = 0; j < b->tri->len; j++)
-        if (fmpq_mpoly_degree_si(b->tri->p + j, x, ctx) > 0)
-            return 1;
-    return 0;
-}
 
 /* Linear step on e = a x + c (a, c free of x).  If a is known nonzero,
    x = -c/a.  Otherwise the cases a = 0 (then e = 0 iff c = 0: the
@@ -156,7 +147,7 @@ static int step_triangular(orb_branch_t b, orb_branch_t alt,
             d = fmpq_mpoly_degree_si(b->eqs->p + i, v, ctx);
             if (d <= 0)
                 continue;
-            s[0] = in_tri(b, v, ctx);
+            s[0] = orb_branch_in_tri(b, v, ctx);
             s[1] = d;
             s[2] = fmpq_mpoly_length(b->eqs->p + i, ctx);
             s[3] = fmpq_mpoly_total_degree_si(b->eqs->p + i, ctx);

@@ -123,7 +123,7 @@ static int make_eps(int * eps, const int * r, int tau, int rho,
 {
     slong nu = d->sys->nvars, nf = fmpq_mpoly_ctx_nvars(d->full_ctx), i, j;
     int * fe = malloc(sizeof(int) * nf), ok = 1;
-    fmpq_mpoly_t q, g;
+    fmpq_mpoly_t q;
 
     /* given values keep their sign */
     for (i = 0; i < ORB_NPARAMS && ok; i++)
@@ -154,7 +154,6 @@ static int make_eps(int * eps, const int * r, int tau, int rho,
     }
     /* the ansatz onto itself: r3 g(r1 gamma1) = g (g(r1 gamma1) = g) */
     fmpq_mpoly_init(q, d->full_ctx);
-    fmpq_mpoly_init(g, d->full_ctx);
     for (j = 0; j < nf; j++)
         fe[j] = j < nu ? eps[j] : r[j - nu];
     if (ok)
@@ -165,7 +164,6 @@ static int make_eps(int * eps, const int * r, int tau, int rho,
         ok = fmpq_mpoly_equal(q, d->g, d->full_ctx);
     }
     fmpq_mpoly_clear(q, d->full_ctx);
-    fmpq_mpoly_clear(g, d->full_ctx);
     free(fe);
     /* the system onto itself */
     fmpq_mpoly_init(q, S->ctx);

@@ -19,7 +19,6 @@ static void plane(const orb_derived_t d, const char * rels, int expect)
     orb_branch_t b;
     fmpq_mpoly_t n, one;
     char buf[256], why[256], * tok, * save;
-    orb_rand_t r;
     int got;
     fmpq_mpoly_init(n, d->sys->ctx);
     fmpq_mpoly_init(one, d->sys->ctx);
@@ -40,9 +39,8 @@ static void plane(const orb_derived_t d, const char * rels, int expect)
                     rels);
     }
     b->open = 0;
-    orb_rand_init(r, 7);
     why[0] = '\0';
-    got = orb_classify_plane(why, sizeof(why), b, d, r);
+    got = orb_classify_plane(why, sizeof(why), b, d);
     if (got != expect)
         TEST_FAIL("plane %s: got %d (%s), expected %d", rels, got, why,
                   expect);
@@ -134,6 +132,8 @@ int main(void)
     plane(d, "c=-3/2", ORB_CLASS_NOARC);
     plane(d, "c=1/2", -1);
     plane(d, "c=K11", -1);          /* not one plane on the branch */
+    plane(d, "c=K11+3", -1);        /* |c| > 1 at most points: still not
+                                       one plane */
     plane(d, "c=K11;K11=5", ORB_CLASS_NOARC);
     orb_derived_clear(d);
     orb_ansatz_clear(a);
