@@ -150,10 +150,11 @@ static int g_at(double * gc, fmpq * gq, const orb_derived_t d,
     return bad;
 }
 
-void orb_classify(orb_class_t cl, const orb_branch_t b,
-                  const orb_derived_t d, const orb_model_t m,
-                  slong nsamples, orb_rand_t r)
+static void classify(orb_class_t cl, const orb_branch_t b,
+                     const orb_derived_t d, const orb_model_t m,
+                     slong nsamples, orb_rand_t r, int oneway)
 {
+    int sv = 1;
     slong nu = d->sys->nvars, s, positive = 0, moving = 0;
     fmpq * vals = _fmpq_vec_init(nu > 0 ? nu : 1);
     fmpq * gq = _fmpq_vec_init(d->g_deg + 1);
@@ -228,7 +229,10 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
         st = orb_model_get_system(sys, m2, err);
         f = fmpq_get_d(m2->value + ORB_P_F);
         h = fmpq_get_d(m2->value + ORB_P_H);
-        if (st == 0 && d->square)
+        if (st == 0 && oneway)
+            st = orb_orbit_drift_oneway(&drift, &g1, &sv, sys, gc,
+                                        d->g_deg, d->square, f, h, 30.0);
+        else if (st == 0 && d->square)
             st = orb_orbit_drift_sq(&drift, &g1, sys, gc, d->g_deg, f, h,
                                     30.0);
         else if (st == 0 && d->g_deg == 0)
@@ -263,7 +267,11 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
                  " point: (1) integrated over t in [0, 30] keeps |gamma3%s -"
                  " %s| <= %.1e%s", d->square ? "^2" : "",
                  d->g_deg == 0 && !d->square ? "c" : "g(gamma1)", cl->drift,
-                 d->square ? " (from gamma3 = +-sqrt(g))" : "");
+                 oneway ? (sv > 0 ? " (started with gamma1dot > 0; a motion"
+                           " of the circulating case runs one way)"
+                           : " (started with gamma1dot < 0; a motion of the"
+                           " circulating case runs one way)")
+                 : d->square ? " (from gamma3 = +-sqrt(g))" : "");
     else if (moving > 0)
     {
         cl->kind = ORB_CLASS_DRIFT;
@@ -294,4 +302,18 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
     _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
     _fmpq_vec_clear(gq, d->g_deg + 1);
     free(gc);
+}
+
+void orb_classify(orb_class_t cl, const orb_branch_t b,
+                  const orb_derived_t d, const orb_model_t m,
+                  slong nsamples, orb_rand_t r)
+{
+    classify(cl, b, d, m, nsamples, r, 0);
+}
+
+void orb_classify_circ(orb_class_t cl, const orb_branch_t b,
+                       const orb_derived_t d, const orb_model_t m,
+                       slong nsamples, orb_rand_t r)
+{
+    classify(cl, b, d, m, nsamples, r, 1);
 }

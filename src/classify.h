@@ -121,6 +121,23 @@ int orb_orbit_drift_sq(double * drift, double * g1, const vfy_system_t sys,
                        const double * gc, slong deg, double f, double h,
                        double tmax);
 
+/* For a motion that may run one way only (the circulating case): as
+   orb_orbit_drift (sq = 0) or orb_orbit_drift_sq (sq != 0), but started in
+   both directions sv = +-1 of gamma1dot (and from both signs of gamma3
+   when sq); sets *drift to the smallest drift of the runs made, *g1 and
+   *sv to its start.  Returns 0 if a run was made, else 1, 2 or 3 as
+   orb_orbit_drift. */
+int orb_orbit_drift_oneway(double * drift, double * g1, int * sv,
+                           const vfy_system_t sys, const double * gc,
+                           slong deg, int sq, double f, double h,
+                           double tmax);
+/* Classifies the branch b of d's circulating system (d->circ in the
+   unknowns of d->sys, as for every ansatz but the circle) as orb_classify
+   does, with the motion started in both directions (orb_orbit_drift_oneway):
+   such a motion runs one way round its orbit. */
+void orb_classify_circ(orb_class_t cl, const orb_branch_t b,
+                       const orb_derived_t d, const orb_model_t m,
+                       slong nsamples, orb_rand_t r);
 /* Sets m2 to m with the unknowns of d given the values vals (those that
    are model parameters; ansatz constants are not); returns 0. */
 int orb_model_set_point(orb_model_t m2, const orb_model_t m,

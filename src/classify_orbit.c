@@ -141,7 +141,7 @@ static double off_orbit(const double * y, const double * gc, slong deg,
    orb_orbit_drift_sq. */
 static int drift_run(double * drift, double * g1, const vfy_system_t sys,
                      const double * gc, slong deg, double f, double h,
-                     double tmax, int sq, int s3)
+                     double tmax, int sq, int s3, int sv)
 {
     enum { NSCAN = 399, NT = 400 };
     double best = 0.0, bestg = 0.0, y0[6], * ts, * ys;
@@ -155,8 +155,8 @@ static int drift_run(double * drift, double * g1, const vfy_system_t sys,
         if (sq ? (g3 > 0.0 && 1.0 - g * g - g3 > 0.0)
                : 1.0 - g * g - g3 * g3 > 0.0)
             arc = 1;
-        if (sq ? orb_orbit_state_sq(y, sys, gc, deg, g, 1, s3, 1, f, h)
-               : orb_orbit_state(y, sys, gc, deg, g, 1, 1, f, h))
+        if (sq ? orb_orbit_state_sq(y, sys, gc, deg, g, 1, s3, sv, f, h)
+               : orb_orbit_state(y, sys, gc, deg, g, 1, sv, f, h))
             continue;
         v = fabs(y[1] * y[5] - y[2] * y[4]);    /* |gamma1dot| */
         if (!found || v > best)
@@ -170,9 +170,9 @@ static int drift_run(double * drift, double * g1, const vfy_system_t sys,
         return arc ? 1 : 3;
     *g1 = bestg;
     if (sq)
-        orb_orbit_state_sq(y0, sys, gc, deg, bestg, 1, s3, 1, f, h);
+        orb_orbit_state_sq(y0, sys, gc, deg, bestg, 1, s3, sv, f, h);
     else
-        orb_orbit_state(y0, sys, gc, deg, bestg, 1, 1, f, h);
+        orb_orbit_state(y0, sys, gc, deg, bestg, 1, sv, f, h);
     ts = malloc(sizeof(double) * NT);
     ys = malloc(sizeof(double) * 6 * NT);
     for (i = 0; i < NT; i++)
@@ -190,7 +190,7 @@ int orb_orbit_drift(double * drift, double * g1, const vfy_system_t sys,
                     const double * gc, slong deg, double f, double h,
                     double tmax)
 {
-    return drift_run(drift, g1, sys, gc, deg, f, h, tmax, 0, 1);
+    return drift_run(drift, g1, sys, gc, deg, f, h, tmax, 0, 1, 1);
 }
 
 int orb_orbit_drift_sq(double * drift, double * g1, const vfy_system_t sys,
@@ -201,7 +201,7 @@ int orb_orbit_drift_sq(double * drift, double * g1, const vfy_system_t sys,
     int st[2], k;
     for (k = 0; k < 2; k++)
         st[k] = drift_run(dr + k, gs + k, sys, gc, deg, f, h, tmax, 1,
-                          k == 0 ? 1 : -1);
+                          k == 0 ? 1 : -1, 1);
     if (st[0] == 2 || st[1] == 2)
         return 2;
     if (st[0] != 0 && st[1] != 0)
@@ -214,4 +214,30 @@ int orb_orbit_drift_sq(double * drift, double * g1, const vfy_system_t sys,
             *g1 = gs[k];
         }
     return 0;
+}
+
+int orb_orbit_drift_oneway(double * drift, double * g1, int * sv,
+                           const vfy_system_t sys, const double * gc,
+                           slong deg, int sq, double f, double h,
+                           double tmax)
+{
+    double dr, gs;
+    int k, st, any = 0, failed = 0, arc = 0;
+    for (k = 0; k < (sq ? 4 : 2); k++)
+    {
+        int s3 = (k & 2) ? -1 : 1, v = (k & 1) ? -1 : 1;
+        st = drift_run(&dr, &gs, sys, gc, deg, f, h, tmax, sq, s3, v);
+        failed |= (st == 2);
+        arc |= (st == 1);
+        if (st == 0 && (!any || dr < *drift))
+        {
+            *drift = dr;
+            *g1 = gs;
+            *sv = v;
+            any = 1;
+        }
+    }
+    if (any)
+        return 0;
+    return failed ? 2 : arc ? 1 : 3;
 }

@@ -18,8 +18,8 @@ static void usage(FILE * fp)
 "each equation with its origin, total degree and number of terms, and\n"
 "the non-degeneracy conditions.  --json adds the polynomials.\n"
 "'gamma3^2 = P(gamma1)' is read too (doc/ansatz.md).\n"
-"--circulating also derives the system of motions round the whole circle\n"
-"(the perfect-square case; see doc/ansatz-circle.md), for a constant P.\n");
+"--circulating also derives the perfect-square case of the split of the\n"
+"radical (motions round the whole orbit; doc/ansatz.md).\n");
 }
 
 static void print_json(const orb_derived_t d, const char * ansatz,
@@ -121,22 +121,20 @@ static void print_text(const orb_derived_t d, const char * ansatz,
     printf("\n  not identically zero on the orbit:");
     for (i = 0; i < d->norbit; i++)
         printf("%s %s", i ? "," : "", d->orbit[i].name);
-    if (d->circ->neqs == 0 && d->square)
-        printf("\n  circulating case (rho*2D(U+h) a perfect square on the"
-               " orbit): not derived\n    (derived for gamma3 = constant"
-               " only)\n");
-    else if (d->circ->neqs == 0 && d->g_deg > 0)
-        printf("\n  circulating case (rho*2D(U+h) a perfect square on the"
-               " orbit): not derived\n    (derived for a constant g"
-               " only)\n");
-    else if (d->circ->neqs == 0)
-        printf("\n  circulating case (lambda1*2D(U+h) a perfect square on"
-               " the orbit): not derived\n    (--circulating derives it)\n");
-    else
+    if (d->circ->neqs == 0)
+        printf("\n  circulating case (%s*2D(U+h) a perfect square on the"
+               " orbit): not derived\n    (--circulating derives it)\n",
+               d->g_deg == 0 && !d->square ? "lambda1" : "rho");
+    else if (d->g_deg == 0 && !d->square)
         printf("\n  circulating case (lambda1*2D(U+h) = S^2 on the orbit, S ="
            " r0 + r1 g1 + r2 g1^2 + r3 g1^3\n    + gamma2 (t0 + t1 g1 + t2"
            " g1^2)): %ld equations in %ld unknowns\n",
            (long) d->circ->neqs, (long) d->circ->nvars);
+    else
+        printf("\n  circulating case (rho*2D(U+h) a square on the orbit: (5)"
+               " squared,\n    Pn^2 D^2 W m^3 = rho'^3 Pd^2 F^2): %ld"
+               " equations in %ld unknowns\n", (long) d->circ->neqs,
+               (long) d->circ->nvars);
 }
 
 int orb_cmd_derive(int argc, char ** argv)
@@ -202,16 +200,6 @@ int orb_cmd_derive(int argc, char ** argv)
     {
         if (err->msg[0])
             fprintf(stderr, "orbital: %s\n", err->msg);
-        orb_ansatz_clear(a);
-        orb_model_clear(m);
-        return 2;
-    }
-    if ((flags & ORB_DERIVE_CIRCULATING) && (a->degree > 0 || a->square))
-    {
-        fprintf(stderr, "orbital: derive: --circulating: the perfect-square"
-                " case is derived for gamma3 = constant only, not for"
-                " gamma3%s = %s (doc/ansatz.md)\n", a->square ? "^2" : "",
-                a->rhs);
         orb_ansatz_clear(a);
         orb_model_clear(m);
         return 2;

@@ -21,8 +21,8 @@ static void usage(FILE * fp)
 "genuine branch (free values from the seed, small rationals).  Markdown\n"
 "to -o (default standard output), a LaTeX fragment with --latex; both\n"
 "written whole or not at all.  --model NAME reads data/models/NAME.model.\n"
-"--circulating adds the perfect-square case (gamma3 = c only), where\n"
-"Lagrange's precession lies; --normalise (A = B given) sets K23 = 0 as\n"
+"--circulating adds the perfect-square case, where Lagrange's precession\n"
+"and most of the Bobylev-Steklov family lie; --normalise (A = B given) sets K23 = 0 as\n"
 "orbital solve does.  Progress on stderr when it is a terminal.\n"
 "(doc/explore.md)\n");
 }

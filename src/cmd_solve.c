@@ -26,8 +26,8 @@ static void usage(FILE * fp)
 "what remains is the turn by pi, which changes the signs of K13, k1, s1,\n"
 "J13, and of K23, k2, s2, J23).\n"
 "--circulating also solves the perfect-square case of motions that go\n"
-"round the whole circle (doc/ansatz-circle.md) and lists its branches\n"
-"other than S = 0 (where U + h vanishes on the orbit).\n");
+"round the whole orbit (doc/ansatz-circle.md, doc/ansatz.md) and lists its\n"
+"branches other than S = 0 (where U + h vanishes on the orbit).\n");
 }
 
 static double now_ms(void)
@@ -171,27 +171,36 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
     printf("}%s\n", last ? "" : ",");
 }
 
-/* Solves the circulating system of d and prints its branches with S != 0
-   (S = 0 makes lambda1 W vanish: U + h = 0 on the orbit).  Returns 1 if a
-   branch fails back-substitution or the solver did not finish. */
-static int circulating_report(const orb_derived_t d)
+/* Solves the circulating system of d and prints its branches: for the
+   circle those with S != 0 (S = 0 makes lambda1 W vanish: U + h = 0 on
+   the orbit); for the other ansaetze ((5) squared, in the unknowns of the
+   generic system) every branch, classified with the motion started both
+   ways (orb_classify_circ).  Returns 1 if a branch fails back-substitution
+   or the solver did not finish. */
+static int circulating_report(const orb_derived_t d, const orb_model_t m,
+                              slong samples, orb_rand_t r)
 {
     orb_solve_result_t res;
     slong i, k, shown = 0;
-    int bad = 0, st;
+    int bad = 0, st, sform = d->circ->nvars > d->sys->nvars;
 
     orb_solve_result_init(res, d->circ);
     st = orb_solve(res, d->circ, NULL);
-    printf("circulating case (lambda1*2D(U+h) = S^2 on the orbit, motions"
-           " round the whole circle):\n  %ld equations in %ld unknowns, %s:"
-           " %ld branches\n\n", (long) d->circ->neqs, (long) d->circ->nvars,
+    if (sform)
+        printf("circulating case (lambda1*2D(U+h) = S^2 on the orbit, motions"
+               " round the whole circle):\n");
+    else
+        printf("circulating case ((5) squared on the orbit, rho*2D(U+h) a"
+               " square there; motions round the whole orbit):\n");
+    printf("  %ld equations in %ld unknowns, %s: %ld branches\n\n",
+           (long) d->circ->neqs, (long) d->circ->nvars,
            st == ORB_SOLVE_COMPLETE ? "complete" : "INCOMPLETE",
            (long) res->len);
     bad = (st != ORB_SOLVE_COMPLETE);
     for (i = 0; i < res->len; i++)
     {
         orb_branch_struct * b = res->b + i;
-        int szero = 1, exact;
+        int szero = sform, exact;
         /* S = 0: all of r0..r3, t0..t2 vanish on the branch */
         for (k = d->sys->nvars; k < d->circ->nvars && szero; k++)
         {
@@ -208,13 +217,23 @@ static int circulating_report(const orb_derived_t d)
         shown++;
         printf("circulating branch %s, dimension %ld: back-substitution %s\n",
                b->id, (long) orb_branch_dim(b), exact ? "exact" : "FAILS");
+        if (!sform)
+        {
+            orb_class_t cl;
+            orb_class_init(cl, d->circ->nvars);
+            orb_classify_circ(cl, b, d, m, samples, r);
+            printf("  %s: %s\n", class_name[cl->kind], cl->reason);
+            orb_class_clear(cl);
+        }
         orb_branch_fprint(stdout, b, (const char * const *) d->circ->names,
                           d->circ->ctx);
         printf("\n");
     }
-    if (shown == 0)
+    if (shown == 0 && sform)
         printf("  no branch with S != 0: no motion round the circle beyond"
                " those of the generic system\n");
+    else if (shown == 0)
+        printf("  no branch: (5) has no solution on the orbit\n");
     orb_solve_result_clear(res);
     return bad;
 }
@@ -290,16 +309,6 @@ int orb_cmd_solve(int argc, char ** argv)
     {
         if (err->msg[0])
             fprintf(stderr, "orbital: %s\n", err->msg);
-        orb_ansatz_clear(a);
-        orb_model_clear(m);
-        return 2;
-    }
-    if (circ && (a->degree > 0 || a->square))
-    {
-        fprintf(stderr, "orbital: solve: --circulating: the perfect-square"
-                " case is derived for gamma3 = constant only, not for"
-                " gamma3%s = %s (doc/ansatz.md)\n", a->square ? "^2" : "",
-                a->rhs);
         orb_ansatz_clear(a);
         orb_model_clear(m);
         return 2;
@@ -409,7 +418,7 @@ int orb_cmd_solve(int argc, char ** argv)
     if (json)
         printf("]}\n");
     if (circ && !json)
-        bad |= circulating_report(d);
+        bad |= circulating_report(d, m, samples, r);
     if (D->nvars >= 0)
         orb_polysys_clear(D);
     orb_solve_result_clear(res);

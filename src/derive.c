@@ -192,10 +192,6 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
         }
         fmpq_clear(v);
     }
-    if (!bad && (flags & ORB_DERIVE_CIRCULATING) && d->g_deg > 0)
-        bad = orb_err_set(err, "--circulating: the perfect-square case is"
-                          " derived for a constant g only (gamma3 = %s has"
-                          " degree %ld in gamma1)", a->rhs, (long) d->g_deg);
     if (!bad)
         bad = orb_orbital_build(eq, m, ORB_U_ROUTH, err);
     if (bad)
@@ -283,10 +279,7 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
         _orb_derive_param_conds(d->sys, d, N,
                                 d->g_deg <= 1 ? nname : NULL);
         if (flags & ORB_DERIVE_CIRCULATING)
-        {
-            _orb_derive_circulating(d);
-            _orb_derive_param_conds(d->circ, d, N, nname);
-        }
+            _orb_derive_circulating(d, flags);
     }
     d->split_ms = now_ms() - t0;
     sym_free(W); sym_free(rho); sym_free(Dx);

@@ -95,7 +95,7 @@ int orb_ansatz_bind(orb_ansatz_t a, orb_model_t m, orb_err_t err);
    identically, i.e. every coefficient of every power of gamma1 vanishes.
    Those coefficients are the equations of sys.
 
-   The circulating case (g constant only).  On a motion that goes round
+   The circulating case.  For the circle: on a motion that goes round
    the whole circle, gamma2 gamma1dot keeps its sign, so sigma is
    constant; then the split is not forced where lambda1 W is the square of
    a polynomial S = r0 + r1 g1 + r2 g1^2 + r3 g1^3 + gamma2 (t0 + t1 g1 +
@@ -103,7 +103,10 @@ int orb_ansatz_bind(orb_ansatz_t a, orb_model_t m, orb_err_t err);
    (5) becomes the single identity  Pn D W + Pd lambda1 S F = 0  (the sign
    of S absorbs sigma).  circ holds, in the unknowns plus r0..r3, t0..t2,
    the coefficients of that identity and of S^2 - lambda1 W, reduced on the
-   circle.  Lagrange's regular precession lies here and not in sys. */
+   circle.  Lagrange's regular precession lies here and not in sys.  For
+   every other ansatz circ holds (5) squared on the orbit, in the unknowns
+   of sys (derive_circulating.c); the Bobylev-Steklov solution lies there
+   and, for a0 != 0, not in sys. */
 typedef struct
 {
     orb_polysys_t sys;          /* the equations in the unknowns */
@@ -115,7 +118,12 @@ typedef struct
     fmpq_mpoly_t P, Pd, F;      /* Pn, Pd and F (numerator) */
     fmpq_mpoly_t D, W, lambda1, lambda1W;  /* W = 2D(U + h); lambda1
                                    holds rho on the orbit (lambda1 itself
-                                   when g is constant) */
+                                   when g is constant; for gamma3^2 = g
+                                   the numerator of rho) */
+    fmpq_mpoly_t rho_den;       /* gamma3^2 = g: rho = lambda1/(rho_scale
+                                   rho_den), rho_den a monic square and
+                                   rho_scale > 0; else 1 and 1 */
+    fmpq_t rho_scale;
     slong norbit;
     orb_orbit_cond_struct * orbit;  /* factors cleared: nonzero on orbit */
     int c_known;                /* g is a number (then in c_value) */
@@ -136,6 +144,9 @@ orb_derived_struct;
 typedef orb_derived_struct orb_derived_t[1];
 
 #define ORB_DERIVE_CIRCULATING 1   /* also fill d->circ */
+#define ORB_DERIVE_SQUARED 4       /* the circulating case of the circle
+                                      as (5) squared, as for the other
+                                      ansaetze (for the comparison test) */
 #define ORB_DERIVE_SPLIT_ALWAYS 2  /* gamma3^2 = g with g = S^2: split
                                       into four parts all the same (for
                                       tests: the split is then wrong) */
@@ -156,8 +167,8 @@ int orb_derive_circle(orb_derived_t d, const orb_model_t m, int flags,
    inertia and, when g has degree <= 1 in gamma1 (g = a0 + a1 gamma1),
    1 + a1^2 - a0^2 as parameter conditions (where it vanishes the plane
    gamma3 = g touches the sphere: the orbit is a point); refuses given
-   values that leave no such circle.  ORB_DERIVE_CIRCULATING is refused for
-   a g that is not constant.  Returns 0, or 1 with err set. */
+   values that leave no such circle.  ORB_DERIVE_CIRCULATING also fills
+   d->circ (see _orb_derive_circulating).  Returns 0, or 1 with err set. */
 int orb_derive(orb_derived_t d, const orb_model_t m, const orb_ansatz_t a,
                int flags, orb_err_t err);
 void orb_derived_clear(orb_derived_t d);
@@ -180,8 +191,11 @@ void orb_reduce_orbit_sq(fmpq_mpoly_struct * q, const fmpq_mpoly_t p,
 slong orb_derived_reduce(fmpq_mpoly_struct * q, const fmpq_mpoly_t p,
                          const orb_derived_t d);
 
-/* Internal: fills d->circ (the circulating case) for a constant g. */
-void _orb_derive_circulating(orb_derived_t d);
+/* Internal: fills d->circ, the circulating case (derive_circulating.c),
+   from the polynomials of d: for the circle in the unknowns of d->sys and
+   r0..r3, t0..t2 of S (unless flags has ORB_DERIVE_SQUARED), else (5)
+   squared on the orbit, in the unknowns of d->sys. */
+void _orb_derive_circulating(orb_derived_t d, int flags);
 
 /* Reduces p (in ctx, variables: unknowns..., gamma1, gamma2) modulo
    gamma2^2 = 1 - gamma1^2 - g^2, g in ctx free of gamma2: sets p0, p1

@@ -29,6 +29,8 @@ void orb_derived_clear(orb_derived_t d)
     fmpq_mpoly_clear(d->W, d->full_ctx);
     fmpq_mpoly_clear(d->lambda1, d->full_ctx);
     fmpq_mpoly_clear(d->lambda1W, d->full_ctx);
+    fmpq_mpoly_clear(d->rho_den, d->full_ctx);
+    fmpq_clear(d->rho_scale);
     fmpq_mpoly_clear(d->g, d->full_ctx);
     fmpq_mpoly_ctx_clear(d->full_ctx);
     orb_polysys_clear(d->sys);
@@ -173,6 +175,10 @@ void _orb_derived_init(orb_derived_struct * d, const char ** names,
     fmpq_mpoly_init(d->W, d->full_ctx);
     fmpq_mpoly_init(d->lambda1, d->full_ctx);
     fmpq_mpoly_init(d->lambda1W, d->full_ctx);
+    fmpq_mpoly_init(d->rho_den, d->full_ctx);
+    fmpq_mpoly_one(d->rho_den, d->full_ctx);
+    fmpq_init(d->rho_scale);
+    fmpq_one(d->rho_scale);
     fmpq_mpoly_init(d->g, d->full_ctx);
 }
 

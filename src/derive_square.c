@@ -257,8 +257,11 @@ static int on_orbit(orb_derived_t d, const orb_model_t m, xb_t b,
         fmpq_mpoly_neg(d->lambda1, d->lambda1, d->full_ctx);
     }
     if (!bad)
-        fmpq_mpoly_make_monic(t, t, d->full_ctx);
-    if (!bad && !fmpq_mpoly_is_square(t, d->full_ctx))
+    {
+        fmpq_mpoly_get_term_coeff_fmpq(d->rho_scale, t, 0, d->full_ctx);
+        fmpq_mpoly_make_monic(d->rho_den, t, d->full_ctx);
+    }
+    if (!bad && !fmpq_mpoly_is_square(d->rho_den, d->full_ctx))
         bad = orb_err_set(err, "the denominator of rho on the orbit is not"
                           " a positive multiple of a square");
     fmpq_mpoly_clear(t, d->full_ctx);
@@ -324,10 +327,6 @@ int _orb_derive_square(orb_derived_t d, const orb_model_t m,
         if (d->g_deg < 0)
             d->g_deg = 0;
     }
-    if (!bad && (flags & ORB_DERIVE_CIRCULATING))
-        bad = orb_err_set(err, "--circulating: the perfect-square case is"
-                          " derived for gamma3 = constant only, not for"
-                          " gamma3^2 = %s", a->rhs);
     if (!bad && !(flags & ORB_DERIVE_SPLIT_ALWAYS)
         && fmpq_mpoly_sqrt(S, d->g, d->full_ctx))
     {
@@ -371,6 +370,8 @@ int _orb_derive_square(orb_derived_t d, const orb_model_t m,
             }
         add_parts(d, d->P, "P", d->neq_from);
         add_parts(d, d->F, "F", d->neq_from + 4);
+        if (flags & ORB_DERIVE_CIRCULATING)
+            _orb_derive_circulating(d, flags);
     }
     d->split_ms = now_ms() - t0;
     fmpq_mpoly_factor_clear(fz, d->full_ctx);

@@ -10,6 +10,8 @@ static const char * const class_word[] =
 
 static const char * cls(const orb_xbranch_struct * b)
 {
+    if (b->circ && b->cls == ORB_CLASS_GENUINE)
+        return "circulating, genuine";
     if (b->circ)
         return b->szero ? "circulating, S = 0" : "circulating";
     return b->cls >= 0 && b->cls <= 6 ? class_word[b->cls] : "?";
@@ -56,7 +58,9 @@ void orb_explore_fprint_md(FILE * fp, const orb_explore_t x)
             " | status |\n|---|---|---|---|---|---|---|---|---|\n");
     size_row(fp, "generic", &x->sys);
     if (x->has_circ)
-        size_row(fp, "circulating (S^2 = lambda1 W)", &x->circ);
+        size_row(fp, x->circ.nvars > x->sys.nvars
+                 ? "circulating (S^2 = lambda1 W)"
+                 : "circulating ((5) squared)", &x->circ);
     fprintf(fp, "\n## Branches\n\n| branch | system | class | dimension |"
             " known solution | certificate |\n|---|---|---|---|---|---|\n");
     for (i = 0; i < x->nb; i++)

@@ -189,13 +189,16 @@ int orb_known_match(orb_known_match_t r, const orb_known_t k,
     orb_known_match_clear(r);
     r->nb = res->len;
     r->kind = calloc(res->len > 0 ? res->len : 1, sizeof(int));
-    for (sign = 1; sign >= (k->circulating ? -1 : 1) && !bad; sign -= 2)
+    /* the S form of the circle has the square root as unknowns (both
+       signs are tried); (5) squared, for the other ansaetze, has none */
+    int sform = k->circulating && S->nvars > d->sys->nvars;
+    for (sign = 1; sign >= (sform ? -1 : 1) && !bad; sign -= 2)
     {
         orb_fam_struct F;
         int solves = 1;
         orb_fam_init(&F, S->nvars, k->nparam);
         bad = orb_fam_build(&F, k, m, a, S, err);
-        if (!bad && k->circulating && orb_fam_square(&F, d, S, sign, r->why))
+        if (!bad && sform && orb_fam_square(&F, d, S, sign, r->why))
             solves = 0;
         for (i = 0; i < S->neqs && solves && !bad; i++)
             solves = fam_zero(S->eqs + i, &F, S->ctx);

@@ -119,9 +119,11 @@ expect_text "column 10: 'f' is a parameter of the model" "name clash message"
 expect_status 2 "derive refuses gamma3 on the right" \
     "$tool" derive --ansatz 'gamma3 = gamma3^2'
 expect_text "column 10: gamma3 on the right side" "gamma3 on the right message"
-expect_status 2 "derive refuses --circulating for a non-constant g" \
-    "$tool" derive --ansatz 'gamma3 = c0 + c1*gamma1' --circulating
-expect_text "derived for gamma3 = constant only" "--circulating message"
+expect_status 0 "derive --circulating for a non-constant g (heavy, A = B = C = 1)" \
+    "$tool" derive --ansatz 'gamma3 = c0 + c1*gamma1' \
+    --model data/models/heavy-gyrostat.model --set A=1,B=1,C=1 --circulating
+expect_text "(5) squared" "--circulating for a plane: (5) squared on the orbit"
+expect_text "17 equations in 10 unknowns" "--circulating for a plane: its size"
 # the ansatz gamma3^2 = P(gamma1) (doc/ansatz.md); the Bobylev-Steklov
 # body (data/known/bobylev-steklov.txt): A = 2C, centre of mass on e1, k = 0
 expect_status 0 "solve, gamma3^2 = a0 + a1*gamma1, heavy body A = 2C" \
@@ -146,9 +148,16 @@ expect_text "use gamma3 = c (c^2 = P)" "gamma3^2 = a0 message"
 expect_status 2 "derive refuses another power of gamma3" \
     "$tool" derive --ansatz 'gamma3^3 = a0'
 expect_text "column 8: only gamma3 = P and gamma3^2 = P" "gamma3^3 message"
-expect_status 2 "derive refuses --circulating for gamma3^2 = P" \
-    "$tool" derive --ansatz 'gamma3^2 = a0 + a1*gamma1' --circulating
-expect_text "not for gamma3^2 = a0 + a1*gamma1" "--circulating gamma3^2 message"
+# the members with a0 != 0 of Bobylev-Steklov: the circulating case
+expect_status 0 "solve --circulating, gamma3^2 = a0 + a1*gamma1, A = 2C, s1 = 1" \
+    "$tool" solve --ansatz 'gamma3^2 = a0 + a1*gamma1' \
+    --model data/models/heavy-gyrostat.model \
+    --set A=2,B=3/2,C=1,s1=1,k1=0,k2=0,k3=0,s2=0,s3=0 --circulating
+expect_text "27 equations in 4 unknowns, complete: 1 branches" \
+    "Bobylev-Steklov: one circulating branch"
+expect_text "a0 = -h*a1 - 1/2*a1^2" "Bobylev-Steklov: the energy relation"
+expect_text "f^2 + 2*h^2*a1 + 2*h*a1^2 + 1/2*a1^3 = 0  (in f)" \
+    "Bobylev-Steklov: f^2 = -2 a0^2/a1"
 
 # the branches of gamma3 = c
 expect_status 0 "solve, A = B = 1, C = 17/10, c = 1/3" \
@@ -438,7 +447,7 @@ expect_text "lagrange-precession (data/known/lagrange-precession.txt," \
     "explore: the Lagrange file is compared"
 expect_text "staude-symmetric: subfamily: the known family lies in" \
     "explore: Staude's rotations inside the S = 0 branch"
-expect_text "not compared: needs the ansatz gamma3^2" \
+expect_text "bobylev-steklov (data/known/bobylev-steklov.txt): not compared: its ansatz is gamma3^2" \
     "explore: Bobylev-Steklov not compared, and why"
 expect_text "6 proven" "explore: a certificate with statement 6 proven"
 if [ "$(grep -c '^### Branch ' "$tmp/x.md")" -eq 10 ]; then
@@ -485,8 +494,15 @@ expect_status 2 "explore refuses a bad model file" \
     "$tool" explore --ansatz 'gamma3 = c' \
     --model tests/data/bad/zero-denominator.model -o "$tmp/never.md"
 expect_text "zero-denominator.model:3:7:" "explore: file, line and column"
-expect_status 2 "explore refuses --circulating for a curve" \
-    "$tool" explore --ansatz 'gamma3 = c0 + c1*gamma1' --circulating
+expect_status 0 "explore: gamma3^2 = a0 + a1*gamma1, circulating, A = 2C" \
+    "$tool" explore --ansatz 'gamma3^2 = a0 + a1*gamma1' --model heavy-gyrostat \
+    --set A=2,B=3/2,C=1,s1=1,k1=0,k2=0,k3=0,s2=0,s3=0 --circulating \
+    -o "$tmp/bs.md"
+cp "$tmp/bs.md" "$tmp/out"
+expect_text "bobylev-steklov: equal" "explore: the whole Bobylev-Steklov family matched"
+expect_text "bobylev-steklov-a0: equal" "explore: its members with a0 = 0 matched"
+expect_text "| circulating ((5) squared) | 27 | 4 |" \
+    "explore: the size of (5) squared"
 expect_status 2 "explore refuses --normalise without A = B" \
     "$tool" explore --ansatz 'gamma3 = c' --normalise
 expect_status 2 "explore without --ansatz" "$tool" explore

@@ -9,7 +9,12 @@
       S = 0, a branch with S = r0 constant: h and f tied by one relation;
     - a point of it, with f from that relation, integrated by (1), stays on
       the circle: |gamma3 - c| <= 1e-8 over t in [0, 30], and moving f by
-      1e-3 off the relation makes gamma3 drift.
+      1e-3 off the relation makes gamma3 drift;
+    - the same case written the other way, as (5) squared on the circle
+      (the form every other ansatz uses), has the same solutions: every
+      branch of the S form satisfies it exactly, and its branches are those
+      of the generic system and one per branch of the S form, of the same
+      dimension.
 */
 #include <math.h>
 #include <string.h>
@@ -48,6 +53,78 @@ static double eval2(const fmpq_mpoly_t p, const orb_polysys_t S, double f,
     return v;
 }
 
+/* The S form and (5) squared (ORB_DERIVE_SQUARED) on the circle: each
+   branch of the S form lies exactly on (5) squared; the branches of (5)
+   squared outside the generic system are as many as those of the S form
+   (S = 0 included: U + h = 0 on the circle), with the same dimensions
+   (S is fixed up to sign by the parameters where lambda1 W != 0). */
+static void two_forms(const orb_model_t m, const orb_derived_t d,
+                      const orb_solve_result_t res)
+{
+    orb_derived_t q;
+    orb_solve_result_t rq;
+    orb_err_t err;
+    slong nu = d->sys->nvars, i, k, ns = 0, nq = 0, ng = 0;
+    slong * map = malloc(sizeof(slong) * nu);
+    fmpq_mpoly_struct * qe;
+    slong dims_s[8], dims_q[8];
+
+    TEST_ASSERT(orb_derive_circle(q, m, ORB_DERIVE_CIRCULATING
+                                  | ORB_DERIVE_SQUARED, err) == 0,
+                "%s", err->msg);
+    TEST_ASSERT(q->circ->nvars == nu, "(5) squared has extra unknowns");
+    for (k = 0; k < nu; k++)
+        map[k] = k;
+    qe = malloc(sizeof(fmpq_mpoly_struct) * q->circ->neqs);
+    for (i = 0; i < q->circ->neqs; i++)
+    {
+        fmpq_mpoly_init(qe + i, d->circ->ctx);
+        fmpq_mpoly_compose_fmpq_mpoly_gen(qe + i, q->circ->eqs + i, map,
+                                          q->circ->ctx, d->circ->ctx);
+    }
+    for (i = 0; i < res->len; i++)
+    {
+        TEST_ASSERT(orb_branch_check(res->b + i, qe, q->circ->neqs,
+                                     d->circ->ctx),
+                    "S-form branch %s is not on (5) squared", res->b[i].id);
+        if (ns < 8)
+            dims_s[ns++] = orb_branch_dim(res->b + i);
+    }
+    orb_solve_result_init(rq, q->circ);
+    TEST_ASSERT(orb_solve(rq, q->circ, NULL) == ORB_SOLVE_COMPLETE,
+                "(5) squared: incomplete");
+    for (i = 0; i < rq->len; i++)
+    {
+        TEST_ASSERT(orb_branch_check(rq->b + i, q->circ->eqs, q->circ->neqs,
+                                     q->circ->ctx), "back-substitution");
+        if (orb_branch_check(rq->b + i, q->sys->eqs, q->sys->neqs,
+                             q->sys->ctx))
+            ng++;
+        else if (nq < 8)
+            dims_q[nq++] = orb_branch_dim(rq->b + i);
+    }
+    printf("t-circulating: (5) squared: %ld equations, %ld branches (%ld of"
+           " of them in the generic system); the S form: %ld branches\n",
+           (long) q->circ->neqs, (long) rq->len, (long) ng, (long) ns);
+    TEST_ASSERT(nq == ns, "%ld branches of (5) squared outside the generic"
+                " system, %ld of the S form", (long) nq,
+                (long) ns);
+    for (i = 0; i < nq; i++)
+    {
+        int hit = 0;
+        for (k = 0; k < ns; k++)
+            hit |= dims_q[i] == dims_s[k];
+        TEST_ASSERT(hit, "a branch of (5) squared of dimension %ld has no"
+                    " S-form partner", (long) dims_q[i]);
+    }
+    for (i = 0; i < q->circ->neqs; i++)
+        fmpq_mpoly_clear(qe + i, d->circ->ctx);
+    free(qe);
+    free(map);
+    orb_solve_result_clear(rq);
+    orb_derived_clear(q);
+}
+
 int main(void)
 {
     orb_model_t m;
@@ -78,6 +155,7 @@ int main(void)
             b = res->b + i;
     }
     TEST_ASSERT(b != NULL, "no branch with a relation between f and r0");
+    two_forms(m, d, res);
     /* f from the relation with r0 = 1 (bisection on the root of larger
        modulus), h from its relation */
     lo = 0.0;

@@ -57,6 +57,66 @@ static double circle_drift(const vfy_system_t sys, double c, double g1,
     return best;
 }
 
+/* The numerical confirmation of a member vals of k in the circulating
+   case of a non-constant orbit: (1) integrated from the orbit, started in
+   both directions, keeps it in one (<= 1e-8 over [0, 30]); with f moved by
+   1e-3 it leaves. */
+static void confirm_oneway(const orb_known_t k, const orb_derived_t d,
+                           const orb_model_t m, const fmpq * vals)
+{
+    orb_model_t m2;
+    orb_err_t err;
+    vfy_system_t sys;
+    slong n = d->sys->nvars, i, j;
+    fmpq * pt = _fmpq_vec_init(n + 3);
+    fmpq ** ptr = malloc(sizeof(fmpq *) * (n + 3));
+    double * gc = malloc(sizeof(double) * (d->g_deg + 1));
+    double f, h, drift, drift2, g1;
+    int sv;
+    fmpq_mpoly_t co;
+    fmpq_t v;
+    orb_model_init(m2);
+    orb_model_set_point(m2, m, d, vals);
+    vfy_system_init(sys);
+    TEST_ASSERT(orb_model_get_system(sys, m2, err) == 0, "%s", err->msg);
+    fmpq_mpoly_init(co, d->full_ctx);
+    fmpq_init(v);
+    for (i = 0; i < n + 3; i++)
+    {
+        if (i < n)
+            fmpq_set(pt + i, vals + i);
+        ptr[i] = pt + i;
+    }
+    for (j = 0; j <= d->g_deg; j++)
+    {
+        ulong e = j;
+        fmpq_mpoly_get_coeff_vars_ui(co, d->g, &n, &e, 1, d->full_ctx);
+        fmpq_mpoly_evaluate_all_fmpq(v, co, ptr, d->full_ctx);
+        gc[j] = fmpq_get_d(v);
+    }
+    f = fmpq_get_d(m2->value + ORB_P_F);
+    h = fmpq_get_d(m2->value + ORB_P_H);
+    TEST_ASSERT(orb_orbit_drift_oneway(&drift, &g1, &sv, sys, gc, d->g_deg,
+                                       d->square, f, h, 30.0) == 0,
+                "%s: no motion at the member", k->name);
+    TEST_ASSERT(orb_orbit_drift_oneway(&drift2, &g1, &sv, sys, gc,
+                                       d->g_deg, d->square, f + 1e-3, h,
+                                       30.0) == 0,
+                "%s: no motion with f moved", k->name);
+    printf("t-known: %s: (1) from the orbit of a member, started both ways,"
+           " keeps it to %.1e over [0, 30] (with f + 1e-3: %.1e)\n",
+           k->name, drift, drift2);
+    TEST_ASSERT(drift <= 1e-8 && drift2 > 1e-6, "%s: drift %g, moved %g",
+                k->name, drift, drift2);
+    fmpq_mpoly_clear(co, d->full_ctx);
+    fmpq_clear(v);
+    free(gc);
+    free(ptr);
+    _fmpq_vec_clear(pt, n + 3);
+    vfy_system_clear(sys);
+    orb_model_clear(m2);
+}
+
 /* The numerical confirmation of a member vals of k on the system of d. */
 static void confirm(const orb_known_t k, const orb_derived_t d,
                     const orb_model_t m, const fmpq * vals, int fixed)
@@ -231,8 +291,8 @@ static int golden(const char * path, orb_rand_t rs)
                " dimension %ld%s)\n", k->name, res->b[i].id,
                (long) orb_branch_dim(res->b + i),
                orb_known_match_word(mr->kind[i]), (long) mr->dim,
-               k->circulating ? (mr->sign > 0 ? ", S = +sqrt"
-                                 : ", S = -sqrt") : "");
+               k->circulating && S->nvars > d->sys->nvars
+               ? (mr->sign > 0 ? ", S = +sqrt" : ", S = -sqrt") : "");
         if (found < 0 || mr->kind[i] == ORB_MATCH_EQUAL)
             found = i;
     }
@@ -270,6 +330,8 @@ static int golden(const char * path, orb_rand_t rs)
         fixed |= w_zero(d, vals);
         confirm(k, d, m, vals, fixed);
     }
+    else if (k->circulating)
+        confirm_oneway(k, d, m, vals);
     else
     {
         /* not a circle: the classification's integration of (1) on the
