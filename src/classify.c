@@ -11,6 +11,7 @@ void orb_class_init(orb_class_t cl, slong nvars)
     cl->samples = 0;
     cl->drift = 0.0;
     cl->g1 = 0.0;
+    cl->near = 0;
     cl->nvars = nvars;
     cl->point = _fmpq_vec_init(nvars > 0 ? nvars : 1);
 }
@@ -34,17 +35,12 @@ static int eval_point(fmpq_t x, const fmpq_mpoly_t p, const fmpq * vals,
     return !ok;
 }
 
-int orb_branch_point(fmpq * vals, const int * fixed, const orb_branch_t b,
-                     const char * const * names, const fmpq_mpoly_ctx_t ctx,
-                     orb_rand_t r)
+void orb_branch_draw_free(fmpq * vals, const int * fixed,
+                          const orb_branch_t b, const char * const * names,
+                          orb_rand_t r)
 {
-    slong n = ctx->zctx->minfo->nvars, i;
-    fmpq_t x, y;
-    int bad = 0;
-
-    if (b->tri->len > 0)
-        return 2;
-    fmpq_init(x);
+    slong n = b->nvars, i;
+    fmpq_t y;
     fmpq_init(y);
     for (i = 0; i < n; i++)
     {
@@ -63,6 +59,17 @@ int orb_branch_point(fmpq * vals, const int * fixed, const orb_branch_t b,
         else
             orb_rand_fmpq(vals + i, r, -1, 1, 64, 1);
     }
+    fmpq_clear(y);
+}
+
+int orb_branch_point_finish(fmpq * vals, const orb_branch_t b,
+                            const fmpq_mpoly_ctx_t ctx)
+{
+    slong i;
+    fmpq_t x, y;
+    int bad = 0;
+    fmpq_init(x);
+    fmpq_init(y);
     for (i = 0; i < b->nz->len && !bad; i++)
         if (eval_point(x, b->nz->p + i, vals, ctx) || fmpq_is_zero(x))
             bad = 1;
@@ -78,6 +85,16 @@ int orb_branch_point(fmpq * vals, const int * fixed, const orb_branch_t b,
     fmpq_clear(x);
     fmpq_clear(y);
     return bad;
+}
+
+int orb_branch_point(fmpq * vals, const int * fixed, const orb_branch_t b,
+                     const char * const * names, const fmpq_mpoly_ctx_t ctx,
+                     orb_rand_t r)
+{
+    if (b->tri->len > 0)
+        return 2;
+    orb_branch_draw_free(vals, fixed, b, names, r);
+    return orb_branch_point_finish(vals, b, ctx);
 }
 
 int orb_model_set_point(orb_model_t m2, const orb_model_t m,
@@ -155,6 +172,7 @@ static void classify(orb_class_t cl, const orb_branch_t b,
                      slong nsamples, orb_rand_t r, int oneway)
 {
     int sv = 1;
+    orb_rand_t rt;
     slong nu = d->sys->nvars, s, positive = 0, moving = 0;
     fmpq * vals = _fmpq_vec_init(nu > 0 ? nu : 1);
     fmpq * gq = _fmpq_vec_init(d->g_deg + 1);
@@ -179,14 +197,14 @@ static void classify(orb_class_t cl, const orb_branch_t b,
     if (b->tri->len > 0)
     {
         int k = orb_classify_tri(cl->reason, sizeof(cl->reason), b, d);
-        cl->kind = k >= 0 ? k : ORB_CLASS_UNSAMPLED;
-        if (k < 0)
-            snprintf(cl->reason, sizeof(cl->reason), "triangular relations:"
-                     " no rational point constructed, not sampled");
-        _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
-        _fmpq_vec_clear(gq, d->g_deg + 1);
-        free(gc);
-        return;
+        if (k >= 0)
+        {
+            cl->kind = k;
+            _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
+            _fmpq_vec_clear(gq, d->g_deg + 1);
+            free(gc);
+            return;
+        }
     }
     {
         int k = orb_classify_plane(cl->reason, sizeof(cl->reason), b, d);
@@ -199,6 +217,9 @@ static void classify(orb_class_t cl, const orb_branch_t b,
             return;
         }
     }
+    /* triangular branches draw from their own stream (seeded by the id),
+       so that the samples of the other branches stay as they were */
+    orb_rand_init(rt, (ulong) strtoull(b->id, NULL, 16));
     cl->kind = ORB_CLASS_NONPHYSICAL;
     for (s = 0; s < nsamples; s++)
     {
@@ -206,10 +227,19 @@ static void classify(orb_class_t cl, const orb_branch_t b,
         vfy_system_t sys;
         orb_err_t err;
         double drift, g1, f, h;
-        int st;
-        if (orb_branch_point(vals, NULL, b,
-                             (const char * const *) d->sys->names,
-                             d->sys->ctx, r))
+        int st, near = 0;
+        if (b->tri->len > 0)
+        {
+            st = orb_branch_point_near(vals, b,
+                                       (const char * const *) d->sys->names,
+                                       d->sys->ctx, rt);
+            if (st == 1)
+                continue;
+            near = (st == 3);
+        }
+        else if (orb_branch_point(vals, NULL, b,
+                                  (const char * const *) d->sys->names,
+                                  d->sys->ctx, r))
             continue;
         orb_model_init(m2);
         orb_model_set_point(m2, m, d, vals);
@@ -250,6 +280,7 @@ static void classify(orb_class_t cl, const orb_branch_t b,
             if (drift <= 1e-8)
             {
                 cl->kind = ORB_CLASS_GENUINE;
+                cl->near = near;
                 cl->drift = drift;
                 cl->g1 = g1;
                 for (st = 0; st < nu; st++)
@@ -264,8 +295,10 @@ static void classify(orb_class_t cl, const orb_branch_t b,
     }
     if (cl->kind == ORB_CLASS_GENUINE)
         snprintf(cl->reason, sizeof(cl->reason), "real motion at a sample"
-                 " point: (1) integrated over t in [0, 30] keeps |gamma3%s -"
-                 " %s| <= %.1e%s", d->square ? "^2" : "",
+                 " point%s: (1) integrated over t in [0, 30] keeps |gamma3%s -"
+                 " %s| <= %.1e%s", cl->near ? " (a root of the triangular"
+                 " relations rounded to a rational: within 2^-150 of the"
+                 " branch, not on it)" : "", d->square ? "^2" : "",
                  d->g_deg == 0 && !d->square ? "c" : "g(gamma1)", cl->drift,
                  oneway ? (sv > 0 ? " (started with gamma1dot > 0; a motion"
                            " of the circulating case runs one way)"
@@ -294,6 +327,13 @@ static void classify(orb_class_t cl, const orb_branch_t b,
                  " sample points with A, B, C > 0 (gamma1dot^2 <= 0 on the"
                  " whole %s): evidence, not proof", (long) positive,
                  d->g_deg == 0 ? "circle" : "orbit");
+    }
+    else if (cl->samples == 0 && b->tri->len > 0)
+    {
+        cl->kind = ORB_CLASS_UNSAMPLED;
+        snprintf(cl->reason, sizeof(cl->reason), "triangular relations:"
+                 " no real point at %ld random values of the free unknowns,"
+                 " not sampled", (long) nsamples);
     }
     else
         snprintf(cl->reason, sizeof(cl->reason), "A, B, C not all positive"

@@ -25,6 +25,26 @@ int orb_branch_point(fmpq * vals, const int * fixed, const orb_branch_t b,
                      const char * const * names, const fmpq_mpoly_ctx_t ctx,
                      orb_rand_t r);
 
+/* The two halves of orb_branch_point: draws the free unknowns (those
+   without a relation, triangular ones included) as it does; then checks
+   the nonzero conditions and sets the dependent unknowns, returning 1 if
+   a condition or a denominator vanishes, else 0. */
+void orb_branch_draw_free(fmpq * vals, const int * fixed,
+                          const orb_branch_t b, const char * const * names,
+                          orb_rand_t r);
+int orb_branch_point_finish(fmpq * vals, const orb_branch_t b,
+                            const fmpq_mpoly_ctx_t ctx);
+/* A point of b when b has triangular relations: the free unknowns drawn
+   as by orb_branch_point, each triangular relation (with the values before
+   it put in) solved for its unknown, by a rational root if it has one,
+   else by a random real root enclosed by Arb at 160 bits and rounded to a
+   rational (the point is then within about 2^-150 of b, not on it).
+   Returns 0 for an exact point, 3 for a rounded one, 1 if a relation has
+   no real root there, a condition or a denominator vanishes, or the
+   relations are not solvable one by one. */
+int orb_branch_point_near(fmpq * vals, const orb_branch_t b,
+                          const char * const * names,
+                          const fmpq_mpoly_ctx_t ctx, orb_rand_t r);
 #define ORB_CLASS_GENUINE    0  /* a real motion found and confirmed */
 #define ORB_CLASS_EQUILIBRIA 1  /* U + h vanishes identically on the orbit */
 #define ORB_CLASS_NONPHYSICAL 2 /* no sample with A, B, C > 0 */
@@ -35,10 +55,12 @@ int orb_branch_point(fmpq * vals, const int * fixed, const orb_branch_t b,
 typedef struct
 {
     int kind;
-    char reason[256];
+    char reason[512];
     slong samples;          /* points tried */
     double drift;           /* max |gamma3 - c| of the confirming run */
     double g1;              /* its starting gamma1 */
+    int near;               /* the point is a rounded root of triangular
+                               relations: near the branch, not on it */
     fmpq * point;           /* the confirming point (nvars values) */
     slong nvars;
 }

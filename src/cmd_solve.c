@@ -93,7 +93,8 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
         }
         if (cl->kind == ORB_CLASS_GENUINE)
         {
-            printf("  sample point:");
+            printf(cl->near ? "  sample point (rounded: near the branch,"
+                   " not on it):" : "  sample point:");
             for (i = 0; i < S->nvars; i++)
             {
                 printf(" %s=", names[i]);
@@ -166,7 +167,8 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
             cli_json_str(stdout, s);
             flint_free(s);
         }
-        printf("}, \"drift\": %.3e", cl->drift);
+        printf("}, \"sample_on_branch\": %s, \"drift\": %.3e",
+               cl->near ? "false" : "true", cl->drift);
     }
     printf("}%s\n", last ? "" : ",");
 }

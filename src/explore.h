@@ -50,7 +50,7 @@ typedef struct
     slong dim;
     int exact;                  /* back-substitution into its system */
     int cls;                    /* ORB_CLASS_*, or -1 (not classified) */
-    char reason[256];
+    char reason[512];
     char * free_names;
     orb_xstrs_struct rel, tri, nz;      /* text */
     orb_xstrs_struct rel_tex, tri_tex;  /* LaTeX */

@@ -159,6 +159,18 @@ expect_text "a0 = -h*a1 - 1/2*a1^2" "Bobylev-Steklov: the energy relation"
 expect_text "f^2 + 2*h^2*a1 + 2*h*a1^2 + 1/2*a1^3 = 0  (in f)" \
     "Bobylev-Steklov: f^2 = -2 a0^2/a1"
 
+# an antisymmetric part of L in l = k + L gamma is a total derivative
+# (tests/data/fluid-gauge.model): the same systems as the paper's (10)
+for an in 'gamma3 = c' 'gamma3 = c0 + c1*gamma1'; do
+    "$tool" derive --ansatz "$an" --set A=1,B=5/4,C=17/10 | grep -v " ms" \
+        | sed 1d >"$tmp/g0"
+    "$tool" derive --ansatz "$an" --model tests/data/fluid-gauge.model \
+        --set A=1,B=5/4,C=17/10 | grep -v " ms" | sed 1d >"$tmp/g1"
+    if [ -s "$tmp/g0" ] && diff "$tmp/g0" "$tmp/g1" >/dev/null; then
+        pass "l + w x gamma derives the system of (10) ($an)"
+    else fail "l + w x gamma derives the system of (10) ($an)"; fi
+done
+
 # the branches of gamma3 = c
 expect_status 0 "solve, A = B = 1, C = 17/10, c = 1/3" \
     "$tool" solve --ansatz 'gamma3 = 1/3' --set A=1,B=1,C=17/10
