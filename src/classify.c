@@ -194,20 +194,12 @@ static void classify(orb_class_t cl, const orb_branch_t b,
         free(gc);
         return;
     }
-    if (b->tri->len > 0)
     {
-        int k = orb_classify_tri(cl->reason, sizeof(cl->reason), b, d);
-        if (k >= 0)
-        {
-            cl->kind = k;
-            _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
-            _fmpq_vec_clear(gq, d->g_deg + 1);
-            free(gc);
-            return;
-        }
-    }
-    {
-        int k = orb_classify_plane(cl->reason, sizeof(cl->reason), b, d);
+        /* the exact verdicts: on the triangular relations, or on a fixed
+           plane (for branches without them) */
+        int k = b->tri->len > 0
+                ? orb_classify_tri(cl->reason, sizeof(cl->reason), b, d)
+                : orb_classify_plane(cl->reason, sizeof(cl->reason), b, d);
         if (k >= 0)
         {
             cl->kind = k;
