@@ -119,7 +119,7 @@ int orb_model_set_point(orb_model_t m2, const orb_model_t m,
 /* Returns 1 if every coefficient of p (in full_ctx), reduced on the
    orbit, vanishes on b: p is identically zero on the orbit there. */
 static int zero_on_orbit(const fmpq_mpoly_t p, const orb_branch_t b,
-                         const orb_derived_t d)
+                         const orb_polysys_t Sb, const orb_derived_t d)
 {
     static const char * const part[4] = { "even part", "gamma2 part",
                                           "gamma3 part",
@@ -135,7 +135,28 @@ static int zero_on_orbit(const fmpq_mpoly_t p, const orb_branch_t b,
     n = orb_derived_reduce(q, p, d);
     for (k = 0; k < n; k++)
         orb_polysys_add_coeffs(S, q + k, d->full_ctx, -1, part[k]);
-    z = orb_branch_check(b, S->eqs, S->neqs, S->ctx);
+    if (Sb->nvars == nu)
+        z = orb_branch_check(b, S->eqs, S->neqs, S->ctx);
+    else
+    {
+        /* a branch of the S form: the unknowns of d->sys come first */
+        slong * map = malloc(sizeof(slong) * (nu > 0 ? nu : 1));
+        fmpq_mpoly_struct * e = malloc(sizeof(fmpq_mpoly_struct)
+                                       * (S->neqs > 0 ? S->neqs : 1));
+        for (k = 0; k < nu; k++)
+            map[k] = k;
+        for (k = 0; k < S->neqs; k++)
+        {
+            fmpq_mpoly_init(e + k, Sb->ctx);
+            fmpq_mpoly_compose_fmpq_mpoly_gen(e + k, S->eqs + k, map,
+                                              S->ctx, Sb->ctx);
+        }
+        z = orb_branch_check(b, e, S->neqs, Sb->ctx);
+        for (k = 0; k < S->neqs; k++)
+            fmpq_mpoly_clear(e + k, Sb->ctx);
+        free(e);
+        free(map);
+    }
     orb_polysys_clear(S);
     for (k = 0; k < 4; k++)
         fmpq_mpoly_clear(q + k, d->full_ctx);
@@ -168,19 +189,20 @@ static int g_at(double * gc, fmpq * gq, const orb_derived_t d,
 }
 
 static void classify(orb_class_t cl, const orb_branch_t b,
-                     const orb_derived_t d, const orb_model_t m,
-                     slong nsamples, orb_rand_t r, int oneway)
+                     const orb_polysys_t Sb, const orb_derived_t d,
+                     const orb_model_t m, slong nsamples, orb_rand_t r,
+                     int oneway)
 {
     int sv = 1;
     orb_rand_t rt;
-    slong nu = d->sys->nvars, s, positive = 0, moving = 0;
+    slong nu = Sb->nvars, s, positive = 0, moving = 0;
     fmpq * vals = _fmpq_vec_init(nu > 0 ? nu : 1);
     fmpq * gq = _fmpq_vec_init(d->g_deg + 1);
     double * gc = malloc(sizeof(double) * (d->g_deg + 1));
     double worst = 0.0;
     slong noarc = 0;
 
-    if (zero_on_orbit(d->W, b, d))
+    if (zero_on_orbit(d->W, b, Sb, d))
     {
         cl->kind = ORB_CLASS_EQUILIBRIA;
         snprintf(cl->reason, sizeof(cl->reason), "U + h vanishes"
@@ -223,15 +245,15 @@ static void classify(orb_class_t cl, const orb_branch_t b,
         if (b->tri->len > 0)
         {
             st = orb_branch_point_near(vals, b,
-                                       (const char * const *) d->sys->names,
-                                       d->sys->ctx, rt);
+                                       (const char * const *) Sb->names,
+                                       Sb->ctx, rt);
             if (st == 1)
                 continue;
             near = (st == 3);
         }
         else if (orb_branch_point(vals, NULL, b,
-                                  (const char * const *) d->sys->names,
-                                  d->sys->ctx, r))
+                                  (const char * const *) Sb->names,
+                                  Sb->ctx, r))
             continue;
         orb_model_init(m2);
         orb_model_set_point(m2, m, d, vals);
@@ -340,12 +362,12 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
                   const orb_derived_t d, const orb_model_t m,
                   slong nsamples, orb_rand_t r)
 {
-    classify(cl, b, d, m, nsamples, r, 0);
+    classify(cl, b, d->sys, d, m, nsamples, r, 0);
 }
 
 void orb_classify_circ(orb_class_t cl, const orb_branch_t b,
                        const orb_derived_t d, const orb_model_t m,
                        slong nsamples, orb_rand_t r)
 {
-    classify(cl, b, d, m, nsamples, r, 1);
+    classify(cl, b, d->circ, d, m, nsamples, r, 1);
 }

@@ -153,10 +153,12 @@ int orb_orbit_drift_oneway(double * drift, double * g1, int * sv,
                            const vfy_system_t sys, const double * gc,
                            slong deg, int sq, double f, double h,
                            double tmax);
-/* Classifies the branch b of d's circulating system (d->circ in the
-   unknowns of d->sys, as for every ansatz but the circle) as orb_classify
-   does, with the motion started in both directions (orb_orbit_drift_oneway):
-   such a motion runs one way round its orbit. */
+/* Classifies the branch b of d's circulating system d->circ (either form:
+   (5) squared in the unknowns of d->sys, or for the circle the S form,
+   whose unknowns of d->sys come first) as orb_classify does, with the
+   motion started in both directions (orb_orbit_drift_oneway): such a
+   motion runs one way round its orbit.  cl must have room for the
+   unknowns of d->circ. */
 void orb_classify_circ(orb_class_t cl, const orb_branch_t b,
                        const orb_derived_t d, const orb_model_t m,
                        slong nsamples, orb_rand_t r);

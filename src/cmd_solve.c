@@ -176,8 +176,8 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
 /* Solves the circulating system of d and prints its branches: for the
    circle those with S != 0 (S = 0 makes lambda1 W vanish: U + h = 0 on
    the orbit); for the other ansaetze ((5) squared, in the unknowns of the
-   generic system) every branch, classified with the motion started both
-   ways (orb_classify_circ).  Returns 1 if a branch fails back-substitution
+   generic system) every branch; each classified with the motion started
+   both ways (orb_classify_circ).  Returns 1 if a branch fails back-substitution
    or the solver did not finish. */
 static int circulating_report(const orb_derived_t d, const orb_model_t m,
                               slong samples, orb_rand_t r)
@@ -219,7 +219,6 @@ static int circulating_report(const orb_derived_t d, const orb_model_t m,
         shown++;
         printf("circulating branch %s, dimension %ld: back-substitution %s\n",
                b->id, (long) orb_branch_dim(b), exact ? "exact" : "FAILS");
-        if (!sform)
         {
             orb_class_t cl;
             orb_class_init(cl, d->circ->nvars);

@@ -286,9 +286,7 @@ int orb_explore_run(orb_explore_t x, const orb_explore_opts_struct * o,
     {
         orb_xbranch_struct * xb = x->b + rs->len + i;
         _orb_xbranch_set(xb, rc->b + i, d->circ, 1);
-        if (d->circ->nvars == d->sys->nvars)
         {
-            /* (5) squared: the unknowns of the generic system */
             orb_class_t cl;
             orb_class_init(cl, d->circ->nvars);
             orb_classify_circ(cl, rc->b + i, d, m, o->samples, r);
@@ -296,12 +294,6 @@ int orb_explore_run(orb_explore_t x, const orb_explore_opts_struct * o,
             snprintf(xb->reason, sizeof(xb->reason), "%s", cl->reason);
             orb_class_clear(cl);
         }
-        else
-            snprintf(xb->reason, sizeof(xb->reason), "%s", xb->szero
-                     ? "S = 0: lambda1 W vanishes on the circle, U + h = 0"
-                     " there (gamma1dot = 0)" : "a motion round the whole"
-                     " circle if real: not classified (the classification"
-                     " samples the generic system)");
         snprintf(xb->cert, sizeof(xb->cert), "no certificate: the"
                  " certificate is for branches of the generic system");
     }

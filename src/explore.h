@@ -44,7 +44,6 @@ orb_xstrs_struct;
 typedef struct
 {
     int circ;                   /* of the circulating system */
-    int szero;                  /* circulating with S = 0 */
     char id[17];
     char limit_of[17];          /* see orb_branch_struct */
     slong dim;

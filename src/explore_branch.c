@@ -124,18 +124,4 @@ void _orb_xbranch_set(orb_xbranch_struct * x, const orb_branch_t b,
         orb_xstrs_push(&x->nz, s);
         flint_free(s);
     }
-    if (circ)
-    {
-        /* S = 0: every one of r0..r3, t0..t2 is related to 0 */
-        static const char * const sn[] = {"r0", "r1", "r2", "r3", "t0",
-                                          "t1", "t2"};
-        int z = 1, k;
-        for (k = 0; k < 7 && z; k++)
-        {
-            slong v = orb_polysys_var(S, sn[k]),
-                  ri = v >= 0 ? orb_branch_rel_index(b, v) : -1;
-            z = ri >= 0 && fmpq_mpoly_is_zero(b->rel_num->p + ri, S->ctx);
-        }
-        x->szero = z;
-    }
 }

@@ -8,13 +8,18 @@ static const char * const class_word[] =
     "not sampled", "no arc"
 };
 
+static const char * const circ_word[] =
+{
+    "circulating, genuine", "circulating, equilibria",
+    "circulating, non-physical", "circulating, no real motion",
+    "circulating, drifts", "circulating, not sampled", "circulating, no arc"
+};
+
 static const char * cls(const orb_xbranch_struct * b)
 {
-    if (b->circ && b->cls == ORB_CLASS_GENUINE)
-        return "circulating, genuine";
-    if (b->circ)
-        return b->szero ? "circulating, S = 0" : "circulating";
-    return b->cls >= 0 && b->cls <= 6 ? class_word[b->cls] : "?";
+    if (b->cls < 0 || b->cls > 6)
+        return "?";
+    return b->circ ? circ_word[b->cls] : class_word[b->cls];
 }
 
 static const char * cert_word(const orb_xbranch_struct * b)

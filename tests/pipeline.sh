@@ -158,6 +158,8 @@ expect_text "27 equations in 4 unknowns, complete: 1 branches" \
 expect_text "a0 = -h*a1 - 1/2*a1^2" "Bobylev-Steklov: the energy relation"
 expect_text "f^2 + 2*h^2*a1 + 2*h*a1^2 + 1/2*a1^3 = 0  (in f)" \
     "Bobylev-Steklov: f^2 = -2 a0^2/a1"
+expect_text "genuine: real motion at a sample point" \
+    "Bobylev-Steklov: a member confirmed by (1)"
 
 # an antisymmetric part of L in l = k + L gamma is a total derivative
 # (tests/data/fluid-gauge.model): the same systems as the paper's (10)
@@ -199,6 +201,7 @@ expect_status 0 "solve with the circulating case (heavy symmetric top)" \
     --set A=1,B=1,C=17/10,s1=0,s2=0,s3=1/2,k1=0,k2=0,k3=0 --circulating
 expect_text "no real motion at 40 sample points" "heavy top: no generic motion"
 expect_text "h = 45/97*f^2 + 2025/6596*r0^2 + 1/6" "heavy top: regular precession"
+expect_text "runs one way" "heavy top: the precession confirmed by (1), started both ways"
 
 # a branch evaluated at given free values
 evalargs="--fix A=1,B=1,C=17/10 --ansatz gamma3=1/3 --branch 4bcc03c18ef06ea0"
