@@ -314,8 +314,8 @@ int orb_cmd_solve(int argc, char ** argv)
         orb_model_clear(m);
         return 2;
     }
-    /* the direct route from (1) is derived for the circle gamma3 = c */
-    if (strcmp(a->rhs, "c") != 0 || a->square)
+    /* the direct route from (1) is derived for gamma3 = g(gamma1) */
+    if (a->square)
         use_direct = 0;
     if (normalise)
     {
@@ -351,10 +351,12 @@ int orb_cmd_solve(int argc, char ** argv)
     D->nvars = -1;
     if (use_direct)
     {
-        const char * kn[ORB_NPARAMS];
-        fmpq kv[ORB_NPARAMS];
+        const char ** kn = malloc(sizeof(char *)
+                                  * (ORB_NPARAMS + a->nconst + 1));
+        fmpq * kv = malloc(sizeof(fmpq) * (ORB_NPARAMS + a->nconst + 1));
         slong nk = 0, k;
         char msg[256];
+        int fail;
         for (k = 0; k < ORB_NPARAMS; k++)
             if (m->known[k])
             {
@@ -362,10 +364,20 @@ int orb_cmd_solve(int argc, char ** argv)
                 kv[nk] = m->value[k];   /* shallow: read only */
                 nk++;
             }
-        if (vfy_direct_circle(D, d->sys->nvars,
-                              (const char * const *) d->sys->names, m->V,
-                              (const char * const *) m->l, nk, kn, kv, msg,
-                              sizeof(msg)))
+        for (k = 0; k < a->nconst; k++)
+            if (a->known[k] && strcmp(a->names[k], "c") != 0)
+            {
+                kn[nk] = a->names[k];
+                kv[nk] = a->value[k];   /* shallow: read only */
+                nk++;
+            }
+        fail = vfy_direct_orbit(D, d->sys->nvars,
+                                (const char * const *) d->sys->names, m->V,
+                                (const char * const *) m->l, a->rhs, nk, kn,
+                                kv, msg, sizeof(msg));
+        free(kn);
+        free(kv);
+        if (fail)
         {
             fprintf(stderr, "orbital: the direct route failed: %s\n", msg);
             D->nvars = -1;
@@ -391,10 +403,9 @@ int orb_cmd_solve(int argc, char ** argv)
                t1 - t0, t2 - t1);
     if (!json && d->note != NULL)
         printf("  %s\n\n", d->note);
-    if (!json && (strcmp(a->rhs, "c") != 0 || a->square))
-        printf("  the direct route from (1) is derived for gamma3 = c only:"
-               " not applied to gamma3%s = %s\n\n", a->square ? "^2" : "",
-               a->rhs);
+    if (!json && a->square)
+        printf("  the direct route from (1) is derived for gamma3 ="
+               " g(gamma1): not applied to gamma3^2 = %s\n\n", a->rhs);
     if (!json && normalise)
         printf("  modulo the turn about the axis of symmetry (A = B):"
                " normalised by K23 = 0;\n  a member with (K13, K23) is"

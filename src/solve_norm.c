@@ -35,6 +35,84 @@ static int in_list(const orb_solve_pvec_t v, const fmpq_mpoly_t p,
     return 0;
 }
 
+/* Returns the only unknown of p, or -1 if p has none or several. */
+static slong univariate_var(const fmpq_mpoly_t p, slong * deg,
+                            const fmpq_mpoly_ctx_t ctx)
+{
+    slong n = ctx->zctx->minfo->nvars, v, x = -1;
+    fmpq_mpoly_degrees_si(deg, p, ctx);
+    for (v = 0; v < n; v++)
+    {
+        if (deg[v] <= 0)
+            continue;
+        if (x >= 0)
+            return -1;
+        x = v;
+    }
+    return x;
+}
+
+/* Returns 1 if two of the distinct monic irreducible polynomials in v
+   involve one and the same unknown only.  Two such polynomials in x have
+   no common root (their gcd is 1), so the equations have no solution. */
+static int univariate_clash(const orb_solve_pvec_t v,
+                            const fmpq_mpoly_ctx_t ctx)
+{
+    slong n = ctx->zctx->minfo->nvars, i, x;
+    slong * deg = flint_malloc(sizeof(slong) * n);
+    char * seen = flint_calloc(n, 1);
+    int clash = 0;
+    for (i = 0; i < v->len && !clash; i++)
+    {
+        x = univariate_var(v->p + i, deg, ctx);
+        if (x < 0)
+            continue;
+        clash = seen[x];
+        seen[x] = 1;
+    }
+    flint_free(deg);
+    flint_free(seen);
+    return clash;
+}
+
+/* Replaces the equations of v that involve one and the same unknown x
+   only by their gcd (a univariate polynomial vanishes at a value of x iff
+   all of them do, so the solutions are the same).  Returns 0 if some gcd
+   is a constant (no common root: no solution), 1 otherwise. */
+static int merge_univariate(orb_solve_pvec_t v, const fmpq_mpoly_ctx_t ctx)
+{
+    slong n = ctx->zctx->minfo->nvars, i, k, x;
+    slong * deg = flint_malloc(sizeof(slong) * n);
+    slong * first = flint_malloc(sizeof(slong) * n);
+    fmpq_mpoly_t g;
+    int alive = 1;
+
+    fmpq_mpoly_init(g, ctx);
+    for (x = 0; x < n; x++)
+        first[x] = -1;
+    for (i = k = 0; i < v->len; i++)
+    {
+        x = univariate_var(v->p + i, deg, ctx);
+        if (x >= 0 && first[x] >= 0
+                && fmpq_mpoly_gcd(g, v->p + first[x], v->p + i, ctx))
+        {
+            fmpq_mpoly_swap(v->p + first[x], g, ctx);
+            alive = alive && !fmpq_mpoly_is_fmpq(v->p + first[x], ctx);
+            continue;
+        }
+        if (x >= 0 && first[x] < 0)
+            first[x] = k;
+        fmpq_mpoly_swap(v->p + k, v->p + i, ctx);
+        k++;
+    }
+    while (v->len > k)
+        orb_solve_pvec_remove(v, v->len - 1, ctx);
+    fmpq_mpoly_clear(g, ctx);
+    flint_free(deg);
+    flint_free(first);
+    return alive;
+}
+
 /* Why each change keeps every solution of the branch:
    - pseudo-reduction by the triangular relations: r = I^k e - q T with
      I != 0 and T = 0 on the branch, so r = 0 iff e = 0;
@@ -42,7 +120,10 @@ static int in_list(const orb_solve_pvec_t v, const fmpq_mpoly_t p,
      vanish, so e = 0 iff the product of the other factors vanishes; if no
      factor is left, e = 0 has no solution on the branch;
    - repeated factors: g^k = 0 iff g = 0;
-   - a nonzero condition reducing to 0 vanishes on the whole branch. */
+   - a nonzero condition reducing to 0 vanishes on the whole branch;
+   - equations in one and the same unknown only vanish together iff
+     their gcd does; two distinct irreducible ones have no common
+     solution. */
 int orb_solve_normalise(orb_branch_t b, orb_solve_pvec_t fac,
                         const fmpq_mpoly_ctx_t ctx)
 {
@@ -66,6 +147,12 @@ int orb_solve_normalise(orb_branch_t b, orb_solve_pvec_t fac,
                 goto cleanup;
             }
         }
+    }
+
+    if (!merge_univariate(b->eqs, ctx))
+    {
+        status = ORB_NORM_DEAD;
+        goto cleanup;
     }
 
     for (i = 0; i < b->eqs->len; i++)
@@ -109,6 +196,11 @@ int orb_solve_normalise(orb_branch_t b, orb_solve_pvec_t fac,
         }
         if (!in_list(out, fac->p + 0, ctx))
             orb_solve_pvec_push(out, fac->p + 0, ctx);
+    }
+    if (split < 0 && univariate_clash(out, ctx))
+    {
+        status = ORB_NORM_DEAD;
+        goto cleanup;
     }
     if (split < 0)
         orb_solve_pvec_clear(fac, ctx);

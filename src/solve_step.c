@@ -9,7 +9,7 @@
 #include <string.h>
 #include "solve.h"
 
-#define NSCORE 7
+#define NSCORE 8
 
 /* Lexicographic comparison of score vectors. */
 static int score_less(const slong * s, const slong * t)
@@ -77,6 +77,7 @@ static int choose_linear(slong * ei, slong * xi, int * cls,
             s[4] = -occ[v];
             s[5] = v;
             s[6] = i;
+            s[7] = 0;
             if (!found || score_less(s, best))
             {
                 memcpy(best, s, sizeof(best));
@@ -127,33 +128,62 @@ static int step_linear(orb_branch_t b, orb_branch_t alt, slong ei, slong x,
     return ret;
 }
 
-/* No equation is linear in any unknown: the best (equation e, unknown x)
-   becomes the triangular relation e with main unknown x, preferring x not
-   occurring in the triangular set yet, low degree, short e.  Triangular
-   relations in x are turned back into equations (they stay equations of
-   the branch), which keeps the set proper.  Initial split: I = 0 (then
-   e = 0 iff its reductum e - I x^d = 0; written to alt) | I != 0. */
-static int step_triangular(orb_branch_t b, orb_branch_t alt,
-                           const slong * occ, const fmpq_mpoly_ctx_t ctx)
+/* Number of unknowns occurring in p. */
+static slong num_unknowns(const fmpq_mpoly_t p, const fmpq_mpoly_ctx_t ctx)
 {
-    slong i, j, k, v, d, x, ei, best[NSCORE], s[NSCORE];
-    fmpq_mpoly_t I, t;
-    int found = 0, ret = 0;
+    slong n = ctx->zctx->minfo->nvars, v, k = 0;
+    slong * deg = flint_malloc(sizeof(slong) * n);
+    fmpq_mpoly_degrees_si(deg, p, ctx);
+    for (v = 0; v < n; v++)
+        k += (deg[v] > 0);
+    flint_free(deg);
+    return k;
+}
 
+#define SMALL_UNKNOWNS 2
+
+/* Finds the best (equation e, unknown x) for a triangular relation: x not
+   occurring in the triangular set yet, low degree, short e.  If small is
+   set, only equations in at most SMALL_UNKNOWNS unknowns whose initial in
+   x is a nonzero constant are candidates, fewest unknowns first, and x
+   must not occur in the triangular set unless e is in x alone (so that
+   such steps never hand a triangular relation back and forth between two
+   unknowns).  Returns 0 if there is no candidate. */
+static int choose_triangular(slong * ei, slong * xi, slong * di, int small,
+                             const orb_branch_t b, const slong * occ,
+                             const fmpq_mpoly_ctx_t ctx)
+{
+    slong i, v, d, nu = 0, best[NSCORE], s[NSCORE];
+    fmpq_mpoly_t I;
+    int found = 0;
+
+    fmpq_mpoly_init(I, ctx);
     for (i = 0; i < b->eqs->len; i++)
     {
+        const fmpq_mpoly_struct * e = b->eqs->p + i;
+        if (small && (nu = num_unknowns(e, ctx)) > SMALL_UNKNOWNS)
+            continue;
         for (v = 0; v < b->nvars; v++)
         {
-            d = fmpq_mpoly_degree_si(b->eqs->p + i, v, ctx);
+            d = fmpq_mpoly_degree_si(e, v, ctx);
             if (d <= 0)
                 continue;
-            s[0] = orb_branch_in_tri(b, v, ctx);
-            s[1] = d;
-            s[2] = fmpq_mpoly_length(b->eqs->p + i, ctx);
-            s[3] = fmpq_mpoly_total_degree_si(b->eqs->p + i, ctx);
-            s[4] = -occ[v];
-            s[5] = v;
-            s[6] = i;
+            s[1] = orb_branch_in_tri(b, v, ctx);
+            if (small && nu > 1 && s[1])
+                continue;
+            if (small)
+            {
+                coeff_x(I, e, v, d, ctx);
+                if (!fmpq_mpoly_is_fmpq(I, ctx))
+                    continue;
+            }
+            s[0] = nu;
+            s[2] = d;
+            s[3] = fmpq_mpoly_length(e, ctx);
+            s[4] = fmpq_mpoly_total_degree_si(e, ctx);
+            s[5] = -occ[v];
+            s[6] = v;
+            s[7] = i;
             if (!found || score_less(s, best))
             {
                 memcpy(best, s, sizeof(best));
@@ -161,11 +191,27 @@ static int step_triangular(orb_branch_t b, orb_branch_t alt,
             }
         }
     }
-    if (!found)
-        flint_abort();          /* normalised equations are nonconstant */
-    x = best[5];
-    ei = best[6];
-    d = best[1];
+    fmpq_mpoly_clear(I, ctx);
+    if (found)
+    {
+        *di = best[2];
+        *xi = best[6];
+        *ei = best[7];
+    }
+    return found;
+}
+
+/* The equation ei becomes the triangular relation with main unknown x (of
+   degree d in it).  Triangular relations in x are turned back into
+   equations (they stay equations of the branch), which keeps the set
+   proper.  Initial split: I = 0 (then e = 0 iff its reductum e - I x^d =
+   0; written to alt) | I != 0. */
+static int step_triangular(orb_branch_t b, orb_branch_t alt, slong ei,
+                           slong x, slong d, const fmpq_mpoly_ctx_t ctx)
+{
+    slong j, k;
+    fmpq_mpoly_t I, t;
+    int ret = 0;
 
     fmpq_mpoly_init(I, ctx);
     fmpq_mpoly_init(t, ctx);
@@ -205,18 +251,29 @@ static int step_triangular(orb_branch_t b, orb_branch_t alt,
     return ret;
 }
 
+/* Order of preference: a linear step needing no case split, a
+   triangular relation with a constant initial from an equation in few
+   unknowns, a linear step with the split on its coefficient, any
+   triangular relation. */
 int orb_solve_step(orb_branch_t b, orb_branch_t alt,
                    const fmpq_mpoly_ctx_t ctx)
 {
-    slong ei, x, n = b->nvars > 0 ? b->nvars : 1;
+    slong ei, x, d, n = b->nvars > 0 ? b->nvars : 1;
     slong * occ = malloc(sizeof(slong) * n);
-    int cls, ret;
+    int cls, lin, ret;
 
     occurrences(occ, b, ctx);
-    if (choose_linear(&ei, &x, &cls, b, occ, ctx))
+    lin = choose_linear(&ei, &x, &cls, b, occ, ctx);
+    if (lin && cls < 2)
         ret = step_linear(b, alt, ei, x, cls, ctx);
+    else if (choose_triangular(&ei, &x, &d, 1, b, occ, ctx))
+        ret = step_triangular(b, alt, ei, x, d, ctx);
+    else if (lin)
+        ret = step_linear(b, alt, ei, x, cls, ctx);
+    else if (choose_triangular(&ei, &x, &d, 0, b, occ, ctx))
+        ret = step_triangular(b, alt, ei, x, d, ctx);
     else
-        ret = step_triangular(b, alt, occ, ctx);
+        flint_abort();          /* normalised equations are nonconstant */
     free(occ);
     return ret;
 }

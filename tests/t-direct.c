@@ -9,6 +9,8 @@
 #include <string.h>
 #include "derive.h"
 #include "direct.h"
+#include "solve.h"
+#include "classify.h"
 #include "testutil.h"
 
 /* Sets x to the root of the polynomial p of degree 1 in variable v of
@@ -126,6 +128,104 @@ static void compare(const char * set)
     orb_model_clear(m);
 }
 
+/* Evaluates every equation of D at vals; returns the number nonzero. */
+static slong nonzero_at(const orb_polysys_t D, const fmpq * vals)
+{
+    fmpq ** ptr = malloc(sizeof(fmpq *) * (D->nvars > 0 ? D->nvars : 1));
+    fmpq_t v;
+    slong i, n = 0;
+    fmpq_init(v);
+    for (i = 0; i < D->nvars; i++)
+        ptr[i] = (fmpq *) vals + i;
+    for (i = 0; i < D->neqs; i++)
+    {
+        fmpq_mpoly_evaluate_all_fmpq(v, D->eqs + i, ptr, D->ctx);
+        n += !fmpq_is_zero(v);
+    }
+    fmpq_clear(v);
+    free(ptr);
+    return n;
+}
+
+/* gamma3 = c0 + c1*gamma1 on the model file (set): every branch of the
+   system through (5) makes every equation of the direct route vanish
+   (exactly, on the whole branch); at rational points of the branches
+   without triangular relations the direct equations vanish, and with h
+   moved by 1/1000 some do not (the check is not empty).  Solving the
+   direct system itself is much slower than solving (5) (it did not
+   finish in 10 minutes for the heavy gyrostat with A = B = 1, C = 17/10),
+   so the converse is not run. */
+static void plane(const char * file, const char * set, orb_rand_t rs)
+{
+    orb_model_t m;
+    orb_ansatz_t a;
+    orb_err_t err;
+    orb_derived_t d;
+    orb_polysys_t D;
+    orb_solve_result_t r1;
+    const char * kn[ORB_NPARAMS];
+    fmpq kv[ORB_NPARAMS];
+    char msg[256];
+    slong nk = 0, k, i, npts = 0, hi;
+    fmpq * vals;
+    orb_model_init(m);
+    orb_ansatz_init(a);
+    TEST_ASSERT(orb_model_read_file(m, file, err) == 0, "%s", err->msg);
+    TEST_ASSERT(orb_model_set_list(m, set, err) == 0, "%s", err->msg);
+    TEST_ASSERT(orb_ansatz_parse_poly(a, "gamma3 = c0 + c1*gamma1", err) == 0
+                && orb_ansatz_bind(a, m, err) == 0, "%s", err->msg);
+    TEST_ASSERT(orb_derive(d, m, a, 0, err) == 0, "%s", err->msg);
+    for (k = 0; k < ORB_NPARAMS; k++)
+        if (m->known[k])
+        {
+            kn[nk] = orb_param_names[k];
+            kv[nk] = m->value[k];
+            nk++;
+        }
+    TEST_ASSERT(vfy_direct_orbit(D, d->sys->nvars,
+                                 (const char * const *) d->sys->names, m->V,
+                                 (const char * const *) m->l, a->rhs, nk, kn,
+                                 kv, msg, sizeof(msg)) == 0, "%s", msg);
+    orb_solve_result_init(r1, d->sys);
+    TEST_ASSERT(orb_solve(r1, d->sys, NULL) == ORB_SOLVE_COMPLETE,
+                "%s: incomplete", set);
+    vals = _fmpq_vec_init(D->nvars);
+    hi = orb_polysys_var(D, "h");
+    for (i = 0; i < r1->len; i++)
+    {
+        TEST_ASSERT(orb_branch_check(r1->b + i, D->eqs, D->neqs, D->ctx),
+                    "%s: branch %s of (5) fails the direct route", set,
+                    r1->b[i].id);
+        for (k = 0; k < 5 && hi >= 0; k++)
+        {
+            fmpq_t t;
+            if (orb_branch_point(vals, NULL, r1->b + i,
+                                 (const char * const *) D->names, D->ctx, rs))
+                continue;
+            TEST_ASSERT(nonzero_at(D, vals) == 0, "%s: a point of %s off the"
+                        " direct route", set, r1->b[i].id);
+            fmpq_init(t);
+            fmpq_set_si(t, 1, 1000);
+            fmpq_add(vals + hi, vals + hi, t);
+            fmpq_clear(t);
+            TEST_ASSERT(nonzero_at(D, vals) > 0 || orb_branch_is_dependent(
+                        r1->b + i, hi) == 0, "%s: h moved, still on the"
+                        " direct route (%s)", set, r1->b[i].id);
+            npts++;
+        }
+    }
+    printf("t-direct: gamma3 = c0 + c1*gamma1, %s %s: %ld equations through"
+           " (5), %ld direct; all %ld branches on the direct route, %ld"
+           " points checked and moved\n", m->name, set,
+           (long) d->sys->neqs, (long) D->neqs, (long) r1->len, (long) npts);
+    _fmpq_vec_clear(vals, D->nvars);
+    orb_solve_result_clear(r1);
+    orb_polysys_clear(D);
+    orb_derived_clear(d);
+    orb_ansatz_clear(a);
+    orb_model_clear(m);
+}
+
 int main(void)
 {
     /* the heavy symmetric top, and a symmetric gyrostat with gyroscopic
@@ -136,6 +236,13 @@ int main(void)
     compare("A=3/2,B=3/2,C=1,c=-2/7,s1=0,s2=0,s3=1/3,k1=0,k2=0,k3=1/4,"
             "K11=1/5,K12=0,K13=0,K22=1/5,K23=0,K33=-1/2,J11=1/7,J12=0,"
             "J13=0,J22=1/7,J23=0,J33=2/9");
+    {
+        orb_rand_t rs;
+        orb_rand_init(rs, test_seed("t-direct"));
+        plane("data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10", rs);
+        plane("data/models/heavy-gyrostat.model", "A=1,B=1,C=1", rs);
+        plane("data/models/fluid.model", "A=1,B=1,C=17/10", rs);
+    }
     printf("t-direct: all checks pass\n");
     return 0;
 }

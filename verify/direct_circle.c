@@ -1,8 +1,8 @@
 /*
-    direct_circle.c: the conditions for gamma3 = c from (1) directly, as
-    direct.h describes.  It shares with the first route only the symbolic
-    layer and the reduction modulo the circle; (5), U and lambda are not
-    used.
+    direct_circle.c: the conditions for gamma3 = g(gamma1) (the circle
+    gamma3 = c the case of a constant g) from (1) directly, as direct.h
+    describes.  It shares with the first route only the symbolic layer and
+    the reduction modulo the orbit; (5), U and lambda are not used.
 */
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,14 +12,22 @@
 
 static const char * const gname[3] = { "gamma1", "gamma2", "gamma3" };
 
-/* d/dt along the circle of X(gamma1, gamma2, v): v dX/dgamma1 on the
-   circle plus vdot dX/dv (X not consumed). */
-static sym_expr dt(xb_t b, const sym_expr X, const sym_expr vdot)
+/* dX/dgamma1 along the orbit of X(gamma1, gamma2, v): dX/dgamma1 +
+   (dgamma2/dgamma1) dX/dgamma2 with dgamma2/dgamma1 = t2 (X not
+   consumed). */
+static sym_expr along(xb_t b, const sym_expr X, const sym_expr t2)
 {
-    sym_expr along = xb_sub(b, xb_diff(b, xb_copy(b, X), "gamma1"),
-                            xb_mul(b, xb_parse(b, "gamma1/gamma2"),
-                                   xb_diff(b, xb_copy(b, X), "gamma2")));
-    return xb_add(b, xb_mul(b, xb_sym(b, "v"), along),
+    return xb_add(b, xb_diff(b, xb_copy(b, X), "gamma1"),
+                  xb_mul(b, xb_copy(b, t2),
+                         xb_diff(b, xb_copy(b, X), "gamma2")));
+}
+
+/* d/dt along the orbit of X(gamma1, gamma2, v): v dX/dgamma1 along the
+   orbit plus vdot dX/dv (X not consumed). */
+static sym_expr dt(xb_t b, const sym_expr X, const sym_expr vdot,
+                   const sym_expr t2)
+{
+    return xb_add(b, xb_mul(b, xb_sym(b, "v"), along(b, X, t2)),
                   xb_mul(b, xb_copy(b, vdot), xb_diff(b, xb_copy(b, X),
                                                        "v")));
 }
@@ -44,17 +52,18 @@ static void free3(sym_expr x[3])
         sym_free(x[i]);
 }
 
-/* Adds the coefficients (in gamma1) of both parts of p modulo the circle
-   to S; p is in (unknowns, gamma1, gamma2). */
-static void add_parts(orb_polysys_t S, const fmpq_mpoly_t p, slong cvar,
-                      const fmpq_t cval, const fmpq_mpoly_ctx_t fctx,
+/* Adds the coefficients (in gamma1) of both parts of p modulo the orbit
+   gamma3 = gp (gamma2^2 = 1 - gamma1^2 - gp^2) to S; p and gp are in
+   (unknowns, gamma1, gamma2). */
+static void add_parts(orb_polysys_t S, const fmpq_mpoly_t p,
+                      const fmpq_mpoly_t gp, const fmpq_mpoly_ctx_t fctx,
                       const char * what)
 {
     fmpq_mpoly_t q0, q1;
     char prefix[64];
     fmpq_mpoly_init(q0, fctx);
     fmpq_mpoly_init(q1, fctx);
-    orb_reduce_circle(q0, q1, p, cvar, cval, fctx);
+    orb_reduce_orbit(q0, q1, p, gp, fctx);
     snprintf(prefix, sizeof(prefix), "%s0", what);
     orb_polysys_add_coeffs(S, q0, fctx, -1, prefix);
     snprintf(prefix, sizeof(prefix), "%s1", what);
@@ -110,27 +119,33 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
                       slong nknown, const char * const * known,
                       const fmpq * values, char * msg, size_t msglen)
 {
+    return vfy_direct_orbit(S, nu, names, V, l, "c", nknown, known, values,
+                            msg, msglen);
+}
+
+int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
+                     const char * V, const char * const * l,
+                     const char * gtext, slong nknown,
+                     const char * const * known, const fmpq * values,
+                     char * msg, size_t msglen)
+{
     xb_t b;
     sym_expr * kv = malloc(sizeof(sym_expr) * (nknown + 1));
     sym_expr * kx = malloc(sizeof(sym_expr) * (nknown + 1));
     sym_expr * fv = malloc(sizeof(sym_expr) * (nu + 3));
     slong * map = malloc(sizeof(slong) * (nu + 3));
     sym_expr Vx, lx[3], gV[3], Lm[3][3], g[3], I[3], w[3], M[3], t1[3],
-             t2[3], t3[3], t4[3], cx, g3, D, psid, En, G, vdot;
+             t2[3], t3[3], t4[3], T[3], N[3], cx, gpx, g3, D, psid, En, G,
+             vdot;
     fmpq_mpoly_ctx_t fctx, vctx;
-    fmpq_mpoly_t p, Gn, Gd;
+    fmpq_mpoly_t p, Gn, Gd, gp;
     fmpq_mpoly_struct r[3];
-    fmpq_t cval;
-    slong i, j, cvar = -1;
+    slong i, j;
     int bad = 0;
 
-    fmpq_init(cval);
     if (msglen > 0)
         msg[0] = '\0';
     orb_polysys_init(S, nu, names);
-    for (i = 0; i < nu; i++)
-        if (names[i][0] == 'c' && names[i][1] == '\0')
-            cvar = i;
     xb_init(b);
     for (i = 0; i < nknown; i++)
     {
@@ -138,17 +153,10 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
         kx[i] = NULL;
         if (sym_set_fmpq(kx + i, values + i) != SYM_OK)
             b->status = SYM_ERR_OTHER;
-        if (known[i][0] == 'c' && known[i][1] == '\0')
-            fmpq_set(cval, values + i);
     }
-    cx = (cvar >= 0) ? xb_sym(b, "c") : xb_parse(b, "0");
-    if (cvar < 0)
-    {
-        sym_free(cx);
-        cx = NULL;
-        if (sym_set_fmpq(&cx, cval) != SYM_OK)
-            b->status = SYM_ERR_OTHER;
-    }
+    /* the orbit gamma3 = g(gamma1), g' = dg/dgamma1 */
+    cx = xb_subs(b, xb_parse(b, "%s", gtext), nknown, kv, kx);
+    gpx = xb_diff(b, xb_copy(b, cx), "gamma1");
     g3 = xb_sym(b, "gamma3");
     /* the model in R^3, then on the circle */
     Vx = xb_subs(b, xb_parse(b, "%s", V), nknown, kv, kx);
@@ -171,22 +179,31 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
     g[0] = xb_sym(b, "gamma1");
     g[1] = xb_sym(b, "gamma2");
     g[2] = xb_copy(b, cx);
-    /* omega = psidot gamma + (0, 0, v/gamma2), psidot from the cyclic
-       integral f = (I omega + l).gamma */
+    /* the tangent T = dgamma/dgamma1 = (1, -(gamma1 + g g')/gamma2, g');
+       gamma' = v T with v = gamma1dot, and gamma x N = T for N = T x gamma
+       (|gamma| = 1, gamma.T = 0), so the Poisson equations gamma' = gamma x
+       omega hold with omega = psidot gamma + v N; psidot from the cyclic
+       integral f = (I omega + l).gamma (for the circle N is (0, 0,
+       1/gamma2) plus a multiple of gamma: the same omega) */
+    T[0] = xb_parse(b, "1");
+    T[1] = xb_div(b, xb_neg(b, xb_add(b, xb_sym(b, "gamma1"),
+                  xb_mul(b, xb_copy(b, cx), xb_copy(b, gpx)))),
+                  xb_sym(b, "gamma2"));
+    T[2] = xb_copy(b, gpx);
+    cross(b, N, T, g);
     D = xb_add(b, xb_add(b, xb_mul(b, xb_copy(b, I[0]), xb_parse(b,
                "gamma1^2")), xb_mul(b, xb_copy(b, I[1]), xb_parse(b,
                "gamma2^2"))), xb_mul(b, xb_copy(b, I[2]),
                xb_pow_si(b, xb_copy(b, cx), 2)));
     psid = xb_subs(b, xb_parse(b, "f"), nknown, kv, kx);
     for (i = 0; i < 3; i++)
-        psid = xb_sub(b, psid, xb_mul(b, xb_copy(b, lx[i]),
-                                      xb_copy(b, g[i])));
-    psid = xb_sub(b, psid, xb_mul(b, xb_mul(b, xb_copy(b, I[2]),
-                  xb_copy(b, cx)), xb_parse(b, "v/gamma2")));
+        psid = xb_sub(b, psid, xb_mul(b, xb_add(b, xb_copy(b, lx[i]),
+                      xb_mul(b, xb_mul(b, xb_sym(b, "v"), xb_copy(b, N[i])),
+                             xb_copy(b, I[i]))), xb_copy(b, g[i])));
     psid = xb_div(b, psid, xb_copy(b, D));
     for (i = 0; i < 3; i++)
-        w[i] = xb_mul(b, xb_copy(b, psid), xb_copy(b, g[i]));
-    w[2] = xb_add(b, w[2], xb_parse(b, "v/gamma2"));
+        w[i] = xb_add(b, xb_mul(b, xb_copy(b, psid), xb_copy(b, g[i])),
+                      xb_mul(b, xb_sym(b, "v"), xb_copy(b, N[i])));
     /* gamma1dot^2 = G from the energy integral 1/2 omega.I omega + V = h */
     En = xb_sub(b, xb_copy(b, Vx), xb_subs(b, xb_parse(b, "h"), nknown, kv,
                                            kx));
@@ -204,6 +221,13 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
     fmpq_mpoly_ctx_init(fctx, nu + 2, ORD_LEX);
     fmpq_mpoly_ctx_init(vctx, nu + 3, ORD_LEX);
     fmpq_mpoly_init(p, fctx);
+    fmpq_mpoly_init(gp, fctx);
+    if (b->status == SYM_OK
+        && sym_get_fmpq_mpoly(gp, cx, fv, nu + 2, fctx) != SYM_OK)
+    {
+        snprintf(msg, msglen, "the orbit: %s", sym_last_error());
+        bad = 1;
+    }
     fmpq_mpoly_init(Gn, vctx);
     fmpq_mpoly_init(Gd, vctx);
     for (i = 0; i < 3; i++)
@@ -212,7 +236,7 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
         map[i] = i;
     map[nu + 2] = -1;           /* v does not occur */
     G = NULL;
-    if (b->status == SYM_OK)
+    if (b->status == SYM_OK && !bad)
     {
         /* gamma1dot^2 = G = -r0/r2 from the energy r0 + r1 v + r2 v^2 */
         if (v_coeffs(r, En, fv, vctx, "the energy", msg, msglen) != 2
@@ -234,10 +258,7 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
         }
     }
     sym_free(En);
-    vdot = xb_mul(b, xb_parse(b, "1/2"),
-                  xb_sub(b, xb_diff(b, xb_copy(b, G), "gamma1"),
-                         xb_mul(b, xb_parse(b, "gamma1/gamma2"),
-                                xb_diff(b, xb_copy(b, G), "gamma2"))));
+    vdot = xb_mul(b, xb_parse(b, "1/2"), along(b, G, T[1]));
     /* the Euler equations: I omega' = (I omega + l) x omega
        - L (gamma x omega) + (L^T omega) x gamma + gamma x grad V */
     for (i = 0; i < 3; i++)
@@ -264,7 +285,7 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
     for (i = 0; i < 3 && !bad; i++)
     {
         sym_expr res = xb_sub(b, xb_mul(b, xb_copy(b, I[i]),
-                                        dt(b, w[i], vdot)),
+                                        dt(b, w[i], vdot, T[1])),
             xb_add(b, xb_add(b, xb_sub(b, xb_copy(b, t1[i]),
                    xb_copy(b, t3[i])), xb_copy(b, t2[i])),
                    xb_copy(b, t4[i])));
@@ -289,7 +310,7 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
             fmpq_mpoly_compose_fmpq_mpoly_gen(p, r + k, map, vctx, fctx);
             snprintf(what, sizeof(what), "E%ld%s/", i + 1,
                      k ? "odd" : "even");
-            add_parts(S, p, cvar, cval, fctx, what);
+            add_parts(S, p, gp, fctx, what);
         }
     }
     if (b->status != SYM_OK && !bad)
@@ -298,6 +319,7 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
         snprintf(msg, msglen, "direct route: %s", b->msg);
     }
     fmpq_mpoly_clear(p, fctx);
+    fmpq_mpoly_clear(gp, fctx);
     fmpq_mpoly_clear(Gn, vctx);
     fmpq_mpoly_clear(Gd, vctx);
     for (i = 0; i < 3; i++)
@@ -316,10 +338,9 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
         for (j = 0; j < 3; j++)
             sym_free(Lm[i][j]);
     free3(lx); free3(gV); free3(g); free3(I); free3(w); free3(M);
-    free3(t1); free3(t2); free3(t3); free3(t4);
-    sym_free(cx); sym_free(g3); sym_free(D); sym_free(psid); sym_free(G);
+    free3(t1); free3(t2); free3(t3); free3(t4); free3(T); free3(N);
+    sym_free(cx); sym_free(gpx); sym_free(g3); sym_free(D); sym_free(psid); sym_free(G);
     sym_free(vdot); sym_free(Vx);
-    fmpq_clear(cval);
     if (bad)
         orb_polysys_clear(S);
     return bad;
