@@ -149,15 +149,17 @@ expect_status 2 "derive refuses another power of gamma3" \
     "$tool" derive --ansatz 'gamma3^3 = a0'
 expect_text "column 8: only gamma3 = P and gamma3^2 = P" "gamma3^3 message"
 # the members with a0 != 0 of Bobylev-Steklov: the circulating case
-expect_status 0 "solve --circulating, gamma3^2 = a0 + a1*gamma1, A = 2C, s1 = 1" \
+expect_status 0 "solve --circulating, gamma3^2 = a0 + a1*gamma1, A = 2C" \
     "$tool" solve --ansatz 'gamma3^2 = a0 + a1*gamma1' \
     --model data/models/heavy-gyrostat.model \
-    --set A=2,B=3/2,C=1,s1=1,k1=0,k2=0,k3=0,s2=0,s3=0 --circulating
-expect_text "27 equations in 4 unknowns, complete: 1 branches" \
-    "Bobylev-Steklov: one circulating branch"
-expect_text "a0 = -h*a1 - 1/2*a1^2" "Bobylev-Steklov: the energy relation"
-expect_text "f^2 + 2*h^2*a1 + 2*h*a1^2 + 1/2*a1^3 = 0  (in f)" \
-    "Bobylev-Steklov: f^2 = -2 a0^2/a1"
+    --set A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0 --circulating
+expect_text "27 equations in 5 unknowns, complete: 2 branches" \
+    "Bobylev-Steklov: two circulating branches"
+expect_text "s1 = -1/2*f^2*a1/(a0^2)" "Bobylev-Steklov: f^2 = -2 s1 a0^2/a1"
+expect_text "h = (1/2*f^2*a0 + 1/4*f^2*a1^2)/(a0^2)" \
+    "Bobylev-Steklov: the energy"
+expect_text "in the closure of branch adca71928888333b" \
+    "Bobylev-Steklov: the a0 = 0 members in the closure of the family"
 expect_text "genuine: real motion at a sample point" \
     "Bobylev-Steklov: a member confirmed by (1)"
 
@@ -511,12 +513,12 @@ expect_status 2 "explore refuses a bad model file" \
 expect_text "zero-denominator.model:3:7:" "explore: file, line and column"
 expect_status 0 "explore: gamma3^2 = a0 + a1*gamma1, circulating, A = 2C" \
     "$tool" explore --ansatz 'gamma3^2 = a0 + a1*gamma1' --model heavy-gyrostat \
-    --set A=2,B=3/2,C=1,s1=1,k1=0,k2=0,k3=0,s2=0,s3=0 --circulating \
+    --set A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0 --circulating \
     -o "$tmp/bs.md"
 cp "$tmp/bs.md" "$tmp/out"
 expect_text "bobylev-steklov: equal" "explore: the whole Bobylev-Steklov family matched"
 expect_text "bobylev-steklov-a0: equal" "explore: its members with a0 = 0 matched"
-expect_text "| circulating ((5) squared) | 27 | 4 |" \
+expect_text "| circulating ((5) squared) | 27 | 5 |" \
     "explore: the size of (5) squared"
 expect_status 2 "explore refuses --normalise without A = B" \
     "$tool" explore --ansatz 'gamma3 = c' --normalise
