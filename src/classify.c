@@ -165,8 +165,8 @@ static int zero_on_orbit(const fmpq_mpoly_t p, const orb_branch_t b,
 
 /* Sets gc[0..d->g_deg] to the coefficients of g at the point vals of the
    unknowns; returns 0, or 1 if they could not be evaluated. */
-static int g_at(double * gc, fmpq * gq, const orb_derived_t d,
-                const fmpq * vals)
+int orb_orbit_coeffs_at(double * gc, fmpq * gq, const orb_derived_t d,
+                        const fmpq * vals)
 {
     slong nu = d->sys->nvars, g1 = nu, k,
           nall = fmpq_mpoly_ctx_nvars(d->full_ctx);  /* with gamma1, ... */
@@ -261,7 +261,7 @@ static void classify(orb_class_t cl, const orb_branch_t b,
         if (fmpq_sgn(m2->value + ORB_P_A) <= 0
             || fmpq_sgn(m2->value + ORB_P_B) <= 0
             || fmpq_sgn(m2->value + ORB_P_C) <= 0
-            || g_at(gc, gq, d, vals)
+            || orb_orbit_coeffs_at(gc, gq, d, vals)
             || (d->g_deg == 0 && (fmpq_cmp_si(gq, 1) >= 0
                                   || fmpq_cmp_si(gq, -1) <= 0)))
         {

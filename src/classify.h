@@ -101,6 +101,11 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
                   const orb_derived_t d, const orb_model_t m,
                   slong nsamples, orb_rand_t r);
 
+/* Sets gq[0..d->g_deg] to the coefficients of g (the orbit gamma3 = g or
+   gamma3^2 = g) at the values vals of the unknowns of d->sys, gc to them
+   as doubles; returns 0, or 1 if they could not be evaluated. */
+int orb_orbit_coeffs_at(double * gc, fmpq * gq, const orb_derived_t d,
+                        const fmpq * vals);
 /* Returns g(x) for g = gc[0] + gc[1] x + ... + gc[deg] x^deg. */
 double orb_orbit_g(const double * gc, slong deg, double x);
 

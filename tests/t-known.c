@@ -67,33 +67,16 @@ static void confirm_oneway(const orb_known_t k, const orb_derived_t d,
     orb_model_t m2;
     orb_err_t err;
     vfy_system_t sys;
-    slong n = d->sys->nvars, i, j;
-    fmpq * pt = _fmpq_vec_init(n + 3);
-    fmpq ** ptr = malloc(sizeof(fmpq *) * (n + 3));
+    fmpq * gq = _fmpq_vec_init(d->g_deg + 1);
     double * gc = malloc(sizeof(double) * (d->g_deg + 1));
     double f, h, drift, drift2, g1;
     int sv;
-    fmpq_mpoly_t co;
-    fmpq_t v;
     orb_model_init(m2);
     orb_model_set_point(m2, m, d, vals);
     vfy_system_init(sys);
     TEST_ASSERT(orb_model_get_system(sys, m2, err) == 0, "%s", err->msg);
-    fmpq_mpoly_init(co, d->full_ctx);
-    fmpq_init(v);
-    for (i = 0; i < n + 3; i++)
-    {
-        if (i < n)
-            fmpq_set(pt + i, vals + i);
-        ptr[i] = pt + i;
-    }
-    for (j = 0; j <= d->g_deg; j++)
-    {
-        ulong e = j;
-        fmpq_mpoly_get_coeff_vars_ui(co, d->g, &n, &e, 1, d->full_ctx);
-        fmpq_mpoly_evaluate_all_fmpq(v, co, ptr, d->full_ctx);
-        gc[j] = fmpq_get_d(v);
-    }
+    TEST_ASSERT(orb_orbit_coeffs_at(gc, gq, d, vals) == 0, "%s: g at the"
+                " member", k->name);
     f = fmpq_get_d(m2->value + ORB_P_F);
     h = fmpq_get_d(m2->value + ORB_P_H);
     TEST_ASSERT(orb_orbit_drift_oneway(&drift, &g1, &sv, sys, gc, d->g_deg,
@@ -108,11 +91,8 @@ static void confirm_oneway(const orb_known_t k, const orb_derived_t d,
            k->name, drift, drift2);
     TEST_ASSERT(drift <= 1e-8 && drift2 > 1e-6, "%s: drift %g, moved %g",
                 k->name, drift, drift2);
-    fmpq_mpoly_clear(co, d->full_ctx);
-    fmpq_clear(v);
+    _fmpq_vec_clear(gq, d->g_deg + 1);
     free(gc);
-    free(ptr);
-    _fmpq_vec_clear(pt, n + 3);
     vfy_system_clear(sys);
     orb_model_clear(m2);
 }
