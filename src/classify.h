@@ -84,8 +84,10 @@ int orb_classify_tri(char * reason, size_t size, const orb_branch_t b,
    g of degree at most 1 and not a number: returns ORB_CLASS_NOARC, with
    the reason written, if g is the same plane c0 + c1 gamma1 on the whole
    branch (shown exactly: c_k minus its value at a point of b vanishes on
-   b) and 1 + c1^2 - c0^2 <= 0 (no orbit, or a single point); -1
-   otherwise. */
+   b) and 1 + c1^2 - c0^2 <= 0 (no orbit, or a single point); likewise
+   for gamma3^2 = a0 + a1 gamma1 with a0, a1 the same numbers on the
+   whole branch when that orbit misses the sphere or meets it in isolated
+   points (exact rational comparisons); -1 otherwise. */
 int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
                        const orb_derived_t d);
 

@@ -130,6 +130,79 @@ static int has_free_var(const fmpq_mpoly_t p, const orb_branch_t b,
     return 0;
 }
 
+/* The orbit gamma3^2 = a0 + a1 gamma1 (a1 != 0) on the sphere, decided
+   exactly: its points are the gamma1 with P = a0 + a1 gamma1 >= 0 and r =
+   1 - gamma1^2 - P >= 0.  r is concave with vertex v = -a1/2 and
+   discriminant a1^2 + 4 (1 - a0); at the root p = -a0/a1 of P, r(p) = 1 -
+   p^2.  With a1 > 0 (P >= 0 right of p) the set is empty iff r has no
+   real root, or r(p) < 0 with p right of v (p beyond the larger root),
+   and a single point iff r(p) = 0 there; a1 < 0 mirrors it.  Writes the
+   reason and returns ORB_CLASS_NOARC for an empty orbit or isolated
+   points, -1 when it has an arc. */
+static int square_verdict(char * reason, size_t size, const fmpq_t a0,
+                          const fmpq_t a1)
+{
+    fmpq_t disc, p, rp, v, t;
+    int kind = -1, side;
+    char * s0 = fmpq_get_str(NULL, 10, a0), * s1 = fmpq_get_str(NULL, 10, a1);
+    if (fmpq_is_zero(a1))
+    {
+        flint_free(s0);
+        flint_free(s1);
+        return -1;
+    }
+    fmpq_init(disc); fmpq_init(p); fmpq_init(rp); fmpq_init(v);
+    fmpq_init(t);
+    fmpq_mul(disc, a1, a1);
+    fmpq_set_si(t, 1, 1);
+    fmpq_sub(t, t, a0);
+    fmpq_mul_2exp(t, t, 2);
+    fmpq_add(disc, disc, t);
+    fmpq_div(p, a0, a1);
+    fmpq_neg(p, p);
+    fmpq_mul(rp, p, p);
+    fmpq_neg(rp, rp);
+    fmpq_add_si(rp, rp, 1);
+    fmpq_div_2exp(v, a1, 1);
+    fmpq_neg(v, v);
+    side = fmpq_cmp(p, v) * fmpq_sgn(a1);   /* > 0: p beyond the far root */
+    if (fmpq_sgn(disc) < 0)
+    {
+        kind = ORB_CLASS_NOARC;
+        snprintf(reason, size, "gamma3^2 = %s + (%s) gamma1 on the whole"
+                 " branch: 1 - gamma1^2 - P < 0 for every gamma1 (exact):"
+                 " no orbit on the sphere", s0, s1);
+    }
+    else if (fmpq_sgn(disc) == 0)
+    {
+        /* r >= 0 at gamma1 = v only: the points gamma2 = 0, gamma3 =
+           +-sqrt(P(v)) if P(v) >= 0 */
+        fmpq_mul(t, a1, v);
+        fmpq_add(t, t, a0);
+        kind = ORB_CLASS_NOARC;
+        snprintf(reason, size, "gamma3^2 = %s + (%s) gamma1 on the whole"
+                 " branch: 1 - gamma1^2 - P <= 0, zero at one gamma1 only"
+                 " (exact): %s", s0, s1, fmpq_sgn(t) < 0 ? "no orbit on"
+                 " the sphere" : "the orbit is isolated points (permanent"
+                 " rotations at most)");
+    }
+    else if (side > 0 && fmpq_sgn(rp) <= 0)
+    {
+        kind = ORB_CLASS_NOARC;
+        snprintf(reason, size, "gamma3^2 = %s + (%s) gamma1 on the whole"
+                 " branch: P >= 0 and 1 - gamma1^2 - P >= 0 %s (exact)%s",
+                 s0, s1, fmpq_sgn(rp) < 0 ? "nowhere together"
+                 : "together at one point only", fmpq_sgn(rp) < 0
+                 ? ": no orbit on the sphere" : ": the orbit is a point"
+                 " (a permanent rotation at most)");
+    }
+    fmpq_clear(disc); fmpq_clear(p); fmpq_clear(rp); fmpq_clear(v);
+    fmpq_clear(t);
+    flint_free(s0);
+    flint_free(s1);
+    return kind;
+}
+
 int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
                        const orb_derived_t d)
 {
@@ -144,7 +217,7 @@ int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
     fmpq_mpoly_t e, c;
     int kind = -1, constant = 1, found = 0;
 
-    if (d->square || d->g_deg > 1 || b->tri->len > 0
+    if ((d->square ? d->g_deg != 1 : d->g_deg > 1) || b->tri->len > 0
             || fmpq_mpoly_is_fmpq(d->g, d->full_ctx))
         return -1;
     map = malloc(sizeof(slong) * nf);
@@ -200,7 +273,9 @@ int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
         fmpq_add_si(N, N, 1);
         fmpq_submul(N, q + 0, q + 0);
         sn = fmpq_get_str(NULL, 10, N);
-        if (fmpq_sgn(N) <= 0 && d->g_deg == 0)
+        if (d->square)
+            kind = square_verdict(reason, size, q + 0, q + 1);
+        else if (fmpq_sgn(N) <= 0 && d->g_deg == 0)
         {
             kind = ORB_CLASS_NOARC;
             snprintf(reason, size, "gamma3 = %s on the whole branch: 1 -"

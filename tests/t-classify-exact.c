@@ -156,6 +156,30 @@ int main(void)
     orb_derived_clear(d);
     orb_ansatz_clear(a);
     orb_model_clear(m);
+
+    /* gamma3^2 = a0 + a1 gamma1: P >= 0 and r = 1 - gamma1^2 - P >= 0 */
+    orb_model_init(m);
+    orb_ansatz_init(a);
+    TEST_ASSERT(orb_model_read_file(m, "data/models/heavy-gyrostat.model",
+                                    err) == 0, "%s", err->msg);
+    TEST_ASSERT(orb_ansatz_parse_poly(a, "gamma3^2 = a0 + a1*gamma1", err)
+                == 0, "%s", err->msg);
+    TEST_ASSERT(orb_ansatz_set_list(a, m, "A=2,B=3/2,C=1", err) == 0, "%s",
+                err->msg);
+    TEST_ASSERT(orb_derive(d, m, a, 0, err) == 0, "%s", err->msg);
+    plane(d, "a0=3;a1=1", ORB_CLASS_NOARC);     /* r < 0 everywhere */
+    plane(d, "a0=2;a1=2", ORB_CLASS_NOARC);     /* r = -(gamma1 + 1)^2:
+                                                   the point (-1, 0, 0) */
+    plane(d, "a0=-3;a1=1", ORB_CLASS_NOARC);    /* P >= 0 for gamma1 >= 3 */
+    plane(d, "a0=-1;a1=1", ORB_CLASS_NOARC);    /* only gamma1 = 1 */
+    plane(d, "a0=-1;a1=-1", ORB_CLASS_NOARC);   /* only gamma1 = -1 */
+    plane(d, "a0=0;a1=1", -1);                  /* an arc through 0 */
+    plane(d, "a0=1;a1=-1", -1);                 /* gamma1 in [0, 1] */
+    plane(d, "a0=-1/2;a1=1", -1);               /* gamma1 in [1/2, ...] */
+    plane(d, "a0=a1", -1);                      /* not one orbit */
+    orb_derived_clear(d);
+    orb_ansatz_clear(a);
+    orb_model_clear(m);
     printf("t-classify-exact: PASS\n");
     return 0;
 }
