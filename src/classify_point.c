@@ -18,9 +18,9 @@
 /* Working precision of the root enclosures (bits). */
 #define ROOT_PREC 160
 
-/* T with every unknown but x replaced by its value in vals (those of
-   done[] nonzero or free of tri), as a primitive integer polynomial in x;
-   returns 0 if T involves an unknown without a value, or if it becomes a
+/* Sets z to T with every unknown but x replaced by its value in vals (the
+   unknowns with known[] nonzero), as a primitive integer polynomial in x;
+   returns 0 if T involves another unknown without a value, or becomes a
    constant. */
 static int specialise(fmpz_poly_t z, const fmpq_mpoly_t T, slong x,
                       const fmpq * vals, const int * known,
@@ -63,6 +63,7 @@ static int real_root(fmpq_t y, const fmpz_poly_t z, orb_rand_t r)
 {
     fmpz_poly_factor_t fac;
     slong i, j, nrat = 0, nreal = 0, pick;
+    fmpq * real;
     int res = -1;
     fmpz_poly_factor_init(fac);
     fmpz_poly_factor(fac, z);
@@ -84,34 +85,26 @@ static int real_root(fmpq_t y, const fmpz_poly_t z, orb_rand_t r)
         fmpz_poly_factor_clear(fac);
         return res;
     }
+    /* the real roots of every factor, once, as rounded midpoints */
+    real = _fmpq_vec_init(fmpz_poly_degree(z));
     for (i = 0; i < fac->num; i++)
     {
         slong d = fmpz_poly_degree(fac->p + i);
         acb_ptr roots = _acb_vec_init(d);
         arb_fmpz_poly_complex_roots(roots, fac->p + i, 0, ROOT_PREC);
         for (j = 0; j < d; j++)
-            nreal += acb_is_real(roots + j);
+            if (acb_is_real(roots + j))
+                arf_get_fmpq(real + nreal++,
+                             arb_midref(acb_realref(roots + j)));
         _acb_vec_clear(roots, d);
     }
-    if (nreal == 0)
+    if (nreal > 0)
     {
-        fmpz_poly_factor_clear(fac);
-        return -1;
+        pick = (slong) (orb_rand_u64(r) % (ulong) nreal);
+        fmpq_set(y, real + pick);
+        res = 1;
     }
-    pick = (slong) (orb_rand_u64(r) % (ulong) nreal);
-    for (i = 0; i < fac->num && res < 0; i++)
-    {
-        slong d = fmpz_poly_degree(fac->p + i);
-        acb_ptr roots = _acb_vec_init(d);
-        arb_fmpz_poly_complex_roots(roots, fac->p + i, 0, ROOT_PREC);
-        for (j = 0; j < d && res < 0; j++)
-            if (acb_is_real(roots + j) && pick-- == 0)
-            {
-                arf_get_fmpq(y, arb_midref(acb_realref(roots + j)));
-                res = 1;
-            }
-        _acb_vec_clear(roots, d);
-    }
+    _fmpq_vec_clear(real, fmpz_poly_degree(z));
     fmpz_poly_factor_clear(fac);
     return res;
 }
@@ -125,10 +118,8 @@ int orb_branch_point_near(fmpq * vals, const orb_branch_t b,
     int * solved = calloc(ntri > 0 ? ntri : 1, sizeof(int));
     int rounded = 0, bad = 0, progress = 1;
     fmpz_poly_t z;
-    fmpq_t x;
 
     fmpz_poly_init(z);
-    fmpq_init(x);
     /* free values as orb_branch_point draws them; the triangular
        unknowns are then overwritten */
     orb_branch_draw_free(vals, NULL, b, names, r);
@@ -160,7 +151,6 @@ int orb_branch_point_near(fmpq * vals, const orb_branch_t b,
     /* the conditions and the dependent unknowns, as orb_branch_point */
     if (!bad)
         bad = orb_branch_point_finish(vals, b, ctx);
-    fmpq_clear(x);
     fmpz_poly_clear(z);
     free(known);
     free(solved);

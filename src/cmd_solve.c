@@ -202,6 +202,7 @@ static int circulating_report(const orb_derived_t d, const orb_model_t m,
     for (i = 0; i < res->len; i++)
     {
         orb_branch_struct * b = res->b + i;
+        orb_class_t cl;
         int szero = sform, exact;
         /* S = 0: all of r0..r3, t0..t2 vanish on the branch */
         for (k = d->sys->nvars; k < d->circ->nvars && szero; k++)
@@ -219,13 +220,10 @@ static int circulating_report(const orb_derived_t d, const orb_model_t m,
         shown++;
         printf("circulating branch %s, dimension %ld: back-substitution %s\n",
                b->id, (long) orb_branch_dim(b), exact ? "exact" : "FAILS");
-        {
-            orb_class_t cl;
-            orb_class_init(cl, d->circ->nvars);
-            orb_classify_circ(cl, b, d, m, samples, r);
-            printf("  %s: %s\n", class_name[cl->kind], cl->reason);
-            orb_class_clear(cl);
-        }
+        orb_class_init(cl, d->circ->nvars);
+        orb_classify_circ(cl, b, d, m, samples, r);
+        printf("  %s: %s\n", class_name[cl->kind], cl->reason);
+        orb_class_clear(cl);
         orb_branch_fprint(stdout, b, (const char * const *) d->circ->names,
                           d->circ->ctx);
         printf("\n");
@@ -354,16 +352,9 @@ int orb_cmd_solve(int argc, char ** argv)
         const char ** kn = malloc(sizeof(char *)
                                   * (ORB_NPARAMS + a->nconst + 1));
         fmpq * kv = malloc(sizeof(fmpq) * (ORB_NPARAMS + a->nconst + 1));
-        slong nk = 0, k;
+        slong nk = orb_model_known_list(kn, kv, m), k;
         char msg[256];
         int fail;
-        for (k = 0; k < ORB_NPARAMS; k++)
-            if (m->known[k])
-            {
-                kn[nk] = orb_param_names[k];
-                kv[nk] = m->value[k];   /* shallow: read only */
-                nk++;
-            }
         for (k = 0; k < a->nconst; k++)
             if (a->known[k] && strcmp(a->names[k], "c") != 0)
             {

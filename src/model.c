@@ -241,3 +241,17 @@ int orb_model_param_expr(sym_expr * res, const orb_model_t m, int i,
         return sym_set_fmpq(res, m->value + i);
     return sym_symbol(res, orb_param_names[i]);
 }
+
+slong orb_model_known_list(const char ** names, fmpq * vals,
+                           const orb_model_t m)
+{
+    slong k, n = 0;
+    for (k = 0; k < ORB_NPARAMS; k++)
+        if (m->known[k])
+        {
+            names[n] = orb_param_names[k];
+            vals[n] = m->value[k];
+            n++;
+        }
+    return n;
+}

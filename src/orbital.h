@@ -97,6 +97,12 @@ void orb_model_set_copy(orb_model_t dst, const orb_model_t src);
    (unknown name, malformed number). */
 int orb_model_set(orb_model_t m, const char * name, const char * text,
                   orb_err_t err);
+/* Writes to names[] and vals[] (room for ORB_NPARAMS each) the parameters
+   of m that have a value, in the order of orb_param_names; vals[i] are
+   shallow copies of m's values, to be read only and while m lives.
+   Returns their number. */
+slong orb_model_known_list(const char ** names, fmpq * vals,
+                           const orb_model_t m);
 /* Applies a list "NAME=VALUE,NAME=VALUE" (as given to --set).  Errors name
    the column (1-based) in the list.  Returns 0 or 1 with err set. */
 int orb_model_set_list(orb_model_t m, const char * list, orb_err_t err);

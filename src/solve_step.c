@@ -177,7 +177,7 @@ static int choose_triangular(slong * ei, slong * xi, slong * di, int small,
                 if (!fmpq_mpoly_is_fmpq(I, ctx))
                     continue;
             }
-            s[0] = nu;
+            s[0] = small ? nu : 0;  /* fewest unknowns first */
             s[2] = d;
             s[3] = fmpq_mpoly_length(e, ctx);
             s[4] = fmpq_mpoly_total_degree_si(e, ctx);

@@ -27,7 +27,7 @@ static int check_spec(const char * set, orb_rand_t r, slong * ngenuine)
     const char * kn[ORB_NPARAMS];
     fmpq kv[ORB_NPARAMS];
     char msg[256];
-    slong nk = 0, i, k;
+    slong nk, i, k;
 
     orb_model_init(m);
     TEST_ASSERT(orb_model_set_list(m, set, err) == 0, "%s", err->msg);
@@ -35,13 +35,7 @@ static int check_spec(const char * set, orb_rand_t r, slong * ngenuine)
     orb_solve_result_init(res, d->sys);
     TEST_ASSERT(orb_solve(res, d->sys, NULL) == ORB_SOLVE_COMPLETE,
                 "%s: incomplete", set);
-    for (k = 0; k < ORB_NPARAMS; k++)
-        if (m->known[k])
-        {
-            kn[nk] = orb_param_names[k];
-            kv[nk] = m->value[k];
-            nk++;
-        }
+    nk = orb_model_known_list(kn, kv, m);
     TEST_ASSERT(vfy_direct_circle(D, d->sys->nvars,
                 (const char * const *) d->sys->names, m->V,
                 (const char * const *) m->l, nk, kn, kv, msg,

@@ -88,21 +88,14 @@ static void compare(const char * set)
     orb_polysys_t S;
     const char * kn[ORB_NPARAMS];
     fmpq kv[ORB_NPARAMS];
-    slong nk = 0, i;
+    slong nk;
     char msg[256];
     fmpq_t f1, f2, h1, h2;
 
     orb_model_init(m);
     TEST_ASSERT(orb_model_set_list(m, set, err) == 0, "%s", err->msg);
     TEST_ASSERT(orb_derive_circle(d, m, 0, err) == 0, "%s", err->msg);
-    for (i = 0; i < ORB_NPARAMS; i++)
-        if (m->known[i])
-        {
-            kn[nk] = orb_param_names[i];
-            fmpq_init(kv + nk);
-            fmpq_set(kv + nk, m->value + i);
-            nk++;
-        }
+    nk = orb_model_known_list(kn, kv, m);
     TEST_ASSERT(vfy_direct_circle(S, d->sys->nvars,
                 (const char * const *) d->sys->names, m->V,
                 (const char * const *) m->l, nk, kn, kv, msg,
@@ -121,8 +114,6 @@ static void compare(const char * set)
            (long) S->neqs);
     fmpq_clear(f1); fmpq_clear(f2);
     fmpq_clear(h1); fmpq_clear(h2);
-    for (i = 0; i < nk; i++)
-        fmpq_clear(kv + i);
     orb_polysys_clear(S);
     orb_derived_clear(d);
     orb_model_clear(m);
@@ -166,7 +157,7 @@ static void plane(const char * file, const char * set, orb_rand_t rs)
     const char * kn[ORB_NPARAMS];
     fmpq kv[ORB_NPARAMS];
     char msg[256];
-    slong nk = 0, k, i, npts = 0, hi;
+    slong nk, k, i, npts = 0, hi;
     fmpq * vals;
     orb_model_init(m);
     orb_ansatz_init(a);
@@ -175,13 +166,7 @@ static void plane(const char * file, const char * set, orb_rand_t rs)
     TEST_ASSERT(orb_ansatz_parse_poly(a, "gamma3 = c0 + c1*gamma1", err) == 0
                 && orb_ansatz_bind(a, m, err) == 0, "%s", err->msg);
     TEST_ASSERT(orb_derive(d, m, a, 0, err) == 0, "%s", err->msg);
-    for (k = 0; k < ORB_NPARAMS; k++)
-        if (m->known[k])
-        {
-            kn[nk] = orb_param_names[k];
-            kv[nk] = m->value[k];
-            nk++;
-        }
+    nk = orb_model_known_list(kn, kv, m);
     TEST_ASSERT(vfy_direct_orbit(D, d->sys->nvars,
                                  (const char * const *) d->sys->names, m->V,
                                  (const char * const *) m->l, a->rhs, nk, kn,
