@@ -163,12 +163,10 @@ static int zero_on_orbit(const fmpq_mpoly_t p, const orb_branch_t b,
     return z;
 }
 
-/* Sets gc[0..d->g_deg] to the coefficients of g at the point vals of the
-   unknowns; returns 0, or 1 if they could not be evaluated. */
-int orb_orbit_coeffs_at(double * gc, fmpq * gq, const orb_derived_t d,
-                        const fmpq * vals)
+int orb_orbit_coeffs_at(double * gc, fmpq * gq, orb_curve_struct * c,
+                        const orb_derived_t d, const fmpq * vals)
 {
-    slong nu = d->sys->nvars, g1 = nu, k,
+    slong nu = d->sys->nvars, g1 = nu, k, n = d->g_deg + 1,
           nall = fmpq_mpoly_ctx_nvars(d->full_ctx);  /* with gamma1, ... */
     fmpq * pt = _fmpq_vec_init(nall);
     fmpq_mpoly_t co;
@@ -176,13 +174,18 @@ int orb_orbit_coeffs_at(double * gc, fmpq * gq, const orb_derived_t d,
     for (k = 0; k < nu; k++)
         fmpq_set(pt + k, vals + k);
     fmpq_mpoly_init(co, d->full_ctx);
-    for (k = 0; k <= d->g_deg && !bad; k++)
+    for (k = 0; k < 2 * n && !bad; k++)
     {
-        ulong e = k;
-        fmpq_mpoly_get_coeff_vars_ui(co, d->g, &g1, &e, 1, d->full_ctx);
+        ulong e = k % n;
+        fmpq_mpoly_get_coeff_vars_ui(co, k < n ? d->g : d->g_den, &g1, &e,
+                                     1, d->full_ctx);
         bad = eval_point(gq + k, co, pt, d->full_ctx);
         gc[k] = fmpq_get_d(gq + k);
     }
+    c->num = gc;
+    c->dn = d->g_deg;
+    c->den = orb_derived_rational(d) ? gc + n : NULL;
+    c->dd = d->g_deg;
     fmpq_mpoly_clear(co, d->full_ctx);
     _fmpq_vec_clear(pt, nall);
     return bad;
@@ -197,8 +200,9 @@ static void classify(orb_class_t cl, const orb_branch_t b,
     orb_rand_t rt;
     slong nu = Sb->nvars, s, positive = 0, moving = 0;
     fmpq * vals = _fmpq_vec_init(nu > 0 ? nu : 1);
-    fmpq * gq = _fmpq_vec_init(d->g_deg + 1);
-    double * gc = malloc(sizeof(double) * (d->g_deg + 1));
+    fmpq * gq = _fmpq_vec_init(ORB_ORBIT_NCOEFFS(d));
+    double * gc = malloc(sizeof(double) * ORB_ORBIT_NCOEFFS(d));
+    orb_curve_struct curve;
     double worst = 0.0;
     slong noarc = 0;
 
@@ -212,7 +216,7 @@ static void classify(orb_class_t cl, const orb_branch_t b,
                  " vanishes too, which is not checked", d->g_deg == 0
                  ? "circle" : "orbit");
         _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
-        _fmpq_vec_clear(gq, d->g_deg + 1);
+        _fmpq_vec_clear(gq, ORB_ORBIT_NCOEFFS(d));
         free(gc);
         return;
     }
@@ -222,11 +226,13 @@ static void classify(orb_class_t cl, const orb_branch_t b,
         int k = b->tri->len > 0
                 ? orb_classify_tri(cl->reason, sizeof(cl->reason), b, d)
                 : orb_classify_plane(cl->reason, sizeof(cl->reason), b, d);
+        if (k < 0 && b->tri->len == 0)
+            k = orb_classify_curve(cl->reason, sizeof(cl->reason), b, d);
         if (k >= 0)
         {
             cl->kind = k;
             _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
-            _fmpq_vec_clear(gq, d->g_deg + 1);
+            _fmpq_vec_clear(gq, ORB_ORBIT_NCOEFFS(d));
             free(gc);
             return;
         }
@@ -261,7 +267,7 @@ static void classify(orb_class_t cl, const orb_branch_t b,
         if (fmpq_sgn(m2->value + ORB_P_A) <= 0
             || fmpq_sgn(m2->value + ORB_P_B) <= 0
             || fmpq_sgn(m2->value + ORB_P_C) <= 0
-            || orb_orbit_coeffs_at(gc, gq, d, vals)
+            || orb_orbit_coeffs_at(gc, gq, &curve, d, vals)
             || (d->g_deg == 0 && (fmpq_cmp_si(gq, 1) >= 0
                                   || fmpq_cmp_si(gq, -1) <= 0)))
         {
@@ -274,16 +280,14 @@ static void classify(orb_class_t cl, const orb_branch_t b,
         f = fmpq_get_d(m2->value + ORB_P_F);
         h = fmpq_get_d(m2->value + ORB_P_H);
         if (st == 0 && oneway)
-            st = orb_orbit_drift_oneway(&drift, &g1, &sv, sys, gc,
-                                        d->g_deg, d->square, f, h, 30.0);
+            st = orb_orbit_drift_oneway(&drift, &g1, &sv, sys, &curve,
+                                        d->square, f, h, 30.0);
         else if (st == 0 && d->square)
-            st = orb_orbit_drift_sq(&drift, &g1, sys, gc, d->g_deg, f, h,
-                                    30.0);
+            st = orb_orbit_drift_sq(&drift, &g1, sys, &curve, f, h, 30.0);
         else if (st == 0 && d->g_deg == 0)
             st = vfy_circle_drift(&drift, &g1, sys, gc[0], f, h, 30.0);
         else if (st == 0)
-            st = orb_orbit_drift(&drift, &g1, sys, gc, d->g_deg, f, h,
-                                 30.0);
+            st = orb_orbit_drift(&drift, &g1, sys, &curve, f, h, 30.0);
         else
             st = -1;
         noarc += (st == 3);
@@ -354,7 +358,7 @@ static void classify(orb_class_t cl, const orb_branch_t b,
                  " (or |c| >= 1) at each of %ld sample points: evidence,"
                  " not proof", (long) cl->samples);
     _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
-    _fmpq_vec_clear(gq, d->g_deg + 1);
+    _fmpq_vec_clear(gq, ORB_ORBIT_NCOEFFS(d));
     free(gc);
 }
 

@@ -90,6 +90,16 @@ int orb_classify_tri(char * reason, size_t size, const orb_branch_t b,
    points (exact rational comparisons); -1 otherwise. */
 int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
                        const orb_derived_t d);
+/* For a branch b of d->sys without triangular relations on a curve
+   gamma3 = g (g a polynomial of degree >= 2 or a quotient N/M; g a
+   polynomial N with M = 1): returns ORB_CLASS_NOARC, with the reason
+   written, if the coefficients of N and M are the same numbers on the
+   whole branch (exactly, as orb_classify_plane) and R = M^2 (1 -
+   gamma1^2) - N^2 = gamma2^2 M^2 has no real root of odd multiplicity
+   (then R <= 0 everywhere: no arc, at most isolated points); -1
+   otherwise. */
+int orb_classify_curve(char * reason, size_t size, const orb_branch_t b,
+                       const orb_derived_t d);
 
 /* Classifies the branch b of d's generic system, for the model m (which
    gives the values of the parameters that are not unknowns): exactly, U +
@@ -103,41 +113,62 @@ void orb_classify(orb_class_t cl, const orb_branch_t b,
                   const orb_derived_t d, const orb_model_t m,
                   slong nsamples, orb_rand_t r);
 
-/* Sets gq[0..d->g_deg] to the coefficients of g (the orbit gamma3 = g or
-   gamma3^2 = g) at the values vals of the unknowns of d->sys, gc to them
-   as doubles; returns 0, or 1 if they could not be evaluated. */
-int orb_orbit_coeffs_at(double * gc, fmpq * gq, const orb_derived_t d,
-                        const fmpq * vals);
-/* Returns g(x) for g = gc[0] + gc[1] x + ... + gc[deg] x^deg. */
-double orb_orbit_g(const double * gc, slong deg, double x);
+/* A curve gamma3 = g(gamma1) in doubles: g = num/den, num of degree dn,
+   den of degree dd (den NULL: g = num). */
+typedef struct
+{
+    const double * num;
+    slong dn;
+    const double * den;
+    slong dd;
+}
+orb_curve_struct;
 
-/* Sets y to the state on the orbit gamma3 = g(gamma1) (g as above) at
-   gamma1 = g1, with the sign s2 of gamma2 and the sign sv of gamma1dot,
-   that has cyclic constant f and energy h: omega = psidot gamma +
-   gamma1dot (T x gamma), T = (1, -(g1 + g g')/gamma2, g') the tangent, so
-   that the Poisson equations of (1) hold; psidot from f, gamma1dot^2 from
-   h.  Returns 0, or 1 if gamma1dot^2 <= 0 there or the point is off the
-   sphere.  For a constant g this is the state of vfy_circle_state. */
-int orb_orbit_state(double y[6], const vfy_system_t sys, const double * gc,
-                    slong deg, double g1, int s2, int sv, double f,
-                    double h);
+/* The number of coefficients orb_orbit_coeffs_at writes for d. */
+#define ORB_ORBIT_NCOEFFS(d) (2 * ((d)->g_deg + 1))
+/* Sets gq[0..d->g_deg] to the coefficients of g (the orbit gamma3 = g or
+   gamma3^2 = g; for a rational ansatz its numerator) at the values vals
+   of the unknowns of d->sys and gq[d->g_deg + 1..] to those of its
+   denominator (1 for a polynomial), gc to them as doubles, and c to the
+   curve of gc; gq and gc need ORB_ORBIT_NCOEFFS(d) entries.  Returns 0,
+   or 1 if they could not be evaluated. */
+int orb_orbit_coeffs_at(double * gc, fmpq * gq, orb_curve_struct * c,
+                        const orb_derived_t d, const fmpq * vals);
+/* Sets c to the polynomial curve gc[0] + gc[1] x + ... + gc[deg] x^deg
+   (gc not copied). */
+void orb_curve_poly(orb_curve_struct * c, const double * gc, slong deg);
+/* Returns g(x) on the curve c (NaN where its denominator vanishes). */
+double orb_orbit_g(const orb_curve_struct * c, double x);
+
+/* Sets y to the state on the orbit gamma3 = g(gamma1) (g the curve gc)
+   at gamma1 = g1, with the sign s2 of gamma2 and the sign sv of
+   gamma1dot, that has cyclic constant f and energy h: omega = psidot
+   gamma + gamma1dot (T x gamma), T = (1, -(g1 + g g')/gamma2, g') the
+   tangent, so that the Poisson equations of (1) hold; psidot from f,
+   gamma1dot^2 from h.  Returns 0, or 1 if gamma1dot^2 <= 0 there, g is
+   not defined there or the point is off the sphere.  For a constant g
+   this is the state of vfy_circle_state. */
+int orb_orbit_state(double y[6], const vfy_system_t sys,
+                    const orb_curve_struct * gc, double g1, int s2, int sv,
+                    double f, double h);
 
 /* Looks for a real motion on gamma3 = g(gamma1) with constants f, h
    (gamma1 scanned over (-1, 1) for the largest gamma1dot^2), integrates
    (1) over [0, tmax] and sets *drift to max |gamma3 - g(gamma1)| over 400
-   sample times, *g1 to the starting gamma1.  Returns 0; 1 if the orbit has
-   an arc on the sphere but no point of it has gamma1dot^2 > 0; 2 if the
-   integrator failed; 3 if no scanned gamma1 has 1 - gamma1^2 - g^2 > 0
-   (the orbit is empty or a point, as far as the scan sees). */
+   sample times (infinite if the motion reaches a pole of g), *g1 to the
+   starting gamma1.  Returns 0; 1 if the orbit has an arc on the sphere
+   but no point of it has gamma1dot^2 > 0; 2 if the integrator failed; 3
+   if no scanned gamma1 has 1 - gamma1^2 - g^2 > 0 (the orbit is empty or
+   a point, as far as the scan sees). */
 int orb_orbit_drift(double * drift, double * g1, const vfy_system_t sys,
-                    const double * gc, slong deg, double f, double h,
+                    const orb_curve_struct * gc, double f, double h,
                     double tmax);
 
 /* orb_orbit_state on the orbit gamma3^2 = g(gamma1): gamma3 = s3
    sqrt(g(g1)), dgamma3/dgamma1 = g'/(2 gamma3).  Returns 0, or 1 if
    g(g1) <= 0, gamma1dot^2 <= 0 there or the point is off the sphere. */
 int orb_orbit_state_sq(double y[6], const vfy_system_t sys,
-                       const double * gc, slong deg, double g1, int s2,
+                       const orb_curve_struct * gc, double g1, int s2,
                        int s3, int sv, double f, double h);
 
 /* orb_orbit_drift on gamma3^2 = g(gamma1): a motion from each sign of
@@ -147,7 +178,7 @@ int orb_orbit_state_sq(double y[6], const vfy_system_t sys,
    least one sign gave a run, else as orb_orbit_drift (3: no scanned gamma1
    has 0 < g < 1 - gamma1^2). */
 int orb_orbit_drift_sq(double * drift, double * g1, const vfy_system_t sys,
-                       const double * gc, slong deg, double f, double h,
+                       const orb_curve_struct * gc, double f, double h,
                        double tmax);
 
 /* For a motion that may run one way only (the circulating case): as
@@ -157,9 +188,9 @@ int orb_orbit_drift_sq(double * drift, double * g1, const vfy_system_t sys,
    *sv to its start.  Returns 0 if a run was made, else 1, 2 or 3 as
    orb_orbit_drift. */
 int orb_orbit_drift_oneway(double * drift, double * g1, int * sv,
-                           const vfy_system_t sys, const double * gc,
-                           slong deg, int sq, double f, double h,
-                           double tmax);
+                           const vfy_system_t sys,
+                           const orb_curve_struct * gc, int sq, double f,
+                           double h, double tmax);
 /* Classifies the branch b of d's circulating system d->circ (either form:
    (5) squared in the unknowns of d->sys, or for the circle the S form,
    whose unknowns of d->sys come first) as orb_classify does, with the

@@ -6,7 +6,10 @@
     whose real roots all have |c| > 1 leaves no orbit on the sphere
     (Sturm sequences over Z).  On a plane gamma3 = c0 + c1 gamma1 whose
     c0, c1 are numbers on the whole branch: 1 + c1^2 - c0^2 < 0 leaves no
-    orbit (the plane misses the sphere), = 0 a single point.
+    orbit (the plane misses the sphere), = 0 a single point.  On any
+    other curve gamma3 = N/M (M = 1 for a polynomial) fixed on the branch:
+    no arc when M^2 (1 - gamma1^2) - N^2 has no real root of odd
+    multiplicity.
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
@@ -218,7 +221,8 @@ int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
     int kind = -1, constant = 1, found = 0;
 
     if ((d->square ? d->g_deg != 1 : d->g_deg > 1) || b->tri->len > 0
-            || fmpq_mpoly_is_fmpq(d->g, d->full_ctx))
+            || fmpq_mpoly_is_fmpq(d->g, d->full_ctx)
+            || orb_derived_rational(d))
         return -1;
     map = malloc(sizeof(slong) * nf);
     for (k = 0; k < nf; k++)
@@ -306,5 +310,133 @@ int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
     _fmpq_vec_clear(vals, nu);
     free(ptr);
     free(map);
+    return kind;
+}
+
+/* Sets q[0..2n) to the values of the coefficients of gamma1^0..n-1 in g
+   and then in g_den on b, n = d->g_deg + 1, when each of them is one
+   number on the whole branch (proven: no free unknown of b occurs in it
+   and it minus its value at a point of b vanishes on b); returns 1 then,
+   else 0. */
+static int fixed_coeffs(fmpq * q, const orb_branch_t b, const orb_derived_t d)
+{
+    const orb_polysys_struct * S = d->sys;
+    slong nu = S->nvars, nf = fmpq_mpoly_ctx_nvars(d->full_ctx), n, k, t;
+    slong * map = malloc(sizeof(slong) * nf);
+    fmpq * vals = _fmpq_vec_init(nu > 0 ? nu : 1);
+    fmpq ** ptr = malloc(sizeof(fmpq *) * (nu > 0 ? nu : 1));
+    fmpq_mpoly_struct * c;
+    fmpq_mpoly_t e;
+    orb_rand_t r;
+    int ok = 1, found = 0;
+
+    n = d->g_deg + 1;
+    c = malloc(sizeof(fmpq_mpoly_struct) * 2 * n);
+    for (k = 0; k < nf; k++)
+        map[k] = k < nu ? k : -1;
+    for (k = 0; k < nu; k++)
+        ptr[k] = vals + k;
+    fmpq_mpoly_init(e, d->full_ctx);
+    for (k = 0; k < 2 * n; k++)
+    {
+        ulong ek = k % n;
+        fmpq_mpoly_init(c + k, S->ctx);
+        fmpq_mpoly_get_coeff_vars_ui(e, k < n ? d->g : d->g_den, &nu, &ek, 1,
+                                     d->full_ctx);
+        fmpq_mpoly_compose_fmpq_mpoly_gen(c + k, e, map, d->full_ctx,
+                                          S->ctx);
+        ok = ok && !has_free_var(c + k, b, S->ctx);
+    }
+    /* its own stream: the caller's sampling is left as it was */
+    orb_rand_init(r, 1);
+    for (t = 0; t < 20 && ok && !found; t++)
+        found = (orb_branch_point(vals, NULL, b,
+                                  (const char * const *) S->names, S->ctx,
+                                  r) == 0);
+    ok = ok && found;
+    for (k = 0; k < 2 * n && ok; k++)
+    {
+        fmpq_mpoly_evaluate_all_fmpq(q + k, c + k, ptr, S->ctx);
+        fmpq_mpoly_sub_fmpq(c + k, c + k, q + k, S->ctx);
+        ok = orb_branch_check(b, c + k, 1, S->ctx);
+    }
+    for (k = 0; k < 2 * n; k++)
+        fmpq_mpoly_clear(c + k, S->ctx);
+    free(c);
+    fmpq_mpoly_clear(e, d->full_ctx);
+    _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
+    free(ptr);
+    free(map);
+    return ok;
+}
+
+int orb_classify_curve(char * reason, size_t size, const orb_branch_t b,
+                       const orb_derived_t d)
+{
+    slong n = d->g_deg + 1, k;
+    fmpq * q;
+    fmpq_poly_t N, M, R, t;
+    fmpz_poly_t z;
+    fmpz_poly_factor_t fac;
+    int kind = -1, odd_root = 0;
+
+    if (d->square || b->tri->len > 0
+            || (d->g_deg <= 1 && !orb_derived_rational(d)))
+        return -1;
+    q = _fmpq_vec_init(2 * n);
+    if (!fixed_coeffs(q, b, d))
+    {
+        _fmpq_vec_clear(q, 2 * n);
+        return -1;
+    }
+    fmpq_poly_init(N); fmpq_poly_init(M); fmpq_poly_init(R);
+    fmpq_poly_init(t);
+    fmpz_poly_init(z);
+    fmpz_poly_factor_init(fac);
+    for (k = 0; k < n; k++)
+    {
+        fmpq_poly_set_coeff_fmpq(N, k, q + k);
+        fmpq_poly_set_coeff_fmpq(M, k, q + n + k);
+    }
+    /* gamma2^2 M^2 = R = M^2 (1 - gamma1^2) - N^2 on the curve */
+    fmpq_poly_set_coeff_si(t, 0, 1);
+    fmpq_poly_set_coeff_si(t, 2, -1);
+    fmpq_poly_mul(R, M, M);
+    fmpq_poly_mul(R, R, t);
+    fmpq_poly_mul(t, N, N);
+    fmpq_poly_sub(R, R, t);
+    if (!fmpq_poly_is_zero(M) && !fmpq_poly_is_zero(R))
+    {
+        fmpq_poly_get_numerator(z, R);
+        /* the leading coefficient of R is negative for real N, M != 0
+           (doc/ansatz.md); R <= 0 everywhere iff no real root has odd
+           multiplicity */
+        if (fmpz_sgn(fmpz_poly_lead(z)) < 0)
+        {
+            fmpz_poly_factor_squarefree(fac, z);
+            for (k = 0; k < fac->num; k++)
+                if (fac->exp[k] % 2 == 1
+                    && fmpz_poly_num_real_roots(fac->p + k) > 0)
+                    odd_root = 1;
+            if (!odd_root)
+            {
+                char * s = fmpq_poly_get_str_pretty(R, "gamma1");
+                kind = ORB_CLASS_NOARC;
+                snprintf(reason, size, "the orbit is the same curve on the"
+                         " whole branch, and there gamma2^2%s = %s <= 0"
+                         " for every gamma1 (no real root of odd"
+                         " multiplicity: Sturm, exact): no arc on the"
+                         " sphere, at most isolated points (permanent"
+                         " rotations)", fmpq_poly_is_one(M) ? ""
+                         : " M^2", s);
+                flint_free(s);
+            }
+        }
+    }
+    fmpz_poly_factor_clear(fac);
+    fmpz_poly_clear(z);
+    fmpq_poly_clear(N); fmpq_poly_clear(M); fmpq_poly_clear(R);
+    fmpq_poly_clear(t);
+    _fmpq_vec_clear(q, 2 * n);
     return kind;
 }

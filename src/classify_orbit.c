@@ -1,6 +1,6 @@
 /*
     classify_orbit.c: motions on an orbit gamma3 = g(gamma1) (or gamma3^2 =
-    g(gamma1)) of the sphere, g a polynomial, from the integrals alone,
+    g(gamma1)) of the sphere, g a polynomial or a quotient of two, from the integrals alone,
     and their check by integrating (1).  The circle
     (verify/circle_motion.c) is the case of a constant g; this file is
     its generalisation and does not use (5).
@@ -9,24 +9,50 @@
 #include <stdlib.h>
 #include "classify.h"
 
-/* g(x) and g'(x) for g = gc[0] + gc[1] x + ... + gc[deg] x^deg. */
-static void g_eval(double * g, double * gp, const double * gc, slong deg,
-                   double x)
+/* p(x) and p'(x) for p = c[0] + c[1] x + ... + c[deg] x^deg. */
+static void poly_eval(double * p, double * pp, const double * c, slong deg,
+                      double x)
 {
     slong k;
-    *g = 0.0;
-    *gp = 0.0;
+    *p = 0.0;
+    *pp = 0.0;
     for (k = deg; k >= 0; k--)
     {
-        *gp = *gp * x + *g;
-        *g = *g * x + gc[k];
+        *pp = *pp * x + *p;
+        *p = *p * x + c[k];
     }
 }
 
-double orb_orbit_g(const double * gc, slong deg, double x)
+/* g(x) and g'(x) for the curve g (NaN where its denominator vanishes). */
+static void g_eval(double * g, double * gp, const orb_curve_struct * c,
+                   double x)
+{
+    double m, mp;
+    poly_eval(g, gp, c->num, c->dn, x);
+    if (c->den == NULL)
+        return;
+    poly_eval(&m, &mp, c->den, c->dd, x);
+    if (m == 0.0)
+    {
+        *g = *gp = NAN;
+        return;
+    }
+    *gp = (*gp * m - *g * mp) / (m * m);
+    *g /= m;
+}
+
+void orb_curve_poly(orb_curve_struct * c, const double * gc, slong deg)
+{
+    c->num = gc;
+    c->dn = deg;
+    c->den = NULL;
+    c->dd = 0;
+}
+
+double orb_orbit_g(const orb_curve_struct * c, double x)
 {
     double g, gp;
-    g_eval(&g, &gp, gc, deg, x);
+    g_eval(&g, &gp, c, x);
     return g;
 }
 
@@ -107,21 +133,21 @@ static int state_at(double y[6], const vfy_system_t sys, double g1,
     return 0;
 }
 
-int orb_orbit_state(double y[6], const vfy_system_t sys, const double * gc,
-                    slong deg, double g1, int s2, int sv, double f,
-                    double h)
+int orb_orbit_state(double y[6], const vfy_system_t sys,
+                    const orb_curve_struct * gc, double g1, int s2, int sv,
+                    double f, double h)
 {
     double g3, gp;
-    g_eval(&g3, &gp, gc, deg, g1);
+    g_eval(&g3, &gp, gc, g1);
     return state_at(y, sys, g1, g3, gp, s2, sv, f, h);
 }
 
 int orb_orbit_state_sq(double y[6], const vfy_system_t sys,
-                       const double * gc, slong deg, double g1, int s2,
+                       const orb_curve_struct * gc, double g1, int s2,
                        int s3, int sv, double f, double h)
 {
     double P, Pp, g3;
-    g_eval(&P, &Pp, gc, deg, g1);
+    g_eval(&P, &Pp, gc, g1);
     if (!(P > 0.0))
         return 1;
     g3 = (s3 < 0 ? -1.0 : 1.0) * sqrt(P);
@@ -129,18 +155,18 @@ int orb_orbit_state_sq(double y[6], const vfy_system_t sys,
 }
 
 /* The distance of y from the orbit: |gamma3 - g(gamma1)|, or |gamma3^2 -
-   g(gamma1)| when sq. */
-static double off_orbit(const double * y, const double * gc, slong deg,
+   g(gamma1)| when sq; infinite where g is not defined. */
+static double off_orbit(const double * y, const orb_curve_struct * gc,
                         int sq)
 {
-    double g = orb_orbit_g(gc, deg, y[0]);
-    return fabs((sq ? y[2] * y[2] : y[2]) - g);
+    double g = orb_orbit_g(gc, y[0]), e = fabs((sq ? y[2] * y[2] : y[2]) - g);
+    return isnan(e) ? HUGE_VAL : e;
 }
 
 /* orb_orbit_drift (sq = 0, s3 ignored) and one sign s3 of gamma3 for
    orb_orbit_drift_sq. */
 static int drift_run(double * drift, double * g1, const vfy_system_t sys,
-                     const double * gc, slong deg, double f, double h,
+                     const orb_curve_struct * gc, double f, double h,
                      double tmax, int sq, int s3, int sv)
 {
     enum { NSCAN = 399, NT = 400 };
@@ -151,12 +177,12 @@ static int drift_run(double * drift, double * g1, const vfy_system_t sys,
     for (i = 1; i <= NSCAN; i++)
     {
         double g = 2.0 * i / (NSCAN + 1) - 1.0, y[6], v, g3;
-        g3 = orb_orbit_g(gc, deg, g);
+        g3 = orb_orbit_g(gc, g);
         if (sq ? (g3 > 0.0 && 1.0 - g * g - g3 > 0.0)
                : 1.0 - g * g - g3 * g3 > 0.0)
             arc = 1;
-        if (sq ? orb_orbit_state_sq(y, sys, gc, deg, g, 1, s3, sv, f, h)
-               : orb_orbit_state(y, sys, gc, deg, g, 1, sv, f, h))
+        if (sq ? orb_orbit_state_sq(y, sys, gc, g, 1, s3, sv, f, h)
+               : orb_orbit_state(y, sys, gc, g, 1, sv, f, h))
             continue;
         v = fabs(y[1] * y[5] - y[2] * y[4]);    /* |gamma1dot| */
         if (!found || v > best)
@@ -170,9 +196,9 @@ static int drift_run(double * drift, double * g1, const vfy_system_t sys,
         return arc ? 1 : 3;
     *g1 = bestg;
     if (sq)
-        orb_orbit_state_sq(y0, sys, gc, deg, bestg, 1, s3, sv, f, h);
+        orb_orbit_state_sq(y0, sys, gc, bestg, 1, s3, sv, f, h);
     else
-        orb_orbit_state(y0, sys, gc, deg, bestg, 1, sv, f, h);
+        orb_orbit_state(y0, sys, gc, bestg, 1, sv, f, h);
     ts = malloc(sizeof(double) * NT);
     ys = malloc(sizeof(double) * 6 * NT);
     for (i = 0; i < NT; i++)
@@ -180,27 +206,27 @@ static int drift_run(double * drift, double * g1, const vfy_system_t sys,
     bad = vfy_ode_d(ys, sys, y0, ts, NT, 1e-14, stats);
     *drift = 0.0;
     for (i = 0; i < NT && !bad; i++)
-        *drift = fmax(*drift, off_orbit(ys + 6 * i, gc, deg, sq));
+        *drift = fmax(*drift, off_orbit(ys + 6 * i, gc, sq));
     free(ts);
     free(ys);
     return bad ? 2 : 0;
 }
 
 int orb_orbit_drift(double * drift, double * g1, const vfy_system_t sys,
-                    const double * gc, slong deg, double f, double h,
+                    const orb_curve_struct * gc, double f, double h,
                     double tmax)
 {
-    return drift_run(drift, g1, sys, gc, deg, f, h, tmax, 0, 1, 1);
+    return drift_run(drift, g1, sys, gc, f, h, tmax, 0, 1, 1);
 }
 
 int orb_orbit_drift_sq(double * drift, double * g1, const vfy_system_t sys,
-                       const double * gc, slong deg, double f, double h,
+                       const orb_curve_struct * gc, double f, double h,
                        double tmax)
 {
     double dr[2], gs[2];
     int st[2], k;
     for (k = 0; k < 2; k++)
-        st[k] = drift_run(dr + k, gs + k, sys, gc, deg, f, h, tmax, 1,
+        st[k] = drift_run(dr + k, gs + k, sys, gc, f, h, tmax, 1,
                           k == 0 ? 1 : -1, 1);
     if (st[0] == 2 || st[1] == 2)
         return 2;
@@ -217,8 +243,9 @@ int orb_orbit_drift_sq(double * drift, double * g1, const vfy_system_t sys,
 }
 
 int orb_orbit_drift_oneway(double * drift, double * g1, int * sv,
-                           const vfy_system_t sys, const double * gc,
-                           slong deg, int sq, double f, double h,
+                           const vfy_system_t sys,
+                           const orb_curve_struct * gc, int sq, double f,
+                           double h,
                            double tmax)
 {
     double dr, gs;
@@ -226,7 +253,7 @@ int orb_orbit_drift_oneway(double * drift, double * g1, int * sv,
     for (k = 0; k < (sq ? 4 : 2); k++)
     {
         int s3 = (k & 2) ? -1 : 1, v = (k & 1) ? -1 : 1;
-        st = drift_run(&dr, &gs, sys, gc, deg, f, h, tmax, sq, s3, v);
+        st = drift_run(&dr, &gs, sys, gc, f, h, tmax, sq, s3, v);
         failed |= (st == 2);
         arc |= (st == 1);
         if (st == 0 && (!any || dr < *drift))

@@ -126,6 +126,142 @@ void _orb_derive_param_conds(orb_polysys_t S, const orb_derived_t d,
     free(map);
 }
 
+/* Records p (in full_ctx, free of gamma1, gamma2) as a nonzero condition
+   of d->sys named name, unless p is a number. */
+static void add_param_nonzero(orb_derived_t d, const fmpq_mpoly_t p,
+                              const char * name)
+{
+    slong nu = d->sys->nvars, k;
+    slong * map = malloc(sizeof(slong) * (nu + 2));
+    fmpq_mpoly_t q;
+    if (!fmpq_mpoly_is_fmpq(p, d->full_ctx))
+    {
+        for (k = 0; k < nu + 2; k++)
+            map[k] = k < nu ? k : -1;
+        fmpq_mpoly_init(q, d->sys->ctx);
+        fmpq_mpoly_compose_fmpq_mpoly_gen(q, p, map, d->full_ctx,
+                                          d->sys->ctx);
+        orb_polysys_add_nonzero(d->sys, q, name);
+        fmpq_mpoly_clear(q, d->sys->ctx);
+    }
+    free(map);
+}
+
+/* For gamma3 = g/g_den: folds a number g_den into g; refuses a
+   denominator that is free of gamma1 but not a number (possible once
+   values are given); records that g_den is not identically zero in
+   gamma1 and that g and g_den have no common factor (doc/ansatz.md, the
+   rational ansatz).  Returns 0, or 1 with err
+   set. */
+static int rational_orbit(orb_derived_t d, const orb_ansatz_t a,
+                          orb_err_t err)
+{
+    slong g1 = d->sys->nvars, k, deg;
+    fmpq_mpoly_t co;
+    int numeric = 0;
+    if (fmpq_mpoly_is_fmpq(d->g_den, d->full_ctx))
+    {
+        fmpq_t v;
+        fmpq_init(v);
+        fmpq_mpoly_get_fmpq(v, d->g_den, d->full_ctx);
+        fmpq_mpoly_scalar_div_fmpq(d->g, d->g, v, d->full_ctx);
+        fmpq_mpoly_one(d->g_den, d->full_ctx);
+        fmpq_clear(v);
+        return 0;
+    }
+    deg = fmpq_mpoly_degree_si(d->g_den, g1, d->full_ctx);
+    if (deg <= 0)
+        return orb_err_set(err, "gamma3 = %s: with the values given the"
+                           " denominator is free of gamma1 but not a"
+                           " number; write the coefficients of gamma1 as"
+                           " polynomials in the constants", a->rhs);
+    /* g_den vanishes identically in gamma1 only where all its
+       coefficients do: nothing to record when one is a nonzero number,
+       else the leading one must not vanish (a lower degree of g_den is
+       another ansatz) */
+    fmpq_mpoly_init(co, d->full_ctx);
+    for (k = 0; k <= deg && !numeric; k++)
+    {
+        ulong e = k;
+        fmpq_mpoly_get_coeff_vars_ui(co, d->g_den, &g1, &e, 1, d->full_ctx);
+        numeric = fmpq_mpoly_is_fmpq(co, d->full_ctx)
+                  && !fmpq_mpoly_is_zero(co, d->full_ctx);
+    }
+    if (!numeric)
+    {
+        ulong e = deg;
+        fmpq_mpoly_get_coeff_vars_ui(co, d->g_den, &g1, &e, 1, d->full_ctx);
+        add_param_nonzero(d, co, "leading coefficient of the ansatz"
+                          " denominator");
+    }
+    /* where N and M share a factor the orbit is that of a smaller ansatz
+       (gamma3 = c where c1 = c0 d in (c0 + c1 gamma1)/(1 + d gamma1)):
+       excluded, as the plane condition excludes the point orbit */
+    if (fmpq_mpoly_resultant(co, d->g, d->g_den, g1, d->full_ctx))
+        add_param_nonzero(d, co, "Res(N, M) in gamma1 (gamma3 = N/M in"
+                          " lowest terms)");
+    fmpq_mpoly_clear(co, d->full_ctx);
+    return 0;
+}
+
+/* On a polynomial orbit: W, rho and D are polynomials and F has a number
+   as denominator (then F_den := 1).  Returns 0, or 1 with err set. */
+static int polynomial_parts(orb_derived_t d, orb_err_t err)
+{
+    if (!fmpq_mpoly_is_one(d->W_den, d->full_ctx))
+        return orb_err_set(err, "2D(U + h) on the orbit is not a"
+                           " polynomial");
+    if (!fmpq_mpoly_is_one(d->rho_den, d->full_ctx))
+        return orb_err_set(err, "rho on the orbit is not a polynomial");
+    if (!fmpq_mpoly_is_one(d->D_den, d->full_ctx))
+        return orb_err_set(err, "D on the orbit is not a polynomial");
+    if (!fmpq_mpoly_is_fmpq(d->F_den, d->full_ctx))
+        return orb_err_set(err, "the radical factor of (5) has a"
+                           " non-constant denominator");
+    fmpq_mpoly_one(d->F_den, d->full_ctx);
+    return 0;
+}
+
+/* Records each irreducible factor of den that depends on gamma1 and is
+   not yet an orbit condition (up to a constant) as "orbit denominator
+   factor i". */
+static void add_den_factors(orb_derived_t d, const fmpq_mpoly_t den)
+{
+    slong g1 = d->sys->nvars, i, j;
+    fmpq_mpoly_factor_t fz;
+    fmpq_mpoly_t q;
+    fmpq_mpoly_factor_init(fz, d->full_ctx);
+    fmpq_mpoly_init(q, d->full_ctx);
+    if (fmpq_mpoly_factor(fz, den, d->full_ctx))
+        for (i = 0; i < fz->num; i++)
+        {
+            int seen = fmpq_mpoly_degree_si(fz->poly + i, g1, d->full_ctx)
+                       <= 0;
+            fmpq_mpoly_make_monic(q, fz->poly + i, d->full_ctx);
+            for (j = 0; j < d->norbit && !seen; j++)
+            {
+                fmpq_mpoly_t t;
+                fmpq_mpoly_init(t, d->full_ctx);
+                fmpq_mpoly_make_monic(t, d->orbit[j].poly, d->full_ctx);
+                seen = fmpq_mpoly_equal(t, q, d->full_ctx);
+                fmpq_mpoly_clear(t, d->full_ctx);
+            }
+            if (!seen)
+            {
+                char name[64];
+                slong n = 1;
+                for (j = 0; j < d->norbit; j++)
+                    n += strncmp(d->orbit[j].name, "orbit denominator", 17)
+                         == 0;
+                snprintf(name, sizeof(name), "orbit denominator factor %ld",
+                         n);
+                _orb_derived_add_orbit(d, name, q);
+            }
+        }
+    fmpq_mpoly_clear(q, d->full_ctx);
+    fmpq_mpoly_factor_clear(fz, d->full_ctx);
+}
+
 #define TO_FULL(p, e, what) _orb_derive_to_full(p, e, vars, d, what, err)
 #define FRAC_FULL(n, q, e, what) \
     _orb_derive_frac_full(n, q, e, vars, d, what, err)
@@ -162,21 +298,26 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
     _orb_derive_ansatz_exprs(b, subx, subx + 1, subx + 2, m, a);
     if (b->status != SYM_OK)
         bad = orb_err_set(err, "the ansatz: %s", b->msg);
-    else if (TO_FULL(d->g, subx[0], "the ansatz"))
+    else if (FRAC_FULL(d->g, d->g_den, subx[0], "the ansatz"))
         bad = 1;
+    else
+        bad = rational_orbit(d, a, err);
     if (!bad)
     {
         d->g_deg = fmpq_mpoly_degree_si(d->g, nu, d->full_ctx);
+        if (fmpq_mpoly_degree_si(d->g_den, nu, d->full_ctx) > d->g_deg)
+            d->g_deg = fmpq_mpoly_degree_si(d->g_den, nu, d->full_ctx);
         if (d->g_deg < 0)
             d->g_deg = 0;
         d->c_known = fmpq_mpoly_is_fmpq(d->g, d->full_ctx);
         if (d->c_known)
             fmpq_mpoly_get_fmpq(d->c_value, d->g, d->full_ctx);
-        if (d->g_deg <= 1)
+        if (d->g_deg <= 1 && !orb_derived_rational(d))
             plane_condition(N, nname, sizeof(nname), d, names);
         bad = _orb_derive_check_values(m, a, err);
     }
-    if (!bad && d->g_deg <= 1 && fmpq_mpoly_is_fmpq(N, d->full_ctx))
+    if (!bad && d->g_deg <= 1 && !orb_derived_rational(d)
+        && fmpq_mpoly_is_fmpq(N, d->full_ctx))
     {
         fmpq_t v;
         fmpq_init(v);
@@ -229,22 +370,19 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
         bad = orb_err_set(err, "on the orbit: %s", b->msg);
     else
         bad = FRAC_FULL(d->P, d->Pd, rat, "the rational part")
-              || FRAC_FULL(d->F, t, fac, "the radical factor")
-              || FRAC_FULL(d->W, p0, W, "2D(U + h)");
+              || FRAC_FULL(d->F, d->F_den, fac, "the radical factor")
+              || FRAC_FULL(d->W, d->W_den, W, "2D(U + h)");
     sym_free(rat);
     sym_free(fac);
     d->build_ms = now_ms() - t0;
     t0 = now_ms();
-    if (!bad && !fmpq_mpoly_is_one(p0, d->full_ctx))
-        bad = orb_err_set(err, "2D(U + h) on the orbit is not a"
-                          " polynomial");
     if (!bad)
-        bad = TO_FULL(d->lambda1, rho, "rho")
-              || TO_FULL(d->D, Dx, "D");
-    /* the radical factor is a polynomial: its denominator is a number */
-    if (!bad && !fmpq_mpoly_is_fmpq(t, d->full_ctx))
-        bad = orb_err_set(err, "the radical factor of (5) has a"
-                          " non-constant denominator");
+        bad = FRAC_FULL(d->lambda1, d->rho_den, rho, "rho")
+              || FRAC_FULL(d->D, d->D_den, Dx, "D");
+    /* on a polynomial orbit these are polynomials; on a rational one
+       their denominators divide powers of g_den (nonzero on the orbit) */
+    if (!bad && !orb_derived_rational(d))
+        bad = polynomial_parts(d, err);
     if (!bad)
     {
         fmpq_mpoly_mul(d->lambda1W, d->W, d->lambda1, d->full_ctx);
@@ -263,15 +401,22 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
             _orb_derived_add_orbit(d, name, fz->poly + i);
         }
     }
+    if (!bad && orb_derived_rational(d))
+    {
+        fmpq_mpoly_struct * den[5] = { d->g_den, d->F_den, d->D_den,
+                                       d->W_den, d->rho_den };
+        for (i = 0; i < 5; i++)
+            add_den_factors(d, den[i]);
+    }
     if (!bad)
     {
         /* the four parts and their coefficients */
-        orb_reduce_orbit(p0, p1, d->P, d->g, d->full_ctx);
+        orb_reduce_orbit_frac(p0, p1, d->P, d->g, d->g_den, d->full_ctx);
         d->neq_from[0] = orb_polysys_add_coeffs(d->sys, p0, d->full_ctx,
                                                 -1, "P0");
         d->neq_from[1] = orb_polysys_add_coeffs(d->sys, p1, d->full_ctx,
                                                 -1, "P1");
-        orb_reduce_orbit(p0, p1, d->F, d->g, d->full_ctx);
+        orb_reduce_orbit_frac(p0, p1, d->F, d->g, d->g_den, d->full_ctx);
         d->neq_from[2] = orb_polysys_add_coeffs(d->sys, p0, d->full_ctx,
                                                 -1, "F0");
         d->neq_from[3] = orb_polysys_add_coeffs(d->sys, p1, d->full_ctx,

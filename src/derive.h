@@ -42,6 +42,8 @@ typedef struct
     int is_number;          /* the right side is a number (in number) */
     fmpq_t number;
     int square;             /* the text is gamma3^2 = P (doc/ansatz.md) */
+    int rational;           /* gamma3 = N/M with M of positive degree in
+                               gamma1 (doc/ansatz.md, rational ansatz) */
 }
 orb_ansatz_struct;
 typedef orb_ansatz_struct orb_ansatz_t[1];
@@ -131,8 +133,18 @@ typedef struct
     double build_ms, split_ms;  /* time to build (5) and substitute;
                                    time to clear, reduce and split */
     fmpq_mpoly_t g;             /* the orbit gamma3 = g, in full_ctx (free
-                                   of gamma2), known constants by value */
-    slong g_deg;                /* degree of g in gamma1 (0: a circle) */
+                                   of gamma2), known constants by value;
+                                   for a rational ansatz its numerator */
+    fmpq_mpoly_t g_den;         /* 1, or for a rational ansatz gamma3 =
+                                   g/g_den the denominator (monic, of
+                                   positive degree in gamma1) */
+    fmpq_mpoly_t F_den, D_den, W_den;  /* 1, or for a rational ansatz the
+                                   denominators of F, D and W (then F, D,
+                                   W and lambda1 hold numerators and
+                                   rho_den the denominator of rho) */
+    slong g_deg;                /* degree of g in gamma1 (0: a circle);
+                                   for a rational ansatz the larger of
+                                   the degrees of g and g_den (>= 1) */
     slong nmodel;               /* the unknowns 0..nmodel-1 are the
                                    model's, the others ansatz constants */
     int square;                 /* the orbit is gamma3^2 = g: full_ctx has
@@ -172,6 +184,9 @@ int orb_derive_circle(orb_derived_t d, const orb_model_t m, int flags,
 int orb_derive(orb_derived_t d, const orb_model_t m, const orb_ansatz_t a,
                int flags, orb_err_t err);
 void orb_derived_clear(orb_derived_t d);
+/* Returns 1 if d is a rational ansatz gamma3 = g/g_den (g_den of positive
+   degree in gamma1), else 0. */
+int orb_derived_rational(const orb_derived_t d);
 
 /* The derivation of gamma3^2 = g (doc/ansatz.md), called by orb_derive
    for a square ansatz.  Returns 0, or 1 with err set. */
@@ -203,6 +218,14 @@ void _orb_derive_circulating(orb_derived_t d, int flags);
 void orb_reduce_orbit(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
                       const fmpq_mpoly_t p, const fmpq_mpoly_t g,
                       const fmpq_mpoly_ctx_t ctx);
+
+/* orb_reduce_orbit for the rational orbit gamma3 = g/gd (gd NULL or 1:
+   orb_reduce_orbit): gamma2^2 = (gd^2 (1 - gamma1^2) - g^2)/gd^2, and
+   sets p0, p1 free of gamma2 with gd^(2t) p = p0 + gamma2 p1 on the
+   orbit, t = (degree of p in gamma2) div 2. */
+void orb_reduce_orbit_frac(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
+                           const fmpq_mpoly_t p, const fmpq_mpoly_t g,
+                           const fmpq_mpoly_t gd, const fmpq_mpoly_ctx_t ctx);
 
 /* Reduces p (in full_ctx, variables: unknowns..., gamma1, gamma2) modulo
    gamma2^2 = 1 - gamma1^2 - c^2 (c a variable of index cvar, or the value

@@ -2,7 +2,8 @@
     derive_ansatz.c: the ansatz gamma3 = P(gamma1), P a polynomial in
     gamma1 whose coefficients are polynomials over Q in named constants:
     parsing (every refusal names its column), values of constants, and
-    the circle gamma3 = c as one case.  doc/ansatz.md describes the use.
+    the circle gamma3 = c as one case; also a quotient N/M of two such
+    polynomials (a rational ansatz).  doc/ansatz.md describes the use.
 */
 #include <ctype.h>
 #include <stdlib.h>
@@ -66,53 +67,61 @@ void orb_ansatz_set_circle(orb_ansatz_t a)
     a->degree = 0;
 }
 
-/* Checks the operand after the '/' or '^' at s[k]: a '/' must divide by a
-   number (or a parenthesised expression free of names), a '^' must raise
-   to a non-negative integer, so that the text is a polynomial in gamma1
-   with coefficients polynomial in the constants.  Returns NULL if fine,
-   else the reason. */
-static const char * check_operand(const char * s, size_t k)
+/* Checks the exponent after the '^' at s[k]: it must be a non-negative
+   integer, so that the text is a rational function of gamma1 and the
+   constants.  Returns NULL if fine, else the reason. */
+static const char * check_exponent(const char * s, size_t k)
 {
-    size_t j = k + 1, depth;
+    size_t j = k + 1;
+    int paren;
     while (isspace((unsigned char) s[j]))
         j++;
-    if (s[k] == '^')
-    {
-        int paren = (s[j] == '(');
-        if (paren)
-            j++;
-        while (isspace((unsigned char) s[j]))
-            j++;
-        if (!isdigit((unsigned char) s[j]))
-            return "the exponent must be a non-negative integer (not a"
-                   " polynomial in gamma1)";
-        while (isdigit((unsigned char) s[j]))
-            j++;
-        while (isspace((unsigned char) s[j]))
-            j++;
-        if (s[j] == '.' || isalpha((unsigned char) s[j])
-            || (paren && s[j] != ')'))
-            return "the exponent must be a non-negative integer (not a"
-                   " polynomial in gamma1)";
-        return NULL;
-    }
-    if (isalpha((unsigned char) s[j]) || s[j] == '_')
-        return "division by a name: not a polynomial in gamma1 with"
-               " coefficients polynomial in the constants";
-    if (s[j] != '(')
-        return NULL;
-    for (depth = 0; s[j] != '\0'; j++)
-    {
-        if (s[j] == '(')
-            depth++;
-        else if (s[j] == ')' && --depth == 0)
-            break;
-        else if (isalpha((unsigned char) s[j]) || s[j] == '_')
-            return "division by an expression with names: not a"
-                   " polynomial in gamma1 with coefficients polynomial in"
-                   " the constants";
-    }
+    paren = (s[j] == '(');
+    if (paren)
+        j++;
+    while (isspace((unsigned char) s[j]))
+        j++;
+    if (!isdigit((unsigned char) s[j]))
+        return "the exponent must be a non-negative integer (write 1/x^n"
+               " for a negative power)";
+    while (isdigit((unsigned char) s[j]))
+        j++;
+    while (isspace((unsigned char) s[j]))
+        j++;
+    if (s[j] == '.' || isalpha((unsigned char) s[j])
+        || (paren && s[j] != ')'))
+        return "the exponent must be a non-negative integer (write 1/x^n"
+               " for a negative power)";
     return NULL;
+}
+
+/* The 0-based offset in s of the first '/' whose divisor names something
+   (a name, or a parenthesised expression with one), or -1. */
+static long named_division(const char * s)
+{
+    size_t k;
+    for (k = 0; s[k] != '\0'; k++)
+    {
+        size_t j = k + 1, depth = 0;
+        if (s[k] != '/')
+            continue;
+        while (isspace((unsigned char) s[j]))
+            j++;
+        if (isalpha((unsigned char) s[j]) || s[j] == '_')
+            return (long) k;
+        if (s[j] != '(')
+            continue;
+        for (; s[j] != '\0'; j++)
+        {
+            if (s[j] == '(')
+                depth++;
+            else if (s[j] == ')' && --depth == 0)
+                break;
+            else if (isalpha((unsigned char) s[j]) || s[j] == '_')
+                return (long) k;
+        }
+    }
+    return -1;
 }
 
 /* Scans the right side rhs (starting at column col0 of the text): names
@@ -138,14 +147,15 @@ static int scan_rhs(orb_ansatz_t a, const char * rhs, size_t col0,
             if (rhs[j] == '(')
                 return orb_err_set(err, "--ansatz, column %zu: unknown"
                                    " function '%s' (the right side must be"
-                                   " a polynomial in gamma1)", col, name);
+                                   " a rational function of gamma1)", col,
+                                   name);
             if (strcmp(name, ORB_GAMMA1) == 0)
                 continue;
             if (strcmp(name, ORB_GAMMA2) == 0
                 || strcmp(name, ORB_GAMMA3) == 0)
                 return orb_err_set(err, "--ansatz, column %zu: %s on the"
                                    " right side (gamma3 must be given as a"
-                                   " polynomial in gamma1 alone)", col,
+                                   " function of gamma1 alone)", col,
                                    name);
             if (strcmp(name, ORB_G3P) == 0 || strcmp(name, ORB_G3PP) == 0
                 || strcmp(name, ORB_SIGMA) == 0)
@@ -166,9 +176,9 @@ static int scan_rhs(orb_ansatz_t a, const char * rhs, size_t col0,
         if (ch == '*' && rhs[k + 1] == '*')
             return orb_err_set(err, "--ansatz, column %zu: write powers"
                                " with '^'", col);
-        if (ch == '/' || ch == '^')
+        if (ch == '^')
         {
-            const char * why = check_operand(rhs, k);
+            const char * why = check_exponent(rhs, k);
             if (why != NULL)
                 return orb_err_set(err, "--ansatz, column %zu: %s", col,
                                    why);
@@ -181,14 +191,19 @@ static int scan_rhs(orb_ansatz_t a, const char * rhs, size_t col0,
     return 0;
 }
 
-/* Sets a->degree and checks that the text is a polynomial. */
+/* Sets a->degree and a->rational and checks that the text is a
+   polynomial in gamma1 with coefficients polynomial in the constants, or
+   (gamma3 = N/M only) a quotient of two such with M of positive degree in
+   gamma1. */
 static int check_poly(orb_ansatz_t a, orb_err_t err)
 {
     sym_expr e = NULL, * v = malloc(sizeof(sym_expr) * (a->nconst + 1));
     fmpq_mpoly_ctx_t ctx;
-    fmpq_mpoly_t p;
-    slong i;
-    int st;
+    fmpq_mpoly_t p, q;
+    slong i, x = a->nconst;
+    long dc = named_division(a->rhs);
+    size_t col = a->rhs_col + (dc >= 0 ? (size_t) dc : 0);
+    int st, bad = 0;
 
     if ((st = sym_parse(&e, a->rhs)) != SYM_OK)
     {
@@ -207,24 +222,39 @@ static int check_poly(orb_ansatz_t a, orb_err_t err)
     sym_symbol(v + a->nconst, ORB_GAMMA1);
     fmpq_mpoly_ctx_init(ctx, a->nconst + 1, ORD_LEX);
     fmpq_mpoly_init(p, ctx);
-    st = sym_get_fmpq_mpoly(p, e, v, a->nconst + 1, ctx);
+    fmpq_mpoly_init(q, ctx);
+    st = sym_get_fmpq_mpoly_frac(p, q, e, v, a->nconst + 1, ctx);
     if (st != SYM_OK)
-        orb_err_set(err, "--ansatz, column %zu: not a polynomial in gamma1"
-                    " with coefficients polynomial in the constants (%s)",
-                    a->rhs_col, sym_last_error());
+        bad = orb_err_set(err, "--ansatz, column %zu: not a rational"
+                          " function of gamma1 and the constants (%s)", col,
+                          sym_last_error());
+    else if (!fmpq_mpoly_is_fmpq(q, ctx)
+             && fmpq_mpoly_degree_si(q, x, ctx) <= 0)
+        bad = orb_err_set(err, "--ansatz, column %zu: division by an"
+                          " expression in the constants alone: write the"
+                          " coefficients of gamma1 as polynomials in the"
+                          " constants (for c0/d use one constant)", col);
+    else if (!fmpq_mpoly_is_fmpq(q, ctx) && a->square)
+        bad = orb_err_set(err, "--ansatz, column %zu: gamma3^2 = P needs a"
+                          " polynomial P in gamma1 (a quotient is read for"
+                          " gamma3 = N/M only)", col);
     else
     {
-        a->degree = fmpq_mpoly_degree_si(p, a->nconst, ctx);
+        a->rational = !fmpq_mpoly_is_fmpq(q, ctx);
+        a->degree = fmpq_mpoly_degree_si(p, x, ctx);
+        if (a->rational && fmpq_mpoly_degree_si(q, x, ctx) > a->degree)
+            a->degree = fmpq_mpoly_degree_si(q, x, ctx);
         if (a->degree < 0)
             a->degree = 0;
     }
     fmpq_mpoly_clear(p, ctx);
+    fmpq_mpoly_clear(q, ctx);
     fmpq_mpoly_ctx_clear(ctx);
     for (i = 0; i <= a->nconst; i++)
         sym_free(v[i]);
     free(v);
     sym_free(e);
-    return st != SYM_OK;
+    return bad;
 }
 
 int orb_ansatz_parse_poly(orb_ansatz_t a, const char * text, orb_err_t err)

@@ -135,7 +135,9 @@ static void s_form(orb_derived_t d)
 }
 
 /* Q = Pn^2 m^3 D^2 W - rn'^3 Pd^2 F^2 on the orbit, in the unknowns of
-   d->sys. */
+   d->sys; on a rational orbit, with D, W, F the numerators and their
+   denominators Dd, Wd, Fd nonzero there, Pn^2 m^3 D^2 W Fd^2 - rn'^3 Pd^2
+   F^2 Dd^2 Wd (m = rho_den, the denominator of rho). */
 static void q_form(orb_derived_t d)
 {
     static const char * const part4[4] = { "Q00", "Q10", "Q01", "Q11" },
@@ -150,21 +152,21 @@ static void q_form(orb_derived_t d)
     fmpq_mpoly_init(L, c);
     fmpq_mpoly_scalar_div_fmpq(L, d->lambda1, d->rho_scale, c);
     fmpq_mpoly_mul(t, d->P, d->D, c);
+    fmpq_mpoly_mul(t, t, d->F_den, c);
     fmpq_mpoly_mul(t, t, t, c);
     fmpq_mpoly_mul(t, t, d->W, c);
     fmpq_mpoly_pow_ui(u, d->rho_den, 3, c);
     fmpq_mpoly_mul(t, t, u, c);
     fmpq_mpoly_pow_ui(u, L, 3, c);
     fmpq_mpoly_mul(L, d->Pd, d->F, c);
+    fmpq_mpoly_mul(L, L, d->D_den, c);
     fmpq_mpoly_mul(L, L, L, c);
     fmpq_mpoly_mul(u, u, L, c);
+    fmpq_mpoly_mul(u, u, d->W_den, c);
     fmpq_mpoly_sub(t, t, u, c);
     for (k = 0; k < np; k++)
         fmpq_mpoly_init(q + k, c);
-    if (d->square)
-        orb_reduce_orbit_sq(q, t, d->g, c);
-    else
-        orb_reduce_orbit(q, q + 1, t, d->g, c);
+    orb_derived_reduce(q, t, d);
     orb_polysys_clear(d->circ);
     orb_polysys_init(d->circ, nu, (const char * const *) d->sys->names);
     for (k = 0; k < np; k++)
@@ -180,7 +182,8 @@ static void q_form(orb_derived_t d)
 
 void _orb_derive_circulating(orb_derived_t d, int flags)
 {
-    if (d->g_deg == 0 && !d->square && !(flags & ORB_DERIVE_SQUARED))
+    if (d->g_deg == 0 && !d->square && !orb_derived_rational(d)
+        && !(flags & ORB_DERIVE_SQUARED))
         s_form(d);
     else
         q_form(d);

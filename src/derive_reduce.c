@@ -10,24 +10,43 @@ void orb_reduce_orbit(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
                       const fmpq_mpoly_t p, const fmpq_mpoly_t g,
                       const fmpq_mpoly_ctx_t ctx)
 {
+    orb_reduce_orbit_frac(p0, p1, p, g, NULL, ctx);
+}
+
+void orb_reduce_orbit_frac(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
+                           const fmpq_mpoly_t p, const fmpq_mpoly_t g,
+                           const fmpq_mpoly_t gd, const fmpq_mpoly_ctx_t ctx)
+{
     slong nv = ctx->zctx->minfo->nvars, g1 = nv - 2, g2 = nv - 1, i, len;
+    slong top;
     ulong * e = malloc(sizeof(ulong) * nv);
-    fmpq_mpoly_t r, term, rp, s0, s1;
+    fmpq_mpoly_t r, term, rp, s0, s1, dp;
     fmpq_t co;
+    int frac = gd != NULL && !fmpq_mpoly_is_one(gd, ctx);
 
     fmpq_mpoly_init(r, ctx);
     fmpq_mpoly_init(term, ctx);
     fmpq_mpoly_init(rp, ctx);
     fmpq_mpoly_init(s0, ctx);
     fmpq_mpoly_init(s1, ctx);
+    fmpq_mpoly_init(dp, ctx);
     fmpq_init(co);
-    /* r = 1 - gamma1^2 - g^2 */
+    /* r = 1 - gamma1^2 - g^2, or gd^2 (1 - gamma1^2) - g^2 when gamma3 =
+       g/gd: then gamma2^2 = r/gd^2 */
     fmpq_mpoly_gen(r, g1, ctx);
     fmpq_mpoly_mul(r, r, r, ctx);
-    fmpq_mpoly_mul(term, g, g, ctx);
-    fmpq_mpoly_add(r, r, term, ctx);
     fmpq_mpoly_neg(r, r, ctx);
     fmpq_mpoly_add_si(r, r, 1, ctx);
+    if (frac)
+    {
+        fmpq_mpoly_mul(r, r, gd, ctx);
+        fmpq_mpoly_mul(r, r, gd, ctx);
+    }
+    fmpq_mpoly_mul(term, g, g, ctx);
+    fmpq_mpoly_sub(r, r, term, ctx);
+    /* the parts are multiplied by gd^(2 top), top = (deg_gamma2 p) div 2 */
+    top = fmpq_mpoly_degree_si(p, g2, ctx);
+    top = top < 0 ? 0 : top / 2;
 
     /* built in s0, s1 so that p0 or p1 may be p */
     len = fmpq_mpoly_length(p, ctx);
@@ -40,9 +59,14 @@ void orb_reduce_orbit(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
         e[g2] = 0;
         fmpq_mpoly_zero(term, ctx);
         fmpq_mpoly_set_coeff_fmpq_ui(term, co, e, ctx);
-        /* gamma2^k = gamma2^(k mod 2) r^(k div 2) */
+        /* gamma2^k = gamma2^(k mod 2) r^(k div 2) (/ gd^(2 (k div 2))) */
         fmpq_mpoly_pow_ui(rp, r, k / 2, ctx);
         fmpq_mpoly_mul(term, term, rp, ctx);
+        if (frac)
+        {
+            fmpq_mpoly_pow_ui(dp, gd, 2 * (top - (slong) (k / 2)), ctx);
+            fmpq_mpoly_mul(term, term, dp, ctx);
+        }
         if (k % 2 == 0)
             fmpq_mpoly_add(s0, s0, term, ctx);
         else
@@ -56,6 +80,7 @@ void orb_reduce_orbit(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
     fmpq_mpoly_clear(rp, ctx);
     fmpq_mpoly_clear(s0, ctx);
     fmpq_mpoly_clear(s1, ctx);
+    fmpq_mpoly_clear(dp, ctx);
     free(e);
 }
 
@@ -140,7 +165,7 @@ slong orb_derived_reduce(fmpq_mpoly_struct * q, const fmpq_mpoly_t p,
         orb_reduce_orbit_sq(q, p, d->g, d->full_ctx);
         return 4;
     }
-    orb_reduce_orbit(q, q + 1, p, d->g, d->full_ctx);
+    orb_reduce_orbit_frac(q, q + 1, p, d->g, d->g_den, d->full_ctx);
     return 2;
 }
 

@@ -32,12 +32,21 @@ void orb_derived_clear(orb_derived_t d)
     fmpq_mpoly_clear(d->rho_den, d->full_ctx);
     fmpq_clear(d->rho_scale);
     fmpq_mpoly_clear(d->g, d->full_ctx);
+    fmpq_mpoly_clear(d->g_den, d->full_ctx);
+    fmpq_mpoly_clear(d->F_den, d->full_ctx);
+    fmpq_mpoly_clear(d->D_den, d->full_ctx);
+    fmpq_mpoly_clear(d->W_den, d->full_ctx);
     fmpq_mpoly_ctx_clear(d->full_ctx);
     orb_polysys_clear(d->sys);
     orb_polysys_clear(d->circ);
     fmpq_clear(d->c_value);
     free(d->note);
     d->note = NULL;
+}
+
+int orb_derived_rational(const orb_derived_t d)
+{
+    return !fmpq_mpoly_is_one(d->g_den, d->full_ctx);
 }
 
 /* Sets occurs[i] to 1 for the parameters that occur in V or l of m. */
@@ -180,5 +189,13 @@ void _orb_derived_init(orb_derived_struct * d, const char ** names,
     fmpq_init(d->rho_scale);
     fmpq_one(d->rho_scale);
     fmpq_mpoly_init(d->g, d->full_ctx);
+    fmpq_mpoly_init(d->g_den, d->full_ctx);
+    fmpq_mpoly_one(d->g_den, d->full_ctx);
+    fmpq_mpoly_init(d->F_den, d->full_ctx);
+    fmpq_mpoly_one(d->F_den, d->full_ctx);
+    fmpq_mpoly_init(d->D_den, d->full_ctx);
+    fmpq_mpoly_one(d->D_den, d->full_ctx);
+    fmpq_mpoly_init(d->W_den, d->full_ctx);
+    fmpq_mpoly_one(d->W_den, d->full_ctx);
 }
 

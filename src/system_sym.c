@@ -115,6 +115,29 @@ static int in_up_to_sign(const fmpq_mpoly_t q, const fmpq_mpoly_struct * v,
     return found;
 }
 
+/* The sign that the turn r gives the ansatz constant of index i, read
+   from the first term of the numerator of g (else of its denominator) in
+   which it occurs: the orbit maps onto itself only if r3 g(r1 gamma1) =
+   g, which make_eps then checks exactly. */
+static int const_sign(const orb_derived_t d, slong i, const int * r)
+{
+    slong nu = d->sys->nvars, part, k;
+    for (part = 0; part < 2; part++)
+    {
+        const fmpq_mpoly_struct * p = part == 0 ? d->g : d->g_den;
+        slong len = fmpq_mpoly_length(p, d->full_ctx);
+        for (k = 0; k < len; k++)
+            if (fmpq_mpoly_get_term_var_exp_si(p, k, i, d->full_ctx))
+            {
+                slong e = fmpq_mpoly_get_term_var_exp_si(p, k, nu,
+                                                         d->full_ctx);
+                return (d->square || part == 1 ? 1 : r[2])
+                       * (e % 2 ? r[0] : 1);
+            }
+    }
+    return 1;
+}
+
 /* Sets eps for (r, tau, rho) on S; returns 0 if it is not a proven
    symmetry of S. */
 static int make_eps(int * eps, const int * r, int tau, int rho,
@@ -139,18 +162,7 @@ static int make_eps(int * eps, const int * r, int tau, int rho,
             eps[i] = rho * (nm[0] == 't' ? r[1] : 1)
                      * ((nm[1] - '0') % 2 ? r[0] : 1);
         else if (i >= d->nmodel || eps[i] == 0)
-        {
-            slong len = fmpq_mpoly_length(d->g, d->full_ctx), k;
-            eps[i] = 1;
-            for (k = 0; k < len; k++)
-                if (fmpq_mpoly_get_term_var_exp_si(d->g, k, i, d->full_ctx))
-                {
-                    slong e = fmpq_mpoly_get_term_var_exp_si(d->g, k, nu,
-                                                             d->full_ctx);
-                    eps[i] = (d->square ? 1 : r[2]) * (e % 2 ? r[0] : 1);
-                    break;
-                }
-        }
+            eps[i] = const_sign(d, i, r);
     }
     /* the ansatz onto itself: r3 g(r1 gamma1) = g (g(r1 gamma1) = g) */
     fmpq_mpoly_init(q, d->full_ctx);
@@ -158,10 +170,17 @@ static int make_eps(int * eps, const int * r, int tau, int rho,
         fe[j] = j < nu ? eps[j] : r[j - nu];
     if (ok)
     {
+        /* g = N/M: r3 N(image) M = N M(image) */
+        fmpq_mpoly_t qd;
+        fmpq_mpoly_init(qd, d->full_ctx);
         orb_poly_sign_image(q, d->g, fe, d->full_ctx);
         if (!d->square && r[2] < 0)
             fmpq_mpoly_neg(q, q, d->full_ctx);
-        ok = fmpq_mpoly_equal(q, d->g, d->full_ctx);
+        fmpq_mpoly_mul(q, q, d->g_den, d->full_ctx);
+        orb_poly_sign_image(qd, d->g_den, fe, d->full_ctx);
+        fmpq_mpoly_mul(qd, qd, d->g, d->full_ctx);
+        ok = fmpq_mpoly_equal(q, qd, d->full_ctx);
+        fmpq_mpoly_clear(qd, d->full_ctx);
     }
     fmpq_mpoly_clear(q, d->full_ctx);
     free(fe);

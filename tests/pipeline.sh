@@ -110,9 +110,22 @@ expect_text "degenerate, 1 + (1/2)^2 - (2)^2 = -11/4" "plane message"
 expect_status 2 "derive refuses a function in the ansatz" \
     "$tool" derive --ansatz 'gamma3 = c0 + sin(gamma1)'
 expect_text "column 15: unknown function 'sin'" "function message"
-expect_status 2 "derive refuses a non-polynomial ansatz" \
-    "$tool" derive --ansatz 'gamma3 = 1/(1 + gamma1)'
-expect_text "column 11: division by an expression" "non-polynomial message"
+expect_status 2 "derive refuses a division by constants alone" \
+    "$tool" derive --ansatz 'gamma3 = gamma1/(a + b)'
+expect_text "column 16: division by an expression in the constants alone" "constant-denominator message"
+expect_status 1 "derive refuses a denominator left free of gamma1 by --set" \
+    "$tool" derive --ansatz 'gamma3 = c0/(a + d*gamma1)' --set d=0
+expect_text "denominator is free of gamma1" "denominator made constant message"
+# the rational ansatz gamma3 = N/M (doc/ansatz.md)
+expect_status 0 "solve, rational ansatz, heavy gyrostat, A = B = 1, C = 17/10" \
+    "$tool" solve --ansatz 'gamma3 = c0/(1 + d*gamma1)' \
+    --model data/models/heavy-gyrostat.model --set A=1,B=1,C=17/10
+expect_text "66 equations in 10 unknowns; complete: 6 branches" "rational: the size and the branches"
+expect_text "no arc on the sphere, at most isolated points" "rational: the point orbits c0 = +-1, d = 0 recognised exactly"
+expect_status 0 "derive, rational ansatz" \
+    "$tool" derive --ansatz 'gamma3 = c0/(1 + d*gamma1)' \
+    --model data/models/heavy-gyrostat.model --set A=1,B=1,C=17/10
+expect_text "nonzero: Res(N, M) in gamma1 (gamma3 = N/M in lowest terms)" "rational: N/M in lowest terms recorded"
 expect_status 2 "derive refuses a model parameter as a constant" \
     "$tool" derive --ansatz 'gamma3 = f*gamma1'
 expect_text "column 10: 'f' is a parameter of the model" "name clash message"

@@ -16,6 +16,7 @@
 #include <string.h>
 #include "classify.h"
 #include "testutil.h"
+#include "testorbit.h"
 
 #define HEAVY "data/models/heavy-gyrostat.model"
 #define BS_SET "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0"
@@ -46,24 +47,9 @@ static int derive(orb_derived_t d, const char * file, const char * set,
 static double drift_sq(const vfy_system_t sys, const double * gc,
                        double g1, int s3, int sv, double f, double h)
 {
-    enum { NT = 200 };
-    double y0[6], ts[NT], * ys = malloc(sizeof(double) * 6 * NT), dr = 0;
-    vfy_stats_t stats;
-    int i;
-    if (orb_orbit_state_sq(y0, sys, gc, 1, g1, 1, s3, sv, f, h))
-    {
-        free(ys);
-        return -1.0;
-    }
-    for (i = 0; i < NT; i++)
-        ts[i] = 20.0 * (i + 1) / NT;
-    if (vfy_ode_d(ys, sys, y0, ts, NT, 1e-15, stats))
-        dr = -1.0;
-    for (i = 0; i < NT && dr >= 0; i++)
-        dr = fmax(dr, fabs(ys[6 * i + 2] * ys[6 * i + 2]
-                           - orb_orbit_g(gc, 1, ys[6 * i])));
-    free(ys);
-    return dr;
+    orb_curve_struct c;
+    orb_curve_poly(&c, gc, 1);
+    return test_orbit_drift(sys, &c, g1, 1, s3, sv, f, h);
 }
 
 /* The first gamma1 of a 100-point scan with a state; -2 if none. */
@@ -71,9 +57,11 @@ static double start_g1(const vfy_system_t sys, const double * gc, int s3,
                        int sv, double f, double h)
 {
     double y[6];
+    orb_curve_struct c;
     int j;
+    orb_curve_poly(&c, gc, 1);
     for (j = 1; j < 100; j++)
-        if (!orb_orbit_state_sq(y, sys, gc, 1, 2.0 * j / 100 - 1.0, 1, s3,
+        if (!orb_orbit_state_sq(y, sys, &c, 2.0 * j / 100 - 1.0, 1, s3,
                                 sv, f, h))
             return 2.0 * j / 100 - 1.0;
     return -2.0;

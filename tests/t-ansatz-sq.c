@@ -322,7 +322,8 @@ int main(void)
                    " function");
     expect_refused("gamma3^2 = a0 + gamma3", 1, "column 17: gamma3 on the"
                    " right");
-    expect_refused("gamma3^2 = a0/gamma1", 1, "column 14: division");
+    expect_refused("gamma3^2 = a0/gamma1", 1, "column 14: gamma3^2 = P needs a"
+                   " polynomial");
     expect_refused("gamma3^2 = a0", 0, "constant in gamma1 and not a"
                    " square");
     expect_refused("gamma3^2 = 2*(a + gamma1)^2", 0, "repeated factor");

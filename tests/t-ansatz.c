@@ -11,14 +11,16 @@
       points of them (1), integrated by verify/ from a state on the orbit
       with the branch's f and h, keeps |gamma3 - g(gamma1)| <= 1e-9 over
       t in [0, 20]; with f moved by 1e-3 the drift exceeds 1e-6.
-    - Bad texts refused with their column: a function, a non-polynomial
-      (division by gamma1 or a constant, a fractional or negative power),
-      a model parameter as a constant, gamma2 or gamma3 on the right.
+    - Bad texts refused with their column: a function, a division by
+      constants alone or by zero, a fractional or negative power, a
+      quotient in gamma3^2 = P, a model parameter as a constant, gamma2 or
+      gamma3 on the right (quotients N/M: tests/t-ansatz-rational.c).
 */
 #include <math.h>
 #include <string.h>
 #include "classify.h"
 #include "testutil.h"
+#include "testorbit.h"
 
 static void check_reduce(flint_rand_t st)
 {
@@ -166,32 +168,16 @@ static void check_special(const char * file, const char * set,
     orb_derived_clear(dc);
 }
 
-/* Integrates (1) from the state on gamma3 = g(gamma1) at gamma1 = g1 with
-   constants f, h over [0, 20]; returns max |gamma3 - g(gamma1)|, or -1 if
-   no state or the integration failed. */
+/* The second route: motions of (1) on the branches with c1 free. */
+/* (1) from the plane gc[0] + gc[1] gamma1 (test_orbit_drift). */
 static double drift_from(const vfy_system_t sys, const double * gc,
                          double g1, double f, double h)
 {
-    enum { NT = 200 };
-    double y0[6], ts[NT], * ys = malloc(sizeof(double) * 6 * NT), dr = 0;
-    vfy_stats_t stats;
-    int i;
-    if (orb_orbit_state(y0, sys, gc, 1, g1, 1, 1, f, h))
-    {
-        free(ys);
-        return -1.0;
-    }
-    for (i = 0; i < NT; i++)
-        ts[i] = 20.0 * (i + 1) / NT;
-    if (vfy_ode_d(ys, sys, y0, ts, NT, 1e-15, stats))
-        dr = -1.0;
-    for (i = 0; i < NT && dr >= 0; i++)
-        dr = fmax(dr, fabs(ys[6 * i + 2] - orb_orbit_g(gc, 1, ys[6 * i])));
-    free(ys);
-    return dr;
+    orb_curve_struct c;
+    orb_curve_poly(&c, gc, 1);
+    return test_orbit_drift(sys, &c, g1, 0, 1, 1, f, h);
 }
 
-/* The second route: motions of (1) on the branches with c1 free. */
 static void check_motions(orb_rand_t r)
 {
     const char * file = "data/models/heavy-gyrostat.model";
@@ -388,9 +374,11 @@ static void check_parse(void)
     expect_refused("gamma3 = sin(gamma1)", "column 10", "unknown function");
     expect_refused("gamma3 = 1 + sqrt(gamma1)", "column 14", "unknown"
                    " function");
-    expect_refused("gamma3 = c0 + 1/gamma1", "column 16", "division");
     expect_refused("gamma3 = gamma1/a", "column 16", "division");
-    expect_refused("gamma3 = c0/(1 + gamma1)", "column 12", "division");
+    expect_refused("gamma3 = (c0 + gamma1)/(a - a)", "column", "division by"
+                   " zero");
+    expect_refused("gamma3^2 = c0/(2 + gamma1)", "column 14", "needs a"
+                   " polynomial");
     expect_refused("gamma3 = gamma1^(1/2)", "column 16", "exponent");
     expect_refused("gamma3 = gamma1^-1", "column 16", "exponent");
     expect_refused("gamma3 = A*gamma1", "column 10", "parameter of the"

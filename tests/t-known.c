@@ -67,31 +67,31 @@ static void confirm_oneway(const orb_known_t k, const orb_derived_t d,
     orb_model_t m2;
     orb_err_t err;
     vfy_system_t sys;
-    fmpq * gq = _fmpq_vec_init(d->g_deg + 1);
-    double * gc = malloc(sizeof(double) * (d->g_deg + 1));
+    fmpq * gq = _fmpq_vec_init(ORB_ORBIT_NCOEFFS(d));
+    double * gc = malloc(sizeof(double) * ORB_ORBIT_NCOEFFS(d));
+    orb_curve_struct curve;
     double f, h, drift, drift2, g1;
     int sv;
     orb_model_init(m2);
     orb_model_set_point(m2, m, d, vals);
     vfy_system_init(sys);
     TEST_ASSERT(orb_model_get_system(sys, m2, err) == 0, "%s", err->msg);
-    TEST_ASSERT(orb_orbit_coeffs_at(gc, gq, d, vals) == 0, "%s: g at the"
+    TEST_ASSERT(orb_orbit_coeffs_at(gc, gq, &curve, d, vals) == 0, "%s: g at the"
                 " member", k->name);
     f = fmpq_get_d(m2->value + ORB_P_F);
     h = fmpq_get_d(m2->value + ORB_P_H);
-    TEST_ASSERT(orb_orbit_drift_oneway(&drift, &g1, &sv, sys, gc, d->g_deg,
+    TEST_ASSERT(orb_orbit_drift_oneway(&drift, &g1, &sv, sys, &curve,
                                        d->square, f, h, 30.0) == 0,
                 "%s: no motion at the member", k->name);
-    TEST_ASSERT(orb_orbit_drift_oneway(&drift2, &g1, &sv, sys, gc,
-                                       d->g_deg, d->square, f + 1e-3, h,
-                                       30.0) == 0,
+    TEST_ASSERT(orb_orbit_drift_oneway(&drift2, &g1, &sv, sys, &curve,
+                                       d->square, f + 1e-3, h, 30.0) == 0,
                 "%s: no motion with f moved", k->name);
     printf("t-known: %s: (1) from the orbit of a member, started both ways,"
            " keeps it to %.1e over [0, 30] (with f + 1e-3: %.1e)\n",
            k->name, drift, drift2);
     TEST_ASSERT(drift <= 1e-8 && drift2 > 1e-6, "%s: drift %g, moved %g",
                 k->name, drift, drift2);
-    _fmpq_vec_clear(gq, d->g_deg + 1);
+    _fmpq_vec_clear(gq, ORB_ORBIT_NCOEFFS(d));
     free(gc);
     vfy_system_clear(sys);
     orb_model_clear(m2);

@@ -105,6 +105,7 @@ int main(void)
 
     check(heavy, "gamma3 = c", "A=1,B=2,C=5/2", 0, 8);
     check(heavy, "gamma3 = c0 + c1*gamma1", "A=1,B=1,C=1", 0, 8);
+    check(heavy, "gamma3 = c0/(1 + d*gamma1)", "A=1,B=1,C=17/10", 0, 8);
     check(heavy, "gamma3^2 = a0 + a1*gamma1",
           "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0", 0, 8);
     check(fluid, "gamma3 = c", "A=11/16,B=17/16,C=7/8", 0, 8);

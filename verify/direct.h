@@ -34,8 +34,8 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
                       const fmpq * values, char * msg, size_t msglen);
 
 /* vfy_direct_circle for the orbit gamma3 = g(gamma1), g the text gtext
-   (a polynomial in gamma1 whose other names are unknowns among names[] or
-   known): omega = psidot gamma + gamma1dot (T x gamma), T the tangent (1,
+   (a polynomial in gamma1, or a quotient of two, whose other names are
+   unknowns among names[] or known): omega = psidot gamma + gamma1dot (T x gamma), T the tangent (1,
    -(gamma1 + g g')/gamma2, g'), and each Euler equation reduced modulo
    gamma2^2 = 1 - gamma1^2 - g^2.  gtext = "c" gives vfy_direct_circle. */
 int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,

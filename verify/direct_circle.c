@@ -53,17 +53,18 @@ static void free3(sym_expr x[3])
 }
 
 /* Adds the coefficients (in gamma1) of both parts of p modulo the orbit
-   gamma3 = gp (gamma2^2 = 1 - gamma1^2 - gp^2) to S; p and gp are in
+   gamma3 = gp/gd (gamma2^2 = 1 - gamma1^2 - gp^2/gd^2) to S, the parts
+   multiplied by a power of gd (nonzero on the orbit); p, gp and gd are in
    (unknowns, gamma1, gamma2). */
 static void add_parts(orb_polysys_t S, const fmpq_mpoly_t p,
-                      const fmpq_mpoly_t gp, const fmpq_mpoly_ctx_t fctx,
-                      const char * what)
+                      const fmpq_mpoly_t gp, const fmpq_mpoly_t gd,
+                      const fmpq_mpoly_ctx_t fctx, const char * what)
 {
     fmpq_mpoly_t q0, q1;
     char prefix[64];
     fmpq_mpoly_init(q0, fctx);
     fmpq_mpoly_init(q1, fctx);
-    orb_reduce_orbit(q0, q1, p, gp, fctx);
+    orb_reduce_orbit_frac(q0, q1, p, gp, gd, fctx);
     snprintf(prefix, sizeof(prefix), "%s0", what);
     orb_polysys_add_coeffs(S, q0, fctx, -1, prefix);
     snprintf(prefix, sizeof(prefix), "%s1", what);
@@ -138,7 +139,7 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
              t2[3], t3[3], t4[3], T[3], N[3], cx, gpx, g3, D, psid, En, G,
              vdot;
     fmpq_mpoly_ctx_t fctx, vctx;
-    fmpq_mpoly_t p, Gn, Gd, gp;
+    fmpq_mpoly_t p, Gn, Gd, gp, gd;
     fmpq_mpoly_struct r[3];
     slong i, j;
     int bad = 0;
@@ -222,8 +223,9 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
     fmpq_mpoly_ctx_init(vctx, nu + 3, ORD_LEX);
     fmpq_mpoly_init(p, fctx);
     fmpq_mpoly_init(gp, fctx);
+    fmpq_mpoly_init(gd, fctx);
     if (b->status == SYM_OK
-        && sym_get_fmpq_mpoly(gp, cx, fv, nu + 2, fctx) != SYM_OK)
+        && sym_get_fmpq_mpoly_frac(gp, gd, cx, fv, nu + 2, fctx) != SYM_OK)
     {
         snprintf(msg, msglen, "the orbit: %s", sym_last_error());
         bad = 1;
@@ -310,7 +312,7 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
             fmpq_mpoly_compose_fmpq_mpoly_gen(p, r + k, map, vctx, fctx);
             snprintf(what, sizeof(what), "E%ld%s/", i + 1,
                      k ? "odd" : "even");
-            add_parts(S, p, gp, fctx, what);
+            add_parts(S, p, gp, gd, fctx, what);
         }
     }
     if (b->status != SYM_OK && !bad)
@@ -320,6 +322,7 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
     }
     fmpq_mpoly_clear(p, fctx);
     fmpq_mpoly_clear(gp, fctx);
+    fmpq_mpoly_clear(gd, fctx);
     fmpq_mpoly_clear(Gn, vctx);
     fmpq_mpoly_clear(Gd, vctx);
     for (i = 0; i < 3; i++)

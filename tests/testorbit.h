@@ -1,0 +1,45 @@
+/*
+    testorbit.h: a motion of (1) on an orbit curve, for the tests of the
+    ansaetze (t-ansatz, t-ansatz-bs, t-ansatz-rational).
+*/
+#ifndef TESTORBIT_H
+#define TESTORBIT_H
+
+#include <math.h>
+#include <stdlib.h>
+#include "classify.h"
+
+/* Integrates (1) over [0, 20] from the state on the orbit c at gamma1 =
+   g1 (gamma3 = g(gamma1), or gamma3^2 = g(gamma1) with gamma3 of sign s3
+   when sq), gamma1dot of sign sv, constants f and h; returns max |gamma3
+   - g(gamma1)| (|gamma3^2 - g(gamma1)| when sq), or -1 if there is no
+   state or the integration failed. */
+static inline double test_orbit_drift(const vfy_system_t sys,
+                                      const orb_curve_struct * c, double g1,
+                                      int sq, int s3, int sv, double f,
+                                      double h)
+{
+    enum { NT = 200 };
+    double y0[6], ts[NT], * ys = malloc(sizeof(double) * 6 * NT), dr = 0;
+    vfy_stats_t stats;
+    int i, bad = sq ? orb_orbit_state_sq(y0, sys, c, g1, 1, s3, sv, f, h)
+                    : orb_orbit_state(y0, sys, c, g1, 1, sv, f, h);
+    if (bad)
+    {
+        free(ys);
+        return -1.0;
+    }
+    for (i = 0; i < NT; i++)
+        ts[i] = 20.0 * (i + 1) / NT;
+    if (vfy_ode_d(ys, sys, y0, ts, NT, 1e-15, stats))
+        dr = -1.0;
+    for (i = 0; i < NT && dr >= 0; i++)
+    {
+        double z = ys[6 * i + 2];
+        dr = fmax(dr, fabs((sq ? z * z : z) - orb_orbit_g(c, ys[6 * i])));
+    }
+    free(ys);
+    return dr;
+}
+
+#endif
