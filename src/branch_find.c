@@ -22,6 +22,16 @@ int orb_branch_find(orb_model_t m, orb_derived_t d, orb_solve_result_t res,
         orb_model_clear(m);
         return 2;
     }
+    if (m->nextra > 0)
+    {
+        /* certificates and emitted code speak of the 24 parameters */
+        fprintf(stderr, "orbital: %s: %s declares parameters of its own"
+                " (%s%s): %s covers models in the 24 parameters only; use"
+                " derive, solve or explore\n", file ? file : "the model",
+                m->name, m->extra[0], m->nextra > 1 ? ", ..." : "", job);
+        orb_model_clear(m);
+        return 2;
+    }
     if (orb_derive_circle(d, m, 0, err))
     {
         fprintf(stderr, "orbital: %s\n", err->msg);

@@ -28,18 +28,19 @@ int orb_radical_sign(double gamma2, double gamma1dot)
 }
 
 /* Gives every parameter of (1) that --set left open a random value: A, B,
-   C in [1, 2], the rest in [-1, 1] and nonzero. */
+   C in [1, 2], the rest (the model's declared ones too) in [-1, 1] and
+   nonzero. */
 static void random_parameters(orb_model_t m, const orb_model_t base,
                               orb_rand_t r)
 {
-    int i;
+    slong i;
     char buf[64];
     orb_err_t err;
-    for (i = 0; i < ORB_P_F; i++)
+    for (i = 0; i < orb_model_nparams(base); i++)
     {
         fmpq_t x;
         char * s;
-        if (base->known[i])
+        if (base->known[i] || (i >= ORB_P_F && i < ORB_NPARAMS))
             continue;
         fmpq_init(x);
         if (i <= ORB_P_C)
@@ -49,7 +50,7 @@ static void random_parameters(orb_model_t m, const orb_model_t base,
         s = fmpq_get_str(NULL, 10, x);
         snprintf(buf, sizeof(buf), "%s", s);
         flint_free(s);
-        orb_model_set(m, orb_param_names[i], buf, err);
+        orb_model_set(m, orb_model_param_name(base, i), buf, err);
         fmpq_clear(x);
     }
 }

@@ -104,13 +104,13 @@ int orb_model_set_point(orb_model_t m2, const orb_model_t m,
     orb_model_set_copy(m2, m);
     for (i = 0; i < d->sys->nvars; i++)
     {
-        int k = orb_param_index(d->sys->names[i]);
+        slong k = orb_model_param_find(m, d->sys->names[i]);
         char * s;
         orb_err_t err;
         if (k < 0)
             continue;           /* an ansatz constant */
         s = fmpq_get_str(NULL, 10, vals + i);
-        orb_model_set(m2, orb_param_names[k], s, err);
+        orb_model_set(m2, d->sys->names[i], s, err);
         flint_free(s);
     }
     return 0;

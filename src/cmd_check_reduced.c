@@ -93,14 +93,19 @@ int orb_cmd_check_reduced(int argc, char ** argv)
     if (o->digits)
         printf("  working precision %ld digits\n", o->digits);
     orb_check_reduced_run(s, base, o, stdout);
-    printf("check-reduced: %ld of %ld trials pass; residual per trial from"
-           " %.2e to %.2e (tolerance %.0e)\n", s->passed, s->trials,
-           s->best, s->worst, s->tol);
+    if (s->errors < s->trials)
+        printf("check-reduced: %ld of %ld trials pass; residual per trial"
+               " from %.2e to %.2e (tolerance %.0e)\n", s->passed,
+               s->trials, s->best, s->worst, s->tol);
+    else
+        printf("check-reduced: 0 of %ld trials pass; none could be"
+               " evaluated\n", s->trials);
     if (s->errors > 0)
         printf("check-reduced: %ld trials where (5) could not be evaluated;"
                " the first: %s\n", s->errors, s->first_error);
-    printf("check-reduced: with the radical's sign reversed every trial's"
-           " residual is at least %.1e\n", s->flipped);
+    if (s->errors < s->trials)
+        printf("check-reduced: with the radical's sign reversed every"
+               " trial's residual is at least %.1e\n", s->flipped);
     orb_model_clear(base);
     return s->passed == s->trials ? 0 : 1;
 }

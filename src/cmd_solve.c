@@ -350,8 +350,8 @@ int orb_cmd_solve(int argc, char ** argv)
     if (use_direct)
     {
         const char ** kn = malloc(sizeof(char *)
-                                  * (ORB_NPARAMS + a->nconst + 1));
-        fmpq * kv = malloc(sizeof(fmpq) * (ORB_NPARAMS + a->nconst + 1));
+                                  * (ORB_NPARAMS_MAX + a->nconst + 1));
+        fmpq * kv = malloc(sizeof(fmpq) * (ORB_NPARAMS_MAX + a->nconst + 1));
         slong nk = orb_model_known_list(kn, kv, m), k;
         char msg[256];
         int fail;

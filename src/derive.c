@@ -270,7 +270,7 @@ static void add_den_factors(orb_derived_t d, const fmpq_mpoly_t den)
 static int derive(orb_derived_struct * d, const orb_model_t m,
                   const orb_ansatz_t a, int flags, orb_err_t err)
 {
-    const char ** names = malloc(sizeof(char *) * (ORB_NPARAMS + 9
+    const char ** names = malloc(sizeof(char *) * (ORB_NPARAMS_MAX + 9
                                                    + a->nconst));
     slong nu, i;
     sym_expr * vars, subv[3], subx[3];

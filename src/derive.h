@@ -73,9 +73,9 @@ slong orb_ansatz_const_index(const orb_ansatz_t a, const char * name);
 int orb_ansatz_set_list(orb_ansatz_t a, orb_model_t m, const char * list,
                         orb_err_t err);
 
-/* If the right side of a is a number, sets the model's c to it and a to
-   gamma3 = c (as orb_ansatz_parse did); else does nothing.  Returns 0, or
-   1 with err set. */
+/* Refuses a constant of a that is a parameter declared by m; then, if
+   the right side of a is a number, sets the model's c to it and a to
+   gamma3 = c (as orb_ansatz_parse did).  Returns 0, or 1 with err set. */
 int orb_ansatz_bind(orb_ansatz_t a, orb_model_t m, orb_err_t err);
 
 /* The derivation for an ansatz gamma3 = g(gamma1) (doc/ansatz.md; the

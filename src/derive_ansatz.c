@@ -396,6 +396,12 @@ int orb_ansatz_set_list(orb_ansatz_t a, orb_model_t m, const char * list,
 
 int orb_ansatz_bind(orb_ansatz_t a, orb_model_t m, orb_err_t err)
 {
+    slong k;
+    for (k = 0; k < a->nconst; k++)
+        if (orb_model_param_find(m, a->names[k]) >= ORB_NPARAMS)
+            return orb_err_set(err, "--ansatz: '%s' is a parameter declared"
+                               " by the model %s; choose another name for"
+                               " an ansatz constant", a->names[k], m->name);
     if (a->is_number)
     {
         /* gamma3 = VALUE is gamma3 = c with c given */

@@ -10,7 +10,8 @@
 
 /* Writes to names[] the unknowns of the derivation of a for m (the
    model's first, *nmodel of them, then the constants of a without a
-   value); names must have room for ORB_NPARAMS + 9 + a->nconst entries.
+   value); names must have room for ORB_NPARAMS_MAX + 9 + a->nconst
+   entries.
    Returns their number. */
 slong _orb_derive_unknown_names(const char ** names, slong * nmodel,
                                 const orb_model_t m, const orb_ansatz_t a);

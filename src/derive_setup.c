@@ -58,7 +58,7 @@ static void occurring(int * occurs, const orb_model_t m)
     texts[1] = m->l[0];
     texts[2] = m->l[1];
     texts[3] = m->l[2];
-    for (i = 0; i < ORB_NPARAMS; i++)
+    for (i = 0; i < orb_model_nparams(m); i++)
         occurs[i] = 0;
     for (k = 0; k < 4; k++)
     {
@@ -70,7 +70,7 @@ static void occurring(int * occurs, const orb_model_t m)
         if (sym_symbols(&nm, &n, e) == SYM_OK)
         {
             for (j = 0; j < n; j++)
-                if ((i = orb_param_index(nm[j])) >= 0)
+                if ((i = (int) orb_model_param_find(m, nm[j])) >= 0)
                     occurs[i] = 1;
             sym_names_free(nm, n);
         }
@@ -80,19 +80,24 @@ static void occurring(int * occurs, const orb_model_t m)
 
 /* Names of the unknowns: the parameters that m leaves unknown, in the
    fixed order A, B, C, those occurring in V or l (a parameter the model
-   does not use is not an unknown), f, h; then the constants of a without
-   a value (c's value comes from m).  Sets *nmodel; returns the number. */
+   does not use is not an unknown), f, h, the model's declared parameters
+   that occur; then the constants of a without a value (c's value comes
+   from m).  Sets *nmodel; returns the number. */
 slong _orb_derive_unknown_names(const char ** names, slong * nmodel,
                                 const orb_model_t m,
                                 const orb_ansatz_t a)
 {
-    int occurs[ORB_NPARAMS];
+    int occurs[ORB_NPARAMS_MAX];
     slong n = 0, k;
     int i;
     occurring(occurs, m);
     for (i = 0; i < ORB_P_CC; i++)
         if (!m->known[i] && (occurs[i] || i <= ORB_P_C || i >= ORB_P_F))
             names[n++] = orb_param_names[i];
+    /* the model's declared parameters, after h */
+    for (i = ORB_NPARAMS; i < orb_model_nparams(m); i++)
+        if (!m->known[i] && occurs[i])
+            names[n++] = orb_model_param_name(m, i);
     *nmodel = n;
     for (k = 0; k < a->nconst; k++)
         if (strcmp(a->names[k], "c") == 0 ? !m->known[ORB_P_CC]

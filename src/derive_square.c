@@ -293,7 +293,7 @@ static void add_parts(orb_derived_t d, const fmpq_mpoly_t p,
 int _orb_derive_square(orb_derived_t d, const orb_model_t m,
                        const orb_ansatz_t a, int flags, orb_err_t err)
 {
-    const char ** names = malloc(sizeof(char *) * (ORB_NPARAMS + 10
+    const char ** names = malloc(sizeof(char *) * (ORB_NPARAMS_MAX + 10
                                                    + a->nconst));
     slong nu, nmodel, i;
     sym_expr * vars, gx[3];

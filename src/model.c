@@ -27,12 +27,15 @@ void orb_model_init(orb_model_t m)
 {
     int i;
     m->name = dup_str("fluid");
-    for (i = 0; i < ORB_NPARAMS; i++)
+    for (i = 0; i < ORB_NPARAMS_MAX; i++)
     {
         m->known[i] = 0;
         fmpq_init(m->value + i);
         m->text[i] = NULL;
     }
+    m->nextra = 0;
+    for (i = 0; i < ORB_MAX_EXTRA; i++)
+        m->extra[i] = NULL;
     m->V = dup_str(default_V);
     for (i = 0; i < 3; i++)
         m->l[i] = dup_str(default_l[i]);
@@ -42,11 +45,13 @@ void orb_model_clear(orb_model_t m)
 {
     int i;
     free(m->name);
-    for (i = 0; i < ORB_NPARAMS; i++)
+    for (i = 0; i < ORB_NPARAMS_MAX; i++)
     {
         fmpq_clear(m->value + i);
         free(m->text[i]);
     }
+    for (i = 0; i < ORB_MAX_EXTRA; i++)
+        free(m->extra[i]);
     free(m->V);
     for (i = 0; i < 3; i++)
         free(m->l[i]);
@@ -59,12 +64,18 @@ void orb_model_set_copy(orb_model_t dst, const orb_model_t src)
         return;
     free(dst->name);
     dst->name = dup_str(src->name);
-    for (i = 0; i < ORB_NPARAMS; i++)
+    for (i = 0; i < ORB_NPARAMS_MAX; i++)
     {
         dst->known[i] = src->known[i];
         fmpq_set(dst->value + i, src->value + i);
         free(dst->text[i]);
         dst->text[i] = src->text[i] ? dup_str(src->text[i]) : NULL;
+    }
+    dst->nextra = src->nextra;
+    for (i = 0; i < ORB_MAX_EXTRA; i++)
+    {
+        free(dst->extra[i]);
+        dst->extra[i] = src->extra[i] ? dup_str(src->extra[i]) : NULL;
     }
     free(dst->V);
     dst->V = dup_str(src->V);
@@ -75,10 +86,52 @@ void orb_model_set_copy(orb_model_t dst, const orb_model_t src)
     }
 }
 
+slong orb_model_nparams(const orb_model_t m)
+{
+    return ORB_NPARAMS + m->nextra;
+}
+
+const char * orb_model_param_name(const orb_model_t m, slong i)
+{
+    return i < ORB_NPARAMS ? orb_param_names[i] : m->extra[i - ORB_NPARAMS];
+}
+
+slong orb_model_param_find(const orb_model_t m, const char * name)
+{
+    slong i = orb_param_index(name);
+    for (i = i >= 0 ? i : 0; i < orb_model_nparams(m); i++)
+        if (strcmp(orb_model_param_name(m, i), name) == 0)
+            return i;
+    return -1;
+}
+
+int orb_model_declare(orb_model_t m, const char * name, orb_err_t err)
+{
+    size_t k;
+    if (!(isalpha((unsigned char) name[0]) || name[0] == '_'))
+        return orb_err_set(err, "'%s' is not a name", name);
+    for (k = 0; name[k] != '\0'; k++)
+        if (!isalnum((unsigned char) name[k]) && name[k] != '_')
+            return orb_err_set(err, "'%s' is not a name", name);
+    if (orb_param_index(name) >= 0)
+        return orb_err_set(err, "'%s' is one of the 24 parameters; it needs"
+                           " no declaration", name);
+    if (strncmp(name, "gamma", 5) == 0 || strcmp(name, "sigma") == 0)
+        return orb_err_set(err, "'%s' is reserved for the variables of"
+                           " (5)", name);
+    if (orb_model_param_find(m, name) >= 0)
+        return orb_err_set(err, "'%s' is declared twice", name);
+    if (m->nextra >= ORB_MAX_EXTRA)
+        return orb_err_set(err, "more than %d declared parameters",
+                           ORB_MAX_EXTRA);
+    m->extra[m->nextra++] = dup_str(name);
+    return 0;
+}
+
 int orb_model_set(orb_model_t m, const char * name, const char * text,
                   orb_err_t err)
 {
-    int i = orb_param_index(name);
+    slong i = orb_model_param_find(m, name);
     size_t col;
     const char * why;
     fmpq_t x;
@@ -150,16 +203,17 @@ int orb_model_set_list(orb_model_t m, const char * list, orb_err_t err)
     return 0;
 }
 
-/* The names an expression of the model may use. */
-static void allowed_names(const char ** names, size_t * n)
+/* The names an expression of m may use. */
+static void allowed_names(const char ** names, size_t * n,
+                          const orb_model_t m)
 {
-    int i;
-    for (i = 0; i < ORB_NPARAMS; i++)
-        names[i] = orb_param_names[i];
-    names[ORB_NPARAMS] = ORB_GAMMA1;
-    names[ORB_NPARAMS + 1] = ORB_GAMMA2;
-    names[ORB_NPARAMS + 2] = ORB_GAMMA3;
-    *n = ORB_NPARAMS + 3;
+    slong i, np = orb_model_nparams(m);
+    for (i = 0; i < np; i++)
+        names[i] = orb_model_param_name(m, i);
+    names[np] = ORB_GAMMA1;
+    names[np + 1] = ORB_GAMMA2;
+    names[np + 2] = ORB_GAMMA3;
+    *n = np + 3;
 }
 
 /* Sets *deg to the total degree of e in gamma1, gamma2, gamma3 (scaling
@@ -193,22 +247,26 @@ static int gamma_degree(long * deg, const sym_expr e)
     return st;
 }
 
-int orb_model_check_expr(const char * what, const char * text, int affine,
-                      size_t * col, orb_err_t err)
+int orb_model_check_expr(const orb_model_t m, const char * what,
+                         const char * text, int affine, size_t * col,
+                         orb_err_t err)
 {
-    const char * names[ORB_NPARAMS + 3];
+    const char * names[ORB_NPARAMS_MAX + 3];
     size_t n;
     sym_expr e = NULL;
     long deg;
     int st;
 
     *col = 0;
-    allowed_names(names, &n);
+    allowed_names(names, &n, m);
     st = sym_parse_strict(&e, text, names, n);
     if (st != SYM_OK)
     {
         *col = sym_last_error_column();
-        return orb_err_set(err, "%s: %s", what, sym_last_error());
+        return orb_err_set(err, "%s: %s%s", what, sym_last_error(),
+                           strstr(sym_last_error(), "unknown name") != NULL
+                           ? " (a coefficient of its own is declared with"
+                           " 'params = NAME, ...' first)" : "");
     }
     st = gamma_degree(&deg, e);
     sym_free(e);
@@ -226,10 +284,10 @@ int orb_model_validate(const orb_model_t m, orb_err_t err)
     static const char * const lname[3] = { "l1", "l2", "l3" };
     size_t col;
     int i;
-    if (orb_model_check_expr("V", m->V, 0, &col, err))
+    if (orb_model_check_expr(m, "V", m->V, 0, &col, err))
         return 1;
     for (i = 0; i < 3; i++)
-        if (orb_model_check_expr(lname[i], m->l[i], 1, &col, err))
+        if (orb_model_check_expr(m, lname[i], m->l[i], 1, &col, err))
             return 1;
     return 0;
 }
@@ -246,10 +304,10 @@ slong orb_model_known_list(const char ** names, fmpq * vals,
                            const orb_model_t m)
 {
     slong k, n = 0;
-    for (k = 0; k < ORB_NPARAMS; k++)
+    for (k = 0; k < orb_model_nparams(m); k++)
         if (m->known[k])
         {
-            names[n] = orb_param_names[k];
+            names[n] = orb_model_param_name(m, k);
             vals[n] = m->value[k];
             n++;
         }

@@ -14,6 +14,38 @@ static void replace(char ** slot, const char * s)
     memcpy(*slot, s, n);
 }
 
+/* Declares the comma-separated names of value (the line "params =
+   ...", value at column vcol).  Returns 0 or 1 with err set. */
+static int declare_list(orb_model_t m, const char * value, const char * path,
+                        int line, size_t vcol, orb_err_t err)
+{
+    const char * p = value;
+    while (1)
+    {
+        const char * end = strchr(p, ',');
+        size_t n = end ? (size_t) (end - p) : strlen(p), lead = 0;
+        char name[64];
+        orb_err_t sub;
+        while (lead < n && isspace((unsigned char) p[lead]))
+            lead++;
+        while (n > lead && isspace((unsigned char) p[n - 1]))
+            n--;
+        if (n - lead == 0 || n - lead >= sizeof(name))
+            return orb_err_set(err, "%s:%d:%zu: expected a parameter name",
+                               path, line, vcol + (size_t) (p - value)
+                               + lead);
+        memcpy(name, p + lead, n - lead);
+        name[n - lead] = '\0';
+        if (orb_model_declare(m, name, sub))
+            return orb_err_set(err, "%s:%d:%zu: %s", path, line,
+                               vcol + (size_t) (p - value) + lead,
+                               sub->msg);
+        if (end == NULL)
+            return 0;
+        p = end + 1;
+    }
+}
+
 /* Handles one "key = value" line; key and value are trimmed, vcol is the
    1-based column where value starts.  Returns 0 or 1 with err set to
    "path:line:col: reason". */
@@ -37,6 +69,8 @@ static int model_line(orb_model_t m, const char * key, const char * value,
         replace(&m->name, value);
         return 0;
     }
+    if (strcmp(key, "params") == 0)
+        return declare_list(m, value, path, line, vcol, err);
     if (strcmp(key, "V") == 0)
         which = 3;
     else if (strcmp(key, "l1") == 0)
@@ -50,7 +84,7 @@ static int model_line(orb_model_t m, const char * key, const char * value,
         if (value[0] == '\0')
             return orb_err_set(err, "%s:%d:%zu: empty expression", path,
                                line, vcol);
-        if (orb_model_check_expr(key, value, which != 3, &col, sub))
+        if (orb_model_check_expr(m, key, value, which != 3, &col, sub))
         {
             if (col > 0)
                 return orb_err_set(err, "%s:%d:%zu: %s", path, line,
@@ -60,10 +94,10 @@ static int model_line(orb_model_t m, const char * key, const char * value,
         replace(which == 3 ? &m->V : &m->l[which], value);
         return 0;
     }
-    if (orb_param_index(key) < 0)
+    if (orb_model_param_find(m, key) < 0)
         return orb_err_set(err, "%s:%d:%zu: unknown key '%s' (expected"
-               " model, V, l1, l2, l3 or a parameter name)", path, line,
-               kcol, key);
+               " model, params, V, l1, l2, l3 or a parameter name)", path,
+               line, kcol, key);
     if (orb_model_set(m, key, value, sub))
     {
         const char * c = strstr(sub->msg, "column ");

@@ -11,17 +11,18 @@ static int to_gamma_poly(fmpq_mpoly_t p, const orb_model_t m,
                          const fmpq_mpoly_ctx_t ctx, orb_err_t err)
 {
     static const char * const g[3] = { ORB_GAMMA1, ORB_GAMMA2, ORB_GAMMA3 };
-    sym_expr vars[ORB_NPARAMS], vals[ORB_NPARAMS], gv[3], e;
+    sym_expr vars[ORB_NPARAMS_MAX], vals[ORB_NPARAMS_MAX], gv[3], e;
     size_t n = 0, i, nnames;
     char ** names;
-    int k, st, bad = 0;
+    slong k;
+    int st, bad = 0;
     xb_t b;
 
     xb_init(b);
-    for (k = 0; k < ORB_NPARAMS; k++)
+    for (k = 0; k < orb_model_nparams(m); k++)
         if (m->known[k])
         {
-            vars[n] = xb_sym(b, orb_param_names[k]);
+            vars[n] = xb_sym(b, orb_model_param_name(m, k));
             vals[n] = NULL;
             if (sym_set_fmpq(vals + n, m->value + k) != SYM_OK)
                 b->status = SYM_ERR_OTHER;
@@ -41,7 +42,7 @@ static int to_gamma_poly(fmpq_mpoly_t p, const orb_model_t m,
     if (sym_symbols(&names, &nnames, e) == SYM_OK)
     {
         for (i = 0; i < nnames && !bad; i++)
-            if (orb_param_index(names[i]) >= 0)
+            if (orb_model_param_find(m, names[i]) >= 0)
                 bad = orb_err_set(err, "%s needs a value for parameter %s",
                                   what, names[i]);
         sym_names_free(names, nnames);

@@ -73,12 +73,20 @@ int orb_parse_rational(fmpq_t x, const char * text, size_t * col,
 #define ORB_GAMMA2 "gamma2"
 #define ORB_GAMMA3 "gamma3"
 
+/* A model may declare up to ORB_MAX_EXTRA parameters of its own (`params
+   = a, b` in a model file) for the coefficients of V and l; they follow
+   the 24 in the index space of known[], value[], text[]. */
+#define ORB_MAX_EXTRA 64
+#define ORB_NPARAMS_MAX (ORB_NPARAMS + ORB_MAX_EXTRA)
+
 typedef struct
 {
     char * name;                    /* "fluid" by default */
-    int known[ORB_NPARAMS];         /* 1 if the parameter has a value */
-    fmpq value[ORB_NPARAMS];        /* its exact value when known */
-    char * text[ORB_NPARAMS];       /* the value as given, or NULL */
+    int known[ORB_NPARAMS_MAX];     /* 1 if the parameter has a value */
+    fmpq value[ORB_NPARAMS_MAX];    /* its exact value when known */
+    char * text[ORB_NPARAMS_MAX];   /* the value as given, or NULL */
+    slong nextra;                   /* declared parameters, indices */
+    char * extra[ORB_MAX_EXTRA];    /* ORB_NPARAMS + 0 .. nextra - 1 */
     char * V;                       /* potential, polynomial in gamma */
     char * l[3];                    /* l(gamma), affine in gamma */
 }
@@ -93,12 +101,23 @@ void orb_model_clear(orb_model_t m);
 /* Sets dst to a copy of src (both initialised). */
 void orb_model_set_copy(orb_model_t dst, const orb_model_t src);
 
+/* The number of parameters of m (the 24 and its declared ones). */
+slong orb_model_nparams(const orb_model_t m);
+/* The name of parameter i of m (i < orb_model_nparams(m)). */
+const char * orb_model_param_name(const orb_model_t m, slong i);
+/* The index of the parameter of m called name (one of the 24 or a
+   declared one), or -1. */
+slong orb_model_param_find(const orb_model_t m, const char * name);
+/* Declares name as a parameter of m.  Returns 0, or 1 with err set (not
+   a name, one of the 24, gamma1..3, declared twice, too many). */
+int orb_model_declare(orb_model_t m, const char * name, orb_err_t err);
+
 /* Gives parameter name the value text.  Returns 0, or 1 with err set
    (unknown name, malformed number). */
 int orb_model_set(orb_model_t m, const char * name, const char * text,
                   orb_err_t err);
-/* Writes to names[] and vals[] (room for ORB_NPARAMS each) the parameters
-   of m that have a value, in the order of orb_param_names; vals[i] are
+/* Writes to names[] and vals[] (room for ORB_NPARAMS_MAX each) the
+   parameters of m that have a value, in the order of their indices; vals[i] are
    shallow copies of m's values, to be read only and while m lives.
    Returns their number. */
 slong orb_model_known_list(const char ** names, fmpq * vals,
@@ -113,12 +132,14 @@ int orb_model_read_file(orb_model_t m, const char * path, orb_err_t err);
    known names only.  Returns 0 or 1 with err set. */
 int orb_model_validate(const orb_model_t m, orb_err_t err);
 
-/* Checks one expression of a model, called what in messages: a polynomial
-   in gamma (affine when affine is nonzero) over known names.  Returns 0,
+/* Checks one expression of the model m, called what in messages: a
+   polynomial in gamma (affine when affine is nonzero) over the names of
+   m's parameters.  Returns 0,
    or 1 with err set and *col the 1-based column of a syntax error in text
    (0 when the problem has no column). */
-int orb_model_check_expr(const char * what, const char * text, int affine,
-                         size_t * col, orb_err_t err);
+int orb_model_check_expr(const orb_model_t m, const char * what,
+                         const char * text, int affine, size_t * col,
+                         orb_err_t err);
 
 /* Sets *res to the symbol of parameter i, or to its value if known and
    use_values is nonzero. */

@@ -112,13 +112,13 @@ void orb_orbital_clear(orb_orbital_t eq)
 /* Substitutes the known parameter values of m into *e. */
 static void set_known(xb_t b, sym_expr * e, const orb_model_t m)
 {
-    sym_expr vars[ORB_NPARAMS], vals[ORB_NPARAMS];
+    sym_expr vars[ORB_NPARAMS_MAX], vals[ORB_NPARAMS_MAX];
     size_t n = 0, i;
-    int p;
-    for (p = 0; p < ORB_NPARAMS; p++)
+    slong p;
+    for (p = 0; p < orb_model_nparams(m); p++)
         if (m->known[p])
         {
-            vars[n] = xb_sym(b, orb_param_names[p]);
+            vars[n] = xb_sym(b, orb_model_param_name(m, p));
             vals[n] = NULL;
             if (b->status == SYM_OK
                 && sym_set_fmpq(vals + n, m->value + p) != SYM_OK)

@@ -188,6 +188,22 @@ for an in 'gamma3 = c' 'gamma3 = c0 + c1*gamma1'; do
     else fail "l + w x gamma derives the system of (10) ($an)"; fi
 done
 
+# a coefficient of the model's own (params = q, doc/models.md)
+expect_status 0 "solve, a model with a declared parameter" \
+    "$tool" solve --ansatz 'gamma3 = c' --model tests/data/declared.model \
+    --set A=1,B=1,C=17/10
+expect_text "unknowns; complete:" "declared parameter: solved completely"
+expect_text "the direct route from (1): all its equations vanish (exact)" \
+    "declared parameter: the direct route agrees"
+expect_text "genuine" "declared parameter: a genuine branch, (1) integrated with q's value"
+expect_status 2 "certify refuses a model with declared parameters" \
+    "$tool" certify --model tests/data/declared.model --fix A=1,B=1,C=17/10 \
+    --ansatz 'gamma3 = 1/3' --branch 0 --set k3=1 --digits 30 \
+    -o "$tmp/declared.json"
+expect_text "covers models in the 24 parameters only" "certify: declared parameters message"
+if [ -e "$tmp/declared.json" ]; then fail "certify refusal left no file"
+else pass "certify refusal left no file"; fi
+
 # the branches of gamma3 = c
 expect_status 0 "solve, A = B = 1, C = 17/10, c = 1/3" \
     "$tool" solve --ansatz 'gamma3 = 1/3' --set A=1,B=1,C=17/10

@@ -21,6 +21,7 @@
 #include "direct.h"
 #include "testutil.h"
 #include "testorbit.h"
+#include "testderive.h"
 
 static void check_reduce(flint_rand_t st)
 {
@@ -91,24 +92,6 @@ static void check_reduce(flint_rand_t st)
     fmpq_clear(zero);
 }
 
-/* Reads the model file with set applied and derives text into d. */
-static void derive(orb_derived_t d, orb_model_t m, const char * file,
-                   const char * set, const char * text)
-{
-    orb_ansatz_t a;
-    orb_err_t err;
-    orb_ansatz_init(a);
-    TEST_ASSERT(orb_ansatz_parse_poly(a, text, err) == 0, "%s: %s", text,
-                err->msg);
-    TEST_ASSERT(orb_model_read_file(m, file, err) == 0, "%s", err->msg);
-    TEST_ASSERT(orb_ansatz_set_list(a, m, set, err) == 0, "%s", err->msg);
-    TEST_ASSERT(orb_ansatz_bind(a, m, err) == 0, "%s", err->msg);
-    TEST_ASSERT(a->rational == (strchr(text, '/') != NULL), "%s: rational"
-                " flag", text);
-    TEST_ASSERT(orb_derive(d, m, a, 0, err) == 0, "%s: %s", text, err->msg);
-    orb_ansatz_clear(a);
-}
-
 /* The numerical layer on an unreduced quotient equals the polynomial. */
 static void check_curve(orb_rand_t r)
 {
@@ -121,7 +104,7 @@ static void check_curve(orb_rand_t r)
     fmpq * vals;
 
     orb_model_init(m);
-    derive(d, m, file, "A=1,B=1,C=1", "gamma3 = c0 + c1*gamma1");
+    test_derive(d, m, file, "A=1,B=1,C=1", "gamma3 = c0 + c1*gamma1");
     orb_solve_result_init(res, d->sys);
     TEST_ASSERT(orb_solve(res, d->sys, NULL) == ORB_SOLVE_COMPLETE,
                 "incomplete");
@@ -214,14 +197,16 @@ static void check_solve(orb_rand_t r)
     orb_derived_t d;
     orb_polysys_t D;
     orb_solve_result_t res;
-    const char * kn[ORB_NPARAMS];
-    fmpq kv[ORB_NPARAMS];
+    const char * kn[ORB_NPARAMS_MAX];
+    fmpq kv[ORB_NPARAMS_MAX];
     char msg[256];
     slong i, nk, dv, ngen = 0, nnoarc = 0;
     fmpq_mpoly_t x;
 
     orb_model_init(m);
-    derive(d, m, file, "A=1,B=1,C=17/10", "gamma3 = c0/(1 + d*gamma1)");
+    test_derive(d, m, file, "A=1,B=1,C=17/10",
+                "gamma3 = c0/(1 + d*gamma1)");
+    TEST_ASSERT(orb_derived_rational(d), "not read as a quotient");
     nk = orb_model_known_list(kn, kv, m);
     TEST_ASSERT(vfy_direct_orbit(D, d->sys->nvars,
                                  (const char * const *) d->sys->names, m->V,

@@ -21,6 +21,7 @@
 #include "classify.h"
 #include "testutil.h"
 #include "testorbit.h"
+#include "testderive.h"
 
 static void check_reduce(flint_rand_t st)
 {
@@ -68,26 +69,6 @@ static void check_reduce(flint_rand_t st)
     fmpq_clear(zero);
 }
 
-/* Derives text for the model (file or NULL) with set applied. */
-static void derive(orb_derived_t d, const char * file, const char * set,
-                   const char * text)
-{
-    orb_model_t m;
-    orb_ansatz_t a;
-    orb_err_t err;
-    orb_model_init(m);
-    orb_ansatz_init(a);
-    TEST_ASSERT(orb_ansatz_parse_poly(a, text, err) == 0, "%s: %s", text,
-                err->msg);
-    TEST_ASSERT(file == NULL || orb_model_read_file(m, file, err) == 0,
-                "%s", err->msg);
-    TEST_ASSERT(orb_ansatz_set_list(a, m, set, err) == 0, "%s", err->msg);
-    TEST_ASSERT(orb_ansatz_bind(a, m, err) == 0, "%s", err->msg);
-    TEST_ASSERT(orb_derive(d, m, a, 0, err) == 0, "%s: %s", text, err->msg);
-    orb_ansatz_clear(a);
-    orb_model_clear(m);
-}
-
 static int cmp_str(const void * x, const void * y)
 {
     return strcmp(*(char * const *) x, *(char * const *) y);
@@ -123,8 +104,8 @@ static void check_special(const char * file, const char * set,
              cval ? ",c0=" : "", cval ? cval : "");
     snprintf(setc, sizeof(setc), "%s%s%s", set, cval ? ",c=" : "",
              cval ? cval : "");
-    derive(d1, file, set1, "gamma3 = c0 + c1*gamma1");
-    derive(dc, file, setc, "gamma3 = c");
+    test_derive(d1, NULL, file, set1, "gamma3 = c0 + c1*gamma1");
+    test_derive(dc, NULL, file, setc, "gamma3 = c");
     n = dc->sys->nvars;
     TEST_ASSERT(d1->sys->nvars == n && (cval != NULL
                 || (strcmp(d1->sys->names[n - 1], "c0") == 0
@@ -188,7 +169,7 @@ static void check_motions(orb_rand_t r)
     slong i, c1, nchecked = 0, nbranch = 0;
     fmpq * vals;
 
-    derive(d, file, "A=1,B=1,C=1", "gamma3 = c0 + c1*gamma1");
+    test_derive(d, NULL, file, "A=1,B=1,C=1", "gamma3 = c0 + c1*gamma1");
     orb_model_init(m);
     TEST_ASSERT(orb_model_read_file(m, file, err) == 0
                 && orb_model_set_list(m, "A=1,B=1,C=1", err) == 0, "model");
@@ -278,8 +259,9 @@ static void check_turned(orb_rand_t r)
     fmpq_t co, si, x, y;
     const char * pair[3][2] = { { "s1", "s3" }, { "k1", "k3" }, { NULL } };
 
-    derive(dc, file, "A=1,B=1,C=1", "gamma3 = c");
-    derive(d1, file, "A=1,B=1,C=1", "gamma3 = c0 + c1*gamma1");
+    test_derive(dc, NULL, file, "A=1,B=1,C=1", "gamma3 = c");
+    test_derive(d1, NULL, file, "A=1,B=1,C=1",
+                "gamma3 = c0 + c1*gamma1");
     orb_solve_result_init(res, dc->sys);
     TEST_ASSERT(orb_solve(res, dc->sys, NULL) == ORB_SOLVE_COMPLETE, "inc");
     v = _fmpq_vec_init(dc->sys->nvars);
@@ -411,7 +393,8 @@ int main(void)
            first appearance */
         orb_derived_t d;
         slong n;
-        derive(d, "data/models/heavy-gyrostat.model", "A=1,B=1,C=1",
+        test_derive(d, NULL, "data/models/heavy-gyrostat.model",
+                    "A=1,B=1,C=1",
                "gamma3 = b*gamma1 + a");
         n = d->sys->nvars;
         TEST_ASSERT(n == d->nmodel + 2 && strcmp(d->sys->names[n - 2], "b")

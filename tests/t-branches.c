@@ -24,8 +24,8 @@ static int check_spec(const char * set, orb_rand_t r, slong * ngenuine)
     orb_derived_t d;
     orb_polysys_t D;
     orb_solve_result_t res;
-    const char * kn[ORB_NPARAMS];
-    fmpq kv[ORB_NPARAMS];
+    const char * kn[ORB_NPARAMS_MAX];
+    fmpq kv[ORB_NPARAMS_MAX];
     char msg[256];
     slong nk, i, k;
 

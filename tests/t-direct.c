@@ -86,8 +86,8 @@ static void compare(const char * set)
     orb_err_t err;
     orb_derived_t d;
     orb_polysys_t S;
-    const char * kn[ORB_NPARAMS];
-    fmpq kv[ORB_NPARAMS];
+    const char * kn[ORB_NPARAMS_MAX];
+    fmpq kv[ORB_NPARAMS_MAX];
     slong nk;
     char msg[256];
     fmpq_t f1, f2, h1, h2;
@@ -154,8 +154,8 @@ static void plane(const char * file, const char * set, orb_rand_t rs)
     orb_derived_t d;
     orb_polysys_t D;
     orb_solve_result_t r1;
-    const char * kn[ORB_NPARAMS];
-    fmpq kv[ORB_NPARAMS];
+    const char * kn[ORB_NPARAMS_MAX];
+    fmpq kv[ORB_NPARAMS_MAX];
     char msg[256];
     slong nk, k, i, npts = 0, hi;
     fmpq * vals;

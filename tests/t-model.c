@@ -106,6 +106,60 @@ int main(void)
     expect_file_error("b.model", "\n\n   A 1\n", "3:4: expected 'key = value'");
     expect_file_error("c.model", "Q = 1\n", "1:1: unknown key 'Q'");
     expect_file_error("d.model", "V = s1*gamma1 + * gamma2\n", "1:");
+    /* declared parameters (params = ...) */
+    expect_file_error("e.model", "V = q*gamma3\n", "1:5: V: parse error");
+    expect_file_error("f.model", "params = q, s1\n", "1:13: 's1' is one of"
+                      " the 24 parameters");
+    expect_file_error("g.model", "params = q, q\n", "1:13: 'q' is declared"
+                      " twice");
+    expect_file_error("h.model", "params = q,\n", "1:12: expected a"
+                      " parameter name");
+    expect_file_error("i.model", "params = 2q\n", "1:10: '2q' is not a"
+                      " name");
+    expect_file_error("j.model", "params = gamma4\n", "1:10: 'gamma4' is"
+                      " reserved");
+    expect_file_error("k.model", "params = q\nq = 1/0\n", "2:7: value of q,"
+                      " column 3: zero denominator");
+    expect_file_error("l.model", "r = 1\nparams = r\n", "1:1: unknown key"
+                      " 'r'");
+    {
+        vfy_system_t sys;
+        orb_model_init(m);
+        path = write_file("decl.model", "model = decl\nparams = a4, b\n"
+                          "V = s3*gamma3 + a4*gamma3^4\nl1 = 0\nl2 = 0\n"
+                          "l3 = b*gamma1\n"
+                          "a4 = 1/3\n");
+        TEST_ASSERT(orb_model_read_file(m, path, err) == 0, "%s", err->msg);
+        TEST_ASSERT(orb_model_nparams(m) == ORB_NPARAMS + 2
+                    && strcmp(orb_model_param_name(m, ORB_NPARAMS + 1), "b")
+                    == 0 && orb_model_param_find(m, "a4") == ORB_NPARAMS
+                    && orb_model_param_find(m, "s3") == ORB_P_S3
+                    && orb_model_param_find(m, "a") < 0, "declared names");
+        fmpq_set_si(q, 1, 3);
+        TEST_ASSERT(m->known[ORB_NPARAMS]
+                    && fmpq_equal(m->value + ORB_NPARAMS, q), "a4 = 1/3");
+        TEST_ASSERT(orb_model_set_list(m, "A=1,B=1,C=2,s3=1/2,b=3/4", err)
+                    == 0, "%s", err->msg);
+        vfy_system_init(sys);
+        TEST_ASSERT(orb_model_get_system(sys, m, err) == 0, "%s", err->msg);
+        fmpq_set_si(q, 3, 4);
+        TEST_ASSERT(fmpq_equal(&sys->L[2][0], q), "L31 = b");
+        TEST_ASSERT(sys->nterms == 2, "V has %ld terms", (long) sys->nterms);
+        vfy_system_clear(sys);
+        orb_model_init(c);
+        orb_model_set_copy(c, m);
+        TEST_ASSERT(c->nextra == 2 && strcmp(c->extra[0], "a4") == 0
+                    && c->known[ORB_NPARAMS + 1], "copy");
+        m->known[ORB_NPARAMS + 1] = 0;
+        vfy_system_init(sys);
+        TEST_ASSERT(orb_model_get_system(sys, m, err) != 0
+                    && strstr(err->msg, "value for parameter b") != NULL,
+                    "b missing: %s", err->msg);
+        vfy_system_clear(sys);
+        orb_model_clear(c);
+        orb_model_clear(m);
+        unlink(path);
+    }
     expect_file_error("e.model", "V = s1*gamma1 + x\n", "1:");
     expect_file_error("f.model", "V = 1/gamma1\n",
                       "1: V is not a polynomial");
