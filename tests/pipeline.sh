@@ -196,6 +196,11 @@ expect_text "unknowns; complete:" "declared parameter: solved completely"
 expect_text "the direct route from (1): all its equations vanish (exact)" \
     "declared parameter: the direct route agrees"
 expect_text "genuine" "declared parameter: a genuine branch, (1) integrated with q's value"
+expect_status 0 "solve, the shipped axisymmetric quartic model" \
+    "$tool" solve --ansatz 'gamma3 = c' \
+    --model data/models/axisymmetric-quartic.model --set A=1,B=1,C=17/10
+expect_text "complete: 3 branches" "axisymmetric quartic: three branches"
+expect_text "+ 14/17*b4*c^8" "axisymmetric quartic: h depends on the quartic coefficient"
 expect_status 2 "certify refuses a model with declared parameters" \
     "$tool" certify --model tests/data/declared.model --fix A=1,B=1,C=17/10 \
     --ansatz 'gamma3 = 1/3' --branch 0 --set k3=1 --digits 30 \
