@@ -1,4 +1,6 @@
 /* branch_find.c: a branch by id, and its free values (branch_find.h). */
+#define _GNU_SOURCE
+#include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
@@ -10,15 +12,22 @@ int orb_branch_find(orb_model_t m, orb_derived_t d, orb_solve_result_t res,
                     const char * job)
 {
     orb_err_t err;
+    orb_ansatz_t a;
     slong j;
 
     err->msg[0] = '\0';
     *b = NULL;
     orb_model_init(m);
-    if (cli_model(m, file, fix) || orb_ansatz_parse(m, ansatz, err))
+    orb_ansatz_init(a);
+    /* any ansatz of derive: its constants may be fixed like parameters */
+    if (orb_ansatz_parse_poly(a, ansatz != NULL ? ansatz : "gamma3 = c", err)
+        || cli_model(m, file, NULL)
+        || (fix != NULL && orb_ansatz_set_list(a, m, fix, err))
+        || orb_ansatz_bind(a, m, err))
     {
         if (err->msg[0])
             fprintf(stderr, "orbital: %s\n", err->msg);
+        orb_ansatz_clear(a);
         orb_model_clear(m);
         return 2;
     }
@@ -29,15 +38,18 @@ int orb_branch_find(orb_model_t m, orb_derived_t d, orb_solve_result_t res,
                 " (%s%s): %s covers models in the 24 parameters only; use"
                 " derive, solve or explore\n", file ? file : "the model",
                 m->name, m->extra[0], m->nextra > 1 ? ", ..." : "", job);
+        orb_ansatz_clear(a);
         orb_model_clear(m);
         return 2;
     }
-    if (orb_derive_circle(d, m, 0, err))
+    if (orb_derive(d, m, a, 0, err))
     {
         fprintf(stderr, "orbital: %s\n", err->msg);
+        orb_ansatz_clear(a);
         orb_model_clear(m);
         return 1;
     }
+    orb_ansatz_clear(a);
     orb_solve_result_init(res, d->sys);
     orb_solve(res, d->sys, NULL);
     for (j = 0; j < res->len && *b == NULL; j++)
@@ -55,6 +67,66 @@ int orb_branch_find(orb_model_t m, orb_derived_t d, orb_solve_result_t res,
     return 0;
 }
 
+/* Splits list into the items that name an unknown of S that is not a
+   model parameter (an ansatz constant: read into vals, given) and the
+   others (copied to rest, for the model's reader).  Returns 0, or 1 after
+   printing a malformed value. */
+static int constant_items(fmpq * vals, int * given, char * rest,
+                          const char * list, const orb_polysys_t S,
+                          const char * job)
+{
+    const char * p = list;
+    size_t nr = 0;
+    rest[0] = '\0';
+    while (*p != '\0')
+    {
+        const char * end = strchr(p, ',');
+        size_t n = end ? (size_t) (end - p) : strlen(p), k = 0, kl;
+        const char * eq = memchr(p, '=', n);
+        char key[64];
+        slong i = -1;
+        if (eq != NULL)
+        {
+            while (p + k < eq && isspace((unsigned char) p[k]))
+                k++;
+            kl = (size_t) (eq - p) - k;
+            while (kl > 0 && isspace((unsigned char) p[k + kl - 1]))
+                kl--;
+            if (kl < sizeof(key))
+            {
+                memcpy(key, p + k, kl);
+                key[kl] = '\0';
+                if (orb_param_index(key) < 0)
+                    i = orb_polysys_var(S, key);
+            }
+        }
+        if (i >= 0)
+        {
+            char * v = strndup(eq + 1, n - (size_t) (eq + 1 - p));
+            size_t col;
+            const char * why;
+            int bad = orb_parse_rational(vals + i, v, &col, &why);
+            if (bad)
+                fprintf(stderr, "orbital: %s: value of %s, column %zu: %s in"
+                        " '%s'\n", job, key, col + 1, why, v);
+            free(v);
+            if (bad)
+                return 1;
+            given[i] = 1;
+        }
+        else
+        {
+            if (nr > 0)
+                rest[nr++] = ',';
+            memcpy(rest + nr, p, n);
+            nr += n;
+            rest[nr] = '\0';
+        }
+        p = end ? end + 1 : p + n;
+    }
+    return 0;
+}
+
 int orb_branch_values(fmpq * vals, int * given, const char * list,
                       const orb_polysys_t S, const orb_branch_t b,
                       const char * job)
@@ -63,13 +135,21 @@ int orb_branch_values(fmpq * vals, int * given, const char * list,
     orb_err_t err;
     slong i;
     int k, bad = 0;
+    char * rest = malloc(strlen(list) + 1);
+    if (constant_items(vals, given, rest, list, S, job))
+    {
+        free(rest);
+        return 1;
+    }
     orb_model_init(tmp);
-    if (orb_model_set_list(tmp, list, err))
+    if (orb_model_set_list(tmp, rest, err))
     {
         fprintf(stderr, "orbital: %s\n", err->msg);
         orb_model_clear(tmp);
+        free(rest);
         return 1;
     }
+    free(rest);
     for (k = 0; k < ORB_NPARAMS && !bad; k++)
     {
         if (!tmp->known[k])

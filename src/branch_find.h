@@ -1,6 +1,7 @@
 /*
-    branch_find.h: a branch of the gamma3 = c system found by its id, and
-    values for its free unknowns, as the eval and certify jobs take them.
+    branch_find.h: a branch of the system of an ansatz (gamma3 = c by
+    default) found by its id, and values for its free unknowns, as the
+    eval and certify jobs take them.
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
@@ -14,8 +15,9 @@
 extern "C" {
 #endif
 
-/* Sets m from --model FILE and --fix LIST (either may be NULL) and the
-   ansatz text, derives d (generic system), solves it into res and sets *b
+/* Sets m from --model FILE and --fix LIST (either may be NULL; LIST may
+   also give ansatz constants) and the ansatz text (NULL: gamma3 = c; any
+   ansatz of orb_ansatz_parse_poly), derives d (generic system), solves it into res and sets *b
    to the branch of res with the given id.  A return value of 0 guarantees
    that m, d and res are initialised (clear them) and *b points into res;
    otherwise a message prefixed by job was printed, nothing is left to
@@ -26,7 +28,8 @@ int orb_branch_find(orb_model_t m, orb_derived_t d, orb_solve_result_t res,
                     const char * fix, const char * ansatz, const char * id,
                     const char * job);
 
-/* Parses "NAME=VALUE,..." (list) into values of the unknowns of S and
+/* Parses "NAME=VALUE,..." (list; NAME a parameter or an ansatz constant)
+   into values of the unknowns of S and
    checks that every free unknown of b got one.  A return value of 0
    guarantees that vals[i] holds the given value of every free unknown i
    and given[i] = 1 exactly for those; otherwise the problem (unknown or

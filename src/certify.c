@@ -27,6 +27,7 @@ void orb_cert_init(orb_cert_t c)
     memset(c, 0, sizeof(*c));
     for (k = 0; k < ORB_CERT_NSTMT; k++)
     {
+        c->title[k] = orb_cert_titles[k];
         c->st[k].status = ORB_CERT_NOTPROVEN;
         snprintf(c->st[k].reason, sizeof(c->st[k].reason),
                  "not proven: not implemented");
@@ -494,6 +495,26 @@ int orb_certify(orb_cert_t c, const orb_model_t m, const orb_derived_t d,
     double t0 = now_ms();
     c->prec = c->in.prec > 0 ? c->in.prec : orb_cert_prec(c->in.digits);
     orb_cert_stmt_system(c, d, b);
+    if (!orb_derived_is_circle(d))
+    {
+        /* another orbit: statements 2 and 3 as on the circle, then those
+           of certify_curve.c; boxes are for the circle only */
+        if (c->box != NULL)
+        {
+            slong k;
+            for (k = 1; k < ORB_CERT_NSTMT; k++)
+                snprintf(c->st[k].reason, sizeof(c->st[k].reason), "not"
+                         " proven: a box is certified on the circle gamma3 ="
+                         " c only");
+            c->ms = now_ms() - t0;
+            return 0;
+        }
+        orb_cert_stmt_equations(c, d);
+        orb_cert_stmt_nonzero(c, d, b);
+        orb_cert_curve_statements(c, m, d);
+        c->ms = now_ms() - t0;
+        return 0;
+    }
     if (c->box != NULL)
     {
         orb_cert_box_prepare(c, d, b);

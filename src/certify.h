@@ -1,6 +1,7 @@
 /*
     certify.h: certified parameter sets of a branch of the gamma3 = c
-    system, in arbitrary precision, with a certificate (doc/certificate.md)
+    system (and, statements 4 to 6 in certify_curve.c, of any other
+    ansatz), in arbitrary precision, with a certificate (doc/certificate.md)
     that orbital recheck verifies by a second path.
 
     Six statements are decided at an exact rational point of the branch:
@@ -109,6 +110,9 @@ typedef struct
     int point_ok;           /* 0: dependents undefined (a den vanishes) */
     char point_why[256];    /* why, when point_ok = 0 */
     orb_cert_stmt_struct st[ORB_CERT_NSTMT];
+    const char * title[ORB_CERT_NSTMT];  /* orb_cert_titles, or for an
+                                   orbit other than the circle those of
+                                   certify_curve.c for 4 to 6 */
     double ms;
     /* found by statement 4, used by 5 and 6 */
     int motion;             /* 1 if a motion interval was proven */
@@ -164,6 +168,13 @@ int orb_cert_point(orb_cert_t c, const orb_branch_t b, const orb_derived_t d,
    guarantees every statement has a status and reason. */
 int orb_certify(orb_cert_t c, const orb_model_t m, const orb_derived_t d,
                 const orb_branch_t b);
+
+/* Statements 4 to 6 (and their titles) on an orbit other than the
+   circle (certify_curve.c): a real motion proven at a dyadic gamma1 by
+   balls, the period not computed, the direct route from (1) exact at the
+   point (for gamma3 = g(gamma1)).  Reads the ansatz from c->in. */
+void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
+                               const orb_derived_t d);
 
 /* Statements, each setting c->st[k] (certify*.c). */
 void orb_cert_stmt_system(orb_cert_t c, const orb_derived_t d,

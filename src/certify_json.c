@@ -108,7 +108,7 @@ void orb_cert_fprint_json(FILE * fp, const orb_cert_t c)
         const orb_cert_stmt_struct * st = c->st + k;
         fprintf(fp, "    {\n      \"id\": %ld,\n      \"title\": ",
                 (long) k + 1);
-        cli_json_str(fp, orb_cert_titles[k]);
+        cli_json_str(fp, c->title[k]);
         fprintf(fp, ",\n      \"status\": \"%s\",\n      \"reason\": ",
                 orb_cert_status_names[st->status]);
         cli_json_str(fp, st->reason);
@@ -188,7 +188,7 @@ void orb_cert_fprint_text(FILE * fp, const orb_cert_t c)
     {
         const orb_cert_stmt_struct * st = c->st + k;
         fprintf(fp, "  %ld. %s: %s\n     %s\n", (long) k + 1,
-                orb_cert_titles[k], orb_cert_status_names[st->status],
+                c->title[k], orb_cert_status_names[st->status],
                 st->reason);
         if (k == 4)
             for (i = 0; i < st->nballs; i++)

@@ -151,6 +151,12 @@ int orb_cmd_certify(int argc, char ** argv)
     if (orb_cert_values(c, vals, given, c->in.set, d->sys, b, "certify")
         || orb_cert_point(c, b, d, vals, "certify"))
         bad = 2;
+    else if (c->box != NULL && !orb_derived_is_circle(d))
+    {
+        fprintf(stderr, "orbital: certify: --set: a box (intervals) is"
+                " certified on the circle gamma3 = c only; give numbers\n");
+        bad = 2;
+    }
     if (!bad)
     {
         orb_certify(c, m, d, b);
@@ -161,7 +167,7 @@ int orb_cmd_certify(int argc, char ** argv)
             if (c->st[k].status == ORB_CERT_DISPROVEN)
             {
                 fprintf(stderr, "orbital: certify: refused: statement %d"
-                        " (%s) is %s\n", k + 1, orb_cert_titles[k],
+                        " (%s) is %s\n", k + 1, c->title[k],
                         c->st[k].reason);
                 bad = 1;
             }

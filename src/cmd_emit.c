@@ -54,13 +54,24 @@ static int read_cert(orb_cert_t c, const char ** hash,
     for (k = 3; k < 5; k++)
     {
         const vfy_json_struct * e = sts->kids + k,
-            * st = vfy_json_get(e, "status"), * re = vfy_json_get(e, "reason");
+            * st = vfy_json_get(e, "status"), * re = vfy_json_get(e, "reason"),
+            * ti = vfy_json_get(e, "title");
         if (st == NULL || st->type != VFY_JSON_STRING)
             return problem(path, e->line, "a statement without a status", 2);
+        if (ti != NULL && ti->type == VFY_JSON_STRING
+            && strcmp(ti->str, orb_cert_titles[k]) != 0)
+        {
+            snprintf(msg, sizeof(msg), "refused: the closed-form time"
+                     " solution is for the circle gamma3 = c; this"
+                     " certificate is of %.300s (statement %d: %.200s)",
+                     c->in.ansatz ? c->in.ansatz : "another orbit", k + 1,
+                     ti->str);
+            return problem(path, ti->line, msg, 2);
+        }
         if (strcmp(st->str, "proven") != 0)
         {
             snprintf(msg, sizeof(msg), "refused: statement %d (%s) is %s in"
-                     " the certificate: %.400s", k + 1, orb_cert_titles[k],
+                     " the certificate: %.400s", k + 1, c->title[k],
                      st->str, re && re->str ? re->str : "");
             return problem(path, st->line, msg, 1);
         }
@@ -93,6 +104,17 @@ int orb_emit_load(orb_timesol_t ts, orb_emit_info_t info, const char * path,
         bad = 2;
         goto out;
     }
+    if (!orb_derived_is_circle(d))
+    {
+        fprintf(stderr, "orbital: emit: %s: the closed-form time solution"
+                " is for the circle gamma3 = c; this certificate is of %s\n",
+                path, c->in.ansatz ? c->in.ansatz : "gamma3 = c");
+        orb_solve_result_clear(res);
+        orb_derived_clear(d);
+        orb_model_clear(m);
+        bad = 2;
+        goto out;
+    }
     vals = _fmpq_vec_init(d->sys->nvars + 1);
     given = calloc(d->sys->nvars + 1, sizeof(int));
     if (orb_branch_values(vals, given, c->in.set, d->sys, b, "emit")
@@ -109,7 +131,7 @@ int orb_emit_load(orb_timesol_t ts, orb_emit_info_t info, const char * path,
             {
                 snprintf(msg, sizeof(msg), "refused: statement %d (%s) is"
                          " not proven when re-derived: %.400s", k + 1,
-                         orb_cert_titles[k], c->st[k].reason);
+                         c->title[k], c->st[k].reason);
                 bad = problem(path, j.line, msg, 1);
             }
     }

@@ -187,6 +187,9 @@ void orb_derived_clear(orb_derived_t d);
 /* Returns 1 if d is a rational ansatz gamma3 = g/g_den (g_den of positive
    degree in gamma1), else 0. */
 int orb_derived_rational(const orb_derived_t d);
+/* Returns 1 if the orbit of d is a circle gamma3 = c (c a constant or an
+   unknown), else 0. */
+int orb_derived_is_circle(const orb_derived_t d);
 
 /* The derivation of gamma3^2 = g (doc/ansatz.md), called by orb_derive
    for a square ansatz.  Returns 0, or 1 with err set. */

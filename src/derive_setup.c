@@ -49,6 +49,11 @@ int orb_derived_rational(const orb_derived_t d)
     return !fmpq_mpoly_is_one(d->g_den, d->full_ctx);
 }
 
+int orb_derived_is_circle(const orb_derived_t d)
+{
+    return d->g_deg == 0 && !d->square && !orb_derived_rational(d);
+}
+
 /* Sets occurs[i] to 1 for the parameters that occur in V or l of m. */
 static void occurring(int * occurs, const orb_model_t m)
 {

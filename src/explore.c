@@ -117,6 +117,8 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
         orb_cert_init(c);
         c->in.digits = o->digits;
         c->in.branch = b->id;
+        c->in.ansatz = o->ansatz;   /* statement 6 of another orbit */
+        c->in.fix = o->set;
         if (orb_cert_point(c, b, d, vals, "explore") == 0)
         {
             orb_certify(c, m, d, b);
@@ -270,12 +272,16 @@ int orb_explore_run(orb_explore_t x, const orb_explore_opts_struct * o,
         if (xb->cls != ORB_CLASS_GENUINE)
             snprintf(xb->cert, sizeof(xb->cert), "no certificate: not"
                      " genuine");
-        else if (!circle)
-            snprintf(xb->cert, sizeof(xb->cert), "no certificate: the"
-                     " certify API decides its statements on the circle"
-                     " gamma3 = c; this ansatz is gamma3 = %s", a->rhs);
-        else
+        else if (circle)
             certify_branch(xb, rs->b + i, d, m, o, r);
+        else
+        {
+            /* another orbit (certify_curve.c): points from a stream of
+               the branch's own, so that the samples of the others stay */
+            orb_rand_t rb;
+            orb_rand_init(rb, (ulong) strtoull(xb->id, NULL, 16) ^ o->seed);
+            certify_branch(xb, rs->b + i, d, m, o, rb);
+        }
         if (o->progress)
             fprintf(stderr, "explore: branch %ld/%ld %s: %s%s\n",
                     (long) i + 1, (long) x->nb, xb->id, cl->kind

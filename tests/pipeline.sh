@@ -320,6 +320,27 @@ expect_status 1 "certify: c = 1" \
     "$tool" certify --fix A=1,B=1,C=17/10 --ansatz gamma3=1 \
     --branch 4bcc03c18ef06ea0 $cs --digits 30
 expect_text "c = 1: degenerate" "c = 1 is refused with its reason"
+# a certificate on another orbit (doc/certificate.md, "Curves")
+expect_status 3 "certify a point of a plane gamma3 = c0 + c1*gamma1" \
+    "$tool" certify --model data/models/heavy-gyrostat.model \
+    --fix A=1,B=1,C=1 --ansatz 'gamma3 = c0 + c1*gamma1' \
+    --branch 8754135cb9cd5298 --set s3=-1/2,k3=1/3,c0=1/4,c1=1/5 \
+    --digits 30 -o "$tmp/plane.json"
+expect_text "4. a real motion exists on the orbit of the ansatz: proven" "plane certificate: a motion proven"
+expect_text "6. the equations of the direct route from (1) vanish exactly at the point: proven" "plane certificate: the direct route exact"
+expect_text "5. the period of that motion (computed on the circle gamma3 = c only): not proven" "plane certificate: no period, said so"
+expect_status 0 "recheck the plane certificate" "$tool" recheck "$tmp/plane.json"
+expect_status 2 "emit refuses a certificate of a plane" \
+    "$tool" emit "$tmp/plane.json" -o "$tmp/plane.c"
+expect_text "is for the circle gamma3 = c" "emit: the circle only, said so"
+if [ -e "$tmp/plane.c" ]; then fail "emit refusal left no file"
+else pass "emit refusal left no file"; fi
+expect_status 2 "certify refuses a box on a plane" \
+    "$tool" certify --model data/models/heavy-gyrostat.model \
+    --fix A=1,B=1,C=1 --ansatz 'gamma3 = c0 + c1*gamma1' \
+    --branch 8754135cb9cd5298 --set 's3=[-1/2,-1/4],k3=1/3,c0=1/4,c1=1/5' \
+    --digits 30 -o "$tmp/planebox.json"
+expect_text "a box (intervals) is certified on the circle gamma3 = c only" "box on a plane: refused"
 # one digit changed: the period's midpoint, then an input
 sed '/"name": "T"/s/"mid": "3\.15/"mid": "3.16/' "$tmp/c30.json" >"$tmp/t1.json"
 expect_status 1 "recheck fails a certificate with one digit of T changed" \

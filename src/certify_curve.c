@@ -1,0 +1,284 @@
+/*
+    certify_curve.c: statements 4 to 6 of a certificate on an orbit other
+    than the circle: gamma3 = P(gamma1), gamma3 = N/M, gamma3^2 = P
+    (doc/certificate.md, "Curves").
+
+    4 a real motion exists on the orbit: a dyadic gamma1 = q where the
+      orbit has a point with gamma2 != 0 (exact rational comparisons), and
+      there gamma1dot^2 = 2D(U + h) gamma2^2/rho > 0 with rho > 0 for one
+      choice of the signs of gamma2 (and gamma3), by Arb balls;
+    5 the period: not computed on such an orbit (not proven, says so);
+    6 the direct route from (1) (verify/direct_circle.c), which does not
+      use (5), vanishes exactly at the point (gamma3 = g(gamma1) only).
+
+    Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
+*/
+#include <stdlib.h>
+#include <string.h>
+#include "certify.h"
+#include "direct.h"
+
+static const char * const curve_titles[3] =
+{
+    "a real motion exists on the orbit of the ansatz",
+    "the period of that motion (computed on the circle gamma3 = c only)",
+    "the equations of the direct route from (1) vanish exactly at the point"
+};
+
+/* The exact value of p (in d->full_ctx) at the point of c, gamma1 = q,
+   gamma2 = 0 (and gamma3 = 0). */
+static void at_q(fmpq_t r, const fmpq_mpoly_t p, const orb_cert_t c,
+                 const orb_derived_t d, const fmpq_t q)
+{
+    slong nf = fmpq_mpoly_ctx_nvars(d->full_ctx), i;
+    fmpq * v = _fmpq_vec_init(nf);
+    for (i = 0; i < c->nvars; i++)
+        fmpq_set(v + i, c->point + i);
+    fmpq_set(v + c->nvars, q);
+    orb_cert_eval_exact(r, p, v, nf, d->full_ctx);
+    _fmpq_vec_clear(v, nf);
+}
+
+/* Sets r2 = gamma2^2 and P = gamma3^2 at gamma1 = q on the orbit of d at
+   the point of c; returns 1 if both are positive (gamma3^2 not asked for
+   gamma3 = g) and g is defined at q, else 0. */
+static int orbit_at(fmpq_t r2, fmpq_t P, const orb_cert_t c,
+                    const orb_derived_t d, const fmpq_t q)
+{
+    fmpq_t n, m;
+    int ok = 1;
+    fmpq_init(n);
+    fmpq_init(m);
+    at_q(n, d->g, c, d, q);
+    at_q(m, d->g_den, c, d, q);
+    if (fmpq_is_zero(m))
+        ok = 0;
+    else
+    {
+        fmpq_div(n, n, m);              /* g(q) */
+        if (d->square)
+            fmpq_set(P, n);
+        else
+            fmpq_mul(P, n, n);
+        fmpq_mul(r2, q, q);
+        fmpq_add(r2, r2, P);
+        fmpq_sub_si(r2, r2, 1);
+        fmpq_neg(r2, r2);
+        ok = fmpq_sgn(r2) > 0 && fmpq_sgn(P) >= 0
+             && (!d->square || fmpq_sgn(P) > 0);
+    }
+    fmpq_clear(n);
+    fmpq_clear(m);
+    return ok;
+}
+
+/* gamma1dot^2 and rho at the state x (the point, gamma1, gamma2, gamma3)
+   as balls. */
+static void speed(arb_t G, arb_t rho, arb_srcptr x, const orb_derived_t d,
+                  const arb_t r2, slong prec)
+{
+    arb_t w, wd, l, ld;
+    arb_init(w); arb_init(wd); arb_init(l); arb_init(ld);
+    orb_cert_mpoly_arb(w, d->W, x, d->full_ctx, prec);
+    orb_cert_mpoly_arb(wd, d->W_den, x, d->full_ctx, prec);
+    orb_cert_mpoly_arb(l, d->lambda1, x, d->full_ctx, prec);
+    orb_cert_mpoly_arb(ld, d->rho_den, x, d->full_ctx, prec);
+    arb_mul_fmpz(ld, ld, fmpq_numref(d->rho_scale), prec);
+    arb_div_fmpz(ld, ld, fmpq_denref(d->rho_scale), prec);
+    arb_div(rho, l, ld, prec);
+    arb_div(G, w, wd, prec);
+    arb_mul(G, G, r2, prec);
+    arb_div(G, G, rho, prec);
+    arb_clear(w); arb_clear(wd); arb_clear(l); arb_clear(ld);
+}
+
+/* Statement 4 on a curve. */
+static void curve_motion(orb_cert_t c, const orb_derived_t d)
+{
+    orb_cert_stmt_struct * st = c->st + 3;
+    slong nf = fmpq_mpoly_ctx_nvars(d->full_ctx), i, j, k, prec;
+    arb_ptr x = _arb_vec_init(nf);
+    arb_t G, rho, r2b;
+    fmpq_t q, r2, P;
+    int found = 0, arc = 0, s2 = 1, s3 = 1, sgn;
+
+    prec = c->prec + 64;
+    arb_init(G); arb_init(rho); arb_init(r2b);
+    fmpq_init(q); fmpq_init(r2); fmpq_init(P);
+    for (i = 0; i < c->nvars; i++)
+        arb_set_fmpq(x + i, c->point + i, prec + 256);
+    /* dyadic gamma1 = k/2^j, coarse to fine */
+    for (j = 2; j <= 10 && !found; j++)
+        for (k = 1 - (WORD(1) << j); k < (WORD(1) << j) && !found; k += 2)
+        {
+            fmpq_set_si(q, k, 1);
+            fmpq_div_2exp(q, q, j);
+            if (!orbit_at(r2, P, c, d, q))
+                continue;
+            arc = 1;
+            arb_set_fmpq(x + c->nvars, q, prec);
+            arb_set_fmpq(r2b, r2, prec);
+            for (sgn = 0; sgn < (d->square ? 4 : 2) && !found; sgn++)
+            {
+                s2 = (sgn & 1) ? -1 : 1;
+                s3 = (sgn & 2) ? -1 : 1;
+                arb_sqrt(x + c->nvars + 1, r2b, prec);
+                if (s2 < 0)
+                    arb_neg(x + c->nvars + 1, x + c->nvars + 1);
+                if (d->square)
+                {
+                    arb_set_fmpq(x + c->nvars + 2, P, prec);
+                    arb_sqrt(x + c->nvars + 2, x + c->nvars + 2, prec);
+                    if (s3 < 0)
+                        arb_neg(x + c->nvars + 2, x + c->nvars + 2);
+                }
+                speed(G, rho, x, d, r2b, prec);
+                found = arb_is_positive(G) && arb_is_positive(rho);
+            }
+        }
+    if (found)
+    {
+        char * sq = fmpq_get_str(NULL, 10, q);
+        st->status = ORB_CERT_PROVEN;
+        orb_cert_add_ball(st, "gamma1", x + c->nvars, q);
+        orb_cert_add_ball(st, "gamma2^2", r2b, r2);
+        if (d->square)
+        {
+            arb_set_fmpq(r2b, P, prec);
+            orb_cert_add_ball(st, "gamma3^2", r2b, P);
+        }
+        orb_cert_add_ball(st, "rho", rho, NULL);
+        orb_cert_add_ball(st, "gamma1dot^2", G, NULL);
+        snprintf(st->reason, sizeof(st->reason), "proven: at gamma1 = %s"
+                 " the orbit has gamma2^2 > 0 (exact)%s, and with gamma2 %s"
+                 " 0%s gamma1dot^2 = 2D(U + h) gamma2^2/rho lies in a ball"
+                 " > 0 with rho > 0 (Arb, %ld bits): a real state with the"
+                 " point's f and h, whose motion keeps to the orbit by"
+                 " statements 1 and 2 (doc/ansatz.md)", sq, d->square
+                 ? " and gamma3^2 > 0" : "", s2 > 0 ? ">" : "<", d->square
+                 ? (s3 > 0 ? ", gamma3 > 0," : ", gamma3 < 0,") : "",
+                 (long) prec);
+        flint_free(sq);
+    }
+    else
+    {
+        st->status = ORB_CERT_NOTPROVEN;
+        snprintf(st->reason, sizeof(st->reason), "not proven: %s", arc
+                 ? "at no dyadic gamma1 = k/2^j (j <= 10) of the orbit was"
+                 " gamma1dot^2 > 0 proven" : "no dyadic gamma1 = k/2^j (j"
+                 " <= 10) has a point of the orbit with gamma2 != 0");
+    }
+    arb_clear(G); arb_clear(rho); arb_clear(r2b);
+    fmpq_clear(q); fmpq_clear(r2); fmpq_clear(P);
+    _arb_vec_clear(x, nf);
+}
+
+/* Statement 6 on gamma3 = g(gamma1): the direct route at the point. */
+static void curve_direct(orb_cert_t c, const orb_model_t m,
+                         const orb_derived_t d)
+{
+    orb_cert_stmt_struct * st = c->st + 5;
+    orb_ansatz_t a;
+    orb_model_t tmp;
+    orb_err_t err;
+    orb_polysys_t D;
+    const char ** kn = NULL;
+    fmpq * kv = NULL;
+    char msg[256];
+    slong nk, k, nz = 0, first = -1;
+    fmpq_t v;
+
+    st->status = ORB_CERT_NOTPROVEN;
+    if (d->square)
+    {
+        snprintf(st->reason, sizeof(st->reason), "not proven: the direct"
+                 " route from (1) is implemented for gamma3 = g(gamma1),"
+                 " not for gamma3^2 = P");
+        return;
+    }
+    orb_ansatz_init(a);
+    orb_model_init(tmp);
+    if (orb_ansatz_parse_poly(a, c->in.ansatz ? c->in.ansatz : "gamma3 = c",
+                              err)
+        || (c->in.fix != NULL && orb_ansatz_set_list(a, tmp, c->in.fix, err)))
+    {
+        snprintf(st->reason, sizeof(st->reason), "not proven: the ansatz"
+                 " of the inputs: %.400s", err->msg);
+        orb_ansatz_clear(a);
+        orb_model_clear(tmp);
+        return;
+    }
+    kn = malloc(sizeof(char *) * (ORB_NPARAMS_MAX + a->nconst + 1));
+    kv = malloc(sizeof(fmpq) * (ORB_NPARAMS_MAX + a->nconst + 1));
+    nk = orb_model_known_list(kn, kv, m);
+    for (k = 0; k < a->nconst; k++)
+        if (a->known[k] && strcmp(a->names[k], "c") != 0)
+        {
+            kn[nk] = a->names[k];
+            kv[nk] = a->value[k];       /* shallow: read only */
+            nk++;
+        }
+    if (vfy_direct_orbit(D, d->sys->nvars,
+                         (const char * const *) d->sys->names, m->V,
+                         (const char * const *) m->l, a->rhs, nk, kn, kv,
+                         msg, sizeof(msg)))
+        snprintf(st->reason, sizeof(st->reason), "not proven: the direct"
+                 " route failed: %.400s", msg);
+    else
+    {
+        fmpq_init(v);
+        for (k = 0; k < D->neqs; k++)
+        {
+            orb_cert_eval_exact(v, D->eqs + k, c->point, D->nvars, D->ctx);
+            if (!fmpq_is_zero(v) && nz++ == 0)
+                first = k;
+        }
+        fmpq_clear(v);
+        if (nz == 0)
+        {
+            st->status = ORB_CERT_PROVEN;
+            snprintf(st->reason, sizeof(st->reason), "proven: the %ld"
+                     " equations of the direct route from (1) (omega ="
+                     " psidot gamma + gamma1dot (T x gamma) on the orbit,"
+                     " the Euler equations reduced modulo it; (5) is not"
+                     " used) vanish exactly at the point: (1) holds"
+                     " identically along the orbit", (long) D->neqs);
+        }
+        else
+        {
+            st->status = ORB_CERT_DISPROVEN;
+            snprintf(st->reason, sizeof(st->reason), "disproven: %ld of the"
+                     " %ld equations of the direct route from (1) do not"
+                     " vanish at the point (the first: %s)", (long) nz,
+                     (long) D->neqs, D->eq_origin[first]);
+        }
+        orb_polysys_clear(D);
+    }
+    free(kn);
+    free(kv);
+    orb_ansatz_clear(a);
+    orb_model_clear(tmp);
+}
+
+void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
+                               const orb_derived_t d)
+{
+    orb_cert_stmt_struct * st = c->st + 4;
+    int k;
+    for (k = 0; k < 3; k++)
+        c->title[3 + k] = curve_titles[k];
+    if (c->point_ok)
+        curve_motion(c, d);
+    else
+        snprintf(c->st[3].reason, sizeof(c->st[3].reason), "not proven:"
+                 " the point is not defined (statement 3)");
+    st->status = ORB_CERT_NOTPROVEN;
+    snprintf(st->reason, sizeof(st->reason), "not proven: the period is"
+             " computed on the circle gamma3 = c only (where the quadrature"
+             " (8) is elliptic), not on this orbit");
+    if (c->point_ok)
+        curve_direct(c, m, d);
+    else
+        snprintf(c->st[5].reason, sizeof(c->st[5].reason), "not proven:"
+                 " the point is not defined (statement 3)");
+}
