@@ -120,8 +120,14 @@ int _orb_explore_known(orb_explore_t x, const orb_explore_opts_struct * o,
                          k->name, files[i], ek->msg);
             else
             {
-                n = snprintf(line, sizeof(line), "%s (%s, %s):", k->name,
-                             files[i], k->title ? k->title : "");
+                char fr[64] = "";
+                if (k->has_frame)
+                {
+                    strcpy(fr, "; relabelled from frame = ");
+                    orb_frame_get_str(fr + strlen(fr), 32, k->frame);
+                }
+                n = snprintf(line, sizeof(line), "%s (%s, %s%s):", k->name,
+                             files[i], k->title ? k->title : "", fr);
                 for (j = 0; j < res->len && n < sizeof(line); j++)
                     if (mr->kind[j] != ORB_MATCH_NONE)
                     {
@@ -160,6 +166,8 @@ int _orb_explore_known(orb_explore_t x, const orb_explore_opts_struct * o,
         " as orbital solve) to compare it modulo the turn.  The turns by pi"
         " about the axes and time reversal are proven symmetries of the"
         " system, so a family that solves it lies in a branch as stated;"
-        " a relabelling of the axes moves the orbit and is not applied.");
+        " they do not move the axis of the ansatz: a file stated in other"
+        " axes says so with its frame key and its relations are relabelled"
+        " exactly on reading.");
     return 0;
 }

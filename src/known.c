@@ -94,6 +94,37 @@ static int check_expr(const orb_known_t k, const char * text, size_t * col,
     return 1;
 }
 
+/* Rewrites the relations of k from the source's axes in the tool's: a
+   left side NAME' = sign NAME becomes NAME, the sign moving right. */
+static int map_relations(orb_known_t k, orb_err_t err)
+{
+    slong i;
+    for (i = 0; i < k->nrel; i++)
+    {
+        int pi = orb_param_index(k->rel_lhs[i]), sg = 1;
+        char * rhs = malloc(strlen(k->rel_rhs[i]) + 4), * out;
+        orb_err_t e2;
+        if (pi >= 0)            /* else an ansatz constant: the tool's own */
+        {
+            pi = orb_frame_param(&sg, pi, k->frame);
+            free(k->rel_lhs[i]);
+            k->rel_lhs[i] = dup_n(orb_param_names[pi],
+                                  strlen(orb_param_names[pi]));
+        }
+        sprintf(rhs, sg < 0 ? "-(%s)" : "%s", k->rel_rhs[i]);
+        if (orb_frame_map_expr(&out, rhs, k->frame, e2))
+        {
+            free(rhs);
+            return orb_err_set(err, "%s:%ld: frame: %s", k->path,
+                               (long) k->rel_line[i], e2->msg);
+        }
+        free(rhs);
+        free(k->rel_rhs[i]);
+        k->rel_rhs[i] = out;
+    }
+    return 0;
+}
+
 /* Handles one "key = value" line; val_col is the 0-based column of val. */
 static int line_kv(orb_known_t k, const char * key, char * val,
                    size_t val_col, size_t * col, orb_err_t err)
@@ -166,6 +197,18 @@ static int line_kv(orb_known_t k, const char * key, char * val,
             return orb_err_set(err, "expect must be 'equal', 'subfamily'"
                                " or 'inside', not '%s'", val);
         k->expect = i + 1;
+        return 0;
+    }
+    if (strcmp(key, "frame") == 0)
+    {
+        if (k->has_frame)
+            return orb_err_set(err, "key 'frame' given twice");
+        if (orb_frame_parse(k->frame, val, col, err))
+        {
+            *col += val_col;
+            return 1;
+        }
+        k->has_frame = 1;
         return 0;
     }
     if (strcmp(key, "case") == 0)
@@ -328,5 +371,5 @@ int orb_known_read(orb_known_t k, const char * path, orb_err_t err)
         return orb_err_set(err, "%s: required key 'case' missing", path);
     if (k->nrel == 0)
         return orb_err_set(err, "%s: no relation given", path);
-    return 0;
+    return k->has_frame ? map_relations(k, err) : 0;
 }

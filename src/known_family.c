@@ -197,10 +197,16 @@ int orb_fam_build(orb_fam_struct * F, const orb_known_t k,
                   const orb_model_t m, const orb_ansatz_t a,
                   const orb_polysys_t S, orb_err_t err)
 {
-    sym_expr * v = orb_fam_syms(F, S, k);
+    sym_expr * v;
     fmpq_mpoly_t n, d, E;
     slong i;
     int bad = 0;
+    orb_err_t e2;
+    /* the relations were relabelled: only right for a model that is the
+       same in both labellings */
+    if (k->has_frame && orb_frame_check_model(m, k->frame, e2))
+        return orb_err_set(err, "%s: %s", k->path, e2->msg);
+    v = orb_fam_syms(F, S, k);
     fmpq_mpoly_init(n, F->ctx); fmpq_mpoly_init(d, F->ctx);
     fmpq_mpoly_init(E, F->ctx);
     for (i = 0; i < k->nrel && !bad; i++)

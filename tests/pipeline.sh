@@ -518,6 +518,10 @@ expect_status 0 "explore: gamma3^2 = a0 + a1*gamma1, circulating, A = 2C" \
 cp "$tmp/bs.md" "$tmp/out"
 expect_text "bobylev-steklov: equal" "explore: the whole Bobylev-Steklov family matched"
 expect_text "bobylev-steklov-a0: equal" "explore: its members with a0 = 0 matched"
+expect_text "bobylev-steklov-e3: equal" \
+    "explore: Bobylev-Steklov stated in other axes, relabelled by its frame, matched"
+expect_text "centre of mass on the third axis; relabelled from frame = e3, e2, -e1)" \
+    "explore: the relabelled file says so"
 expect_text "| circulating ((5) squared) | 27 | 5 |" \
     "explore: the size of (5) squared"
 expect_status 2 "explore refuses --normalise without A = B" \

@@ -9,11 +9,15 @@
     (|gamma3 - c| <= 1e-8 over [0, 30], and drifting with f moved by 1e-3),
     a fixed state for a permanent rotation (and moving with mu moved).  A
     known solution the tool does not find fails with its name.  Then the
-    reader's refusals of malformed files, with file, line and column.
+    reader's refusals of malformed files, with file, line and column; the
+    relabelling of a file with a frame; and that the frame of
+    bobylev-steklov-e3.txt is what makes it match (without it, or with a
+    wrong one, nothing matches).
 */
 #include <math.h>
 #include <string.h>
 #include <dirent.h>
+#include <unistd.h>
 #include "classify.h"
 #include "known.h"
 #include "testutil.h"
@@ -221,42 +225,67 @@ static const char * const class_name[] =
     "not sampled", "no arc"
 };
 
-/* Runs the golden test of one file; returns 1 if it ran, 0 if skipped. */
-static int golden(const char * path, orb_rand_t rs)
+/* The stated specialisation of a known file, solved and compared. */
+typedef struct
 {
-    orb_known_t k;
     orb_model_t m;
     orb_ansatz_t a;
-    orb_err_t err;
     orb_derived_t d;
     orb_solve_result_t res;
     orb_known_match_t mr;
     const orb_polysys_struct * S;
+}
+run_struct;
+
+/* Derives and solves the system of k (asserted) and compares k with its
+   branches into R->mr; returns orb_known_match's status (err).  Free R
+   with run_clear either way. */
+static int run_match(run_struct * R, const orb_known_t k, orb_rand_t rs,
+                     orb_err_t err)
+{
+    orb_model_init(R->m);
+    orb_ansatz_init(R->a);
+    TEST_ASSERT(orb_known_model(R->m, R->a, k, NULL, err) == 0, "%s: %s",
+                k->path, err->msg);
+    TEST_ASSERT(orb_derive(R->d, R->m, R->a, k->circulating
+                           ? ORB_DERIVE_CIRCULATING : 0, err) == 0, "%s: %s",
+                k->path, err->msg);
+    R->S = k->circulating ? R->d->circ : R->d->sys;
+    orb_solve_result_init(R->res, R->S);
+    TEST_ASSERT(orb_solve(R->res, R->S, NULL) == ORB_SOLVE_COMPLETE,
+                "%s: solve incomplete", k->path);
+    orb_known_match_init(R->mr);
+    return orb_known_match(R->mr, k, R->d, R->m, R->a, R->S, R->res, rs,
+                           err);
+}
+
+static void run_clear(run_struct * R)
+{
+    orb_known_match_clear(R->mr);
+    orb_solve_result_clear(R->res);
+    orb_derived_clear(R->d);
+    orb_ansatz_clear(R->a);
+    orb_model_clear(R->m);
+}
+
+/* Asserts what the golden test of k expects of the comparison R (one
+   branch of the expected kind), writes that branch's id to id (17 bytes)
+   and confirms a member by (1). */
+static void confirm_match(char * id, const orb_known_t k, run_struct * R,
+                          orb_rand_t rs)
+{
+    const char * path = k->path;
+    orb_model_struct * m = R->m;
+    orb_ansatz_struct * a = R->a;
+    orb_derived_struct * d = R->d;
+    orb_solve_result_struct * res = R->res;
+    orb_known_match_struct * mr = R->mr;
+    const orb_polysys_struct * S = R->S;
+    orb_err_t err;
     slong i, found = -1, nmatch = 0;
     int fixed = 0;
     fmpq * vals;
 
-    orb_known_init(k);
-    TEST_ASSERT(orb_known_read(k, path, err) == 0, "%s", err->msg);
-    if (k->needs)
-    {
-        printf("t-known: %s: not run: needs %s\n", k->name, k->needs);
-        orb_known_clear(k);
-        return 0;
-    }
-    orb_model_init(m);
-    orb_ansatz_init(a);
-    TEST_ASSERT(orb_known_model(m, a, k, NULL, err) == 0, "%s: %s", path,
-                err->msg);
-    TEST_ASSERT(orb_derive(d, m, a, k->circulating ? ORB_DERIVE_CIRCULATING
-                           : 0, err) == 0, "%s: %s", path, err->msg);
-    S = k->circulating ? d->circ : d->sys;
-    orb_solve_result_init(res, S);
-    TEST_ASSERT(orb_solve(res, S, NULL) == ORB_SOLVE_COMPLETE,
-                "%s: solve incomplete", path);
-    orb_known_match_init(mr);
-    TEST_ASSERT(orb_known_match(mr, k, d, m, a, S, res, rs, err) == 0, "%s",
-                err->msg);
     TEST_ASSERT(mr->parametrised || k->nparam == 0, "%s: the known"
                 " solution %s does not"
                 " solve the %s coefficient system exactly: %s", path,
@@ -285,6 +314,7 @@ static int golden(const char * path, orb_rand_t rs)
                 " branch '%s', found %ld matching branches, the best '%s'",
                 path, orb_known_match_word(k->expect), (long) nmatch,
                 orb_known_match_word(mr->kind[found]));
+    strcpy(id, res->b[found].id);
     vals = _fmpq_vec_init(d->sys->nvars);
     if (!k->circulating)
     {
@@ -325,11 +355,163 @@ static int golden(const char * path, orb_rand_t rs)
         orb_class_clear(cl);
     }
     _fmpq_vec_clear(vals, d->sys->nvars);
+}
+
+/* Writes to dst the file src with its line starting with key1 replaced by
+   line1 (dropped when line1 is NULL), and likewise key2, line2. */
+static void variant(const char * dst, const char * src, const char * key1,
+                    const char * line1, const char * key2,
+                    const char * line2)
+{
+    FILE * in = fopen(src, "r"), * out = fopen(dst, "w");
+    char buf[4096];
+    TEST_ASSERT(in != NULL && out != NULL, "%s, %s: cannot open", src, dst);
+    while (fgets(buf, sizeof(buf), in))
+    {
+        const char * key[2] = { key1, key2 }, * line[2] = { line1, line2 };
+        int j, hit = 0;
+        for (j = 0; j < 2 && !hit; j++)
+            if (key[j] && strncmp(buf, key[j], strlen(key[j])) == 0)
+            {
+                hit = 1;
+                if (line[j])
+                    fprintf(out, "%s\n", line[j]);
+            }
+        if (!hit)
+            fputs(buf, out);
+    }
+    fclose(in);
+    fclose(out);
+}
+
+/* Returns the number of branches of R the known file path matches, its
+   relations read with the given values of m (R->m or a variant of it),
+   or -1 if the comparison refuses it (why written). */
+static slong matches_in(const run_struct * R, const orb_model_t m,
+                        const char * path, orb_rand_t rs, char * why,
+                        size_t n)
+{
+    orb_known_t k;
+    orb_known_match_t mr;
+    orb_err_t err;
+    slong i, hits = 0;
+    orb_known_init(k);
+    orb_known_match_init(mr);
+    TEST_ASSERT(orb_known_read(k, path, err) == 0, "%s", err->msg);
+    if (orb_known_match(mr, k, R->d, m, R->a, R->S, R->res, rs, err))
+    {
+        snprintf(why, n, "%s", err->msg);
+        hits = -1;
+    }
+    for (i = 0; hits >= 0 && i < R->res->len; i++)
+        hits += mr->kind[i] != ORB_MATCH_NONE;
+    if (hits == 0)
+        snprintf(why, n, "%s", mr->parametrised ? "solves the system, in"
+                 " no branch" : mr->why);
     orb_known_match_clear(mr);
-    orb_solve_result_clear(res);
-    orb_derived_clear(d);
-    orb_ansatz_clear(a);
-    orb_model_clear(m);
+    orb_known_clear(k);
+    return hits;
+}
+
+/* Reads path into k and solves its system into R (asserted). */
+static void run_file(run_struct * R, orb_known_t k, const char * path,
+                     orb_rand_t rs)
+{
+    orb_err_t err;
+    orb_known_init(k);
+    TEST_ASSERT(orb_known_read(k, path, err) == 0, "%s", err->msg);
+    run_match(R, k, rs, err);
+}
+
+/* Asserts that the known file path matches no branch of R. */
+static void no_match(const run_struct * R, const char * path,
+                     const char * what, orb_rand_t rs)
+{
+    char why[1024];
+    slong h = matches_in(R, R->m, path, rs, why, sizeof(why));
+    printf("t-known: bobylev-steklov-e3 with %s: no match (%s)\n", what,
+           why);
+    TEST_ASSERT(h <= 0, "bobylev-steklov-e3 with %s matches %ld branches",
+                what, (long) h);
+}
+
+/* The frame of bobylev-steklov-e3.txt is what makes it match: without it,
+   with the identity, with the sign of the centre of mass's axis turned
+   (proper) or with the mirror frame (improper) it does not; the mirror
+   frame with a1 restated for it matches; a model whose l is not a vector
+   is refused.  Without a frame C = 2*A is read in the tool's axes: the
+   set gives that body (A = 1/2), so that the comparison runs instead of
+   being refused for a contradiction; the other variants are compared
+   with R0, the system of the file src itself. */
+static void frame_matters(const char * src, const run_struct * R0,
+                          orb_rand_t rs)
+{
+    static const char * const set = "set = A=1/2,B=3/2,C=1";
+    char path[128], why[1024];
+    orb_known_t k;
+    orb_model_t skew;
+    run_struct R;
+    slong h;
+    snprintf(path, sizeof(path), "/tmp/t-known-frame-%ld.txt",
+             (long) getpid());
+    variant(path, src, "frame", NULL, "set", set);
+    run_file(&R, k, path, rs);
+    no_match(&R, path, "no frame", rs);
+    variant(path, src, "frame", "frame = e1, e2, e3", "set", set);
+    no_match(&R, path, "frame = e1, e2, e3", rs);
+    run_clear(&R);
+    orb_known_clear(k);
+    variant(path, src, "frame", "frame = e3, -e2, e1", NULL, NULL);
+    no_match(R0, path, "frame = e3, -e2, e1", rs);
+    variant(path, src, "frame", "frame = e3, e2, e1", NULL, NULL);
+    no_match(R0, path, "frame = e3, e2, e1", rs);
+    variant(path, src, "frame", "frame = e3, e2, e1", "relation   = a1",
+            "relation = a1 = -2*A*w3^2/s3");
+    h = matches_in(R0, R0->m, path, rs, why, sizeof(why));
+    TEST_ASSERT(h == 1, "bobylev-steklov-e3 in the mirror frame e3, e2, e1"
+                " with a1 = -2 A w3^2/s3: %ld matches (%s)", (long) h, why);
+    printf("t-known: bobylev-steklov-e3 mirrored (frame = e3, e2, e1, a1 ="
+           " -2 A w3^2/s3): matches one branch\n");
+    /* the heavy gyrostat with l3 = k1: not a component of l */
+    orb_model_init(skew);
+    orb_model_set_copy(skew, R0->m);
+    free(skew->l[2]);
+    skew->l[2] = strdup("k1");
+    h = matches_in(R0, skew, src, rs, why, sizeof(why));
+    TEST_ASSERT(h == -1 && strstr(why, "does not follow"),
+                "a frame on a model with l3 = k1: %ld, %s", (long) h, why);
+    printf("t-known: a frame on a model that is not the same in both axes:"
+           " refused (%s)\n", why);
+    orb_model_clear(skew);
+    remove(path);
+}
+
+/* Runs the golden test of one file, the id of its branch written to id
+   (17 bytes, "" if skipped); returns 1 if it ran, 0 if skipped. */
+static int golden(char * id, const char * path, orb_rand_t rs)
+{
+    orb_known_t k;
+    orb_err_t err;
+    run_struct R;
+
+    id[0] = '\0';
+    orb_known_init(k);
+    TEST_ASSERT(orb_known_read(k, path, err) == 0, "%s", err->msg);
+    if (k->needs)
+    {
+        printf("t-known: %s: not run: needs %s\n", k->name, k->needs);
+        orb_known_clear(k);
+        return 0;
+    }
+    TEST_ASSERT(run_match(&R, k, rs, err) == 0, "%s", err->msg);
+    confirm_match(id, k, &R, rs);
+    if (strcmp(k->name, "bobylev-steklov-e3") == 0)
+    {
+        orb_rand_t r2;          /* the files after it draw as before */
+        r2->state = rs->state;
+        frame_matters(path, &R, r2);
+    }
+    run_clear(&R);
     orb_known_clear(k);
     return 1;
 }
@@ -396,12 +578,59 @@ static void equilibria_vs_staude(void)
 
 #define HEAD "name = x\nsource = y\nmodel = m\nansatz = gamma3 = c\n"
 
+/* The reader relabels every relation of a file with a frame: names on
+   both sides, the sign of a left side moved to the right, and the laws of
+   doc/known.md for det = -1 (e2, -e3, e1: A' = B, s1' = s2, s2' = -s3,
+   k2' = k3, K12' = K23, J13' = J12, f' = -f). */
+static void frame_read(void)
+{
+    static const char * const want[5][2] =
+    {
+        { "s2", "k3 + 1" }, { "K23", "-J12*f" }, { "B", "C*h" },
+        { "s3", "-B" }, { "c", "s1" }
+    };
+    char path[128];
+    orb_known_t k;
+    orb_err_t err;
+    slong i;
+    FILE * fp;
+    snprintf(path, sizeof(path), "/tmp/t-known-frame-read-%ld.txt",
+             (long) getpid());
+    fp = fopen(path, "w");
+    TEST_ASSERT(fp != NULL, "cannot write %s", path);
+    fputs(HEAD "case = generic\nrelation = s1 = k2 + 1\nrelation = K12 ="
+          " J13*f\nrelation = A = B*h\nrelation = s2 = A\nrelation = c ="
+          " s3\nframe = e2, -e3, e1\n", fp);
+    fclose(fp);
+    orb_known_init(k);
+    TEST_ASSERT(orb_known_read(k, path, err) == 0, "%s", err->msg);
+    TEST_ASSERT(k->nrel == 5 && k->frame->det == -1, "frame_read");
+    for (i = 0; i < 5; i++)
+    {
+        sym_expr a = NULL, b = NULL, d = NULL;
+        int z = 0;
+        TEST_ASSERT(sym_parse(&a, k->rel_rhs[i]) == SYM_OK
+                    && sym_parse(&b, want[i][1]) == SYM_OK
+                    && sym_sub(&d, a, b) == SYM_OK
+                    && sym_is_zero(&z, d) == SYM_OK, "parse");
+        TEST_ASSERT(strcmp(k->rel_lhs[i], want[i][0]) == 0 && z, "relation"
+                    " %ld relabelled as %s = %s, expected %s = %s", (long) i,
+                    k->rel_lhs[i], k->rel_rhs[i], want[i][0], want[i][1]);
+        sym_free(a); sym_free(b); sym_free(d);
+    }
+    orb_known_clear(k);
+    remove(path);
+    printf("t-known: a frame with det = -1 relabels both sides of every"
+           " relation as doc/known.md says\n");
+}
+
 int main(void)
 {
     DIR * dir = opendir("data/known");
     struct dirent * e;
     orb_rand_t rs;
     int ran = 0, seen = 0;
+    char id[17], bs[17] = "", bs3[17] = "";
     setvbuf(stdout, NULL, _IOLBF, 0);
     orb_rand_init(rs, test_seed("t-known"));
     TEST_ASSERT(dir != NULL, "data/known: cannot open (run from the root)");
@@ -413,9 +642,17 @@ int main(void)
             continue;
         snprintf(path, sizeof(path), "data/known/%s", e->d_name);
         seen++;
-        ran += golden(path, rs);
+        ran += golden(id, path, rs);
+        if (strcmp(e->d_name, "bobylev-steklov.txt") == 0)
+            strcpy(bs, id);
+        if (strcmp(e->d_name, "bobylev-steklov-e3.txt") == 0)
+            strcpy(bs3, id);
     }
     closedir(dir);
+    TEST_ASSERT(bs[0] && strcmp(bs, bs3) == 0, "bobylev-steklov matches"
+                " branch '%s', bobylev-steklov-e3 (relabelled) '%s'", bs, bs3);
+    printf("t-known: bobylev-steklov and bobylev-steklov-e3 (stated in other"
+           " axes) match the same branch %s\n", bs);
     equilibria_vs_staude();
     TEST_ASSERT(ran >= 3, "only %d of %d known solutions ran", ran, seen);
     refused(HEAD "case = generic\nrelation = s3 = 1 +\n",
@@ -439,6 +676,18 @@ int main(void)
     refused(HEAD "case = generic\n", "no relation given");
     refused(HEAD "case = generic\nexpect = maybe\nrelation = s3 = 1\n",
             "t-known-bad.txt:6:10: expect must be");
+    refused(HEAD "case = generic\nframe = e1, e2\nrelation = s3 = 1\n",
+            "t-known-bad.txt:6:15: frame: 2 axes given, three needed");
+    refused(HEAD "case = generic\nframe = e1, -e1, e3\nrelation = s3 = 1\n",
+            "t-known-bad.txt:6:13: frame: axis e1 given twice");
+    refused(HEAD "case = generic\nframe = e1, x2, e3\nrelation = s3 = 1\n",
+            "t-known-bad.txt:6:13: frame: 'x2' is not an axis");
+    refused(HEAD "case = generic\nframe = e1 e2 e3 e1\nrelation = s3 = 1\n",
+            "t-known-bad.txt:6:18: frame: more than three axes");
+    refused(HEAD "case = generic\nframe = e2, e1, e3\nframe = e1, e2, e3\n"
+            "relation = s3 = 1\n", "t-known-bad.txt:7:9: key 'frame' given"
+            " twice");
+    frame_read();
     printf("t-known: %d of %d known solutions recovered; all checks"
            " pass\n", ran, seen);
     return 0;
