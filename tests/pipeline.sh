@@ -201,6 +201,10 @@ expect_status 0 "solve, the shipped axisymmetric quartic model" \
     --model data/models/axisymmetric-quartic.model --set A=1,B=1,C=17/10
 expect_text "complete: 3 branches" "axisymmetric quartic: three branches"
 expect_text "+ 14/17*b4*c^8" "axisymmetric quartic: h depends on the quartic coefficient"
+expect_status 0 "solve, the general quartic model (46 unknowns)" \
+    "$tool" solve --ansatz 'gamma3 = c' \
+    --model data/models/quartic-general.model --set A=1,B=1,C=17/10
+expect_text "16 equations in 46 unknowns; complete: 7 branches" "general quartic: solved completely"
 expect_status 2 "certify refuses a model with declared parameters" \
     "$tool" certify --model tests/data/declared.model --fix A=1,B=1,C=17/10 \
     --ansatz 'gamma3 = 1/3' --branch 0 --set k3=1 --digits 30 \
