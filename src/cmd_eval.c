@@ -95,6 +95,17 @@ int orb_cmd_eval(int argc, char ** argv)
                 printf("  %-4s = %s\n", orb_param_names[i], s);
             flint_free(s);
         }
+        /* the ansatz constants that are unknowns (c0, c1, ...) */
+        for (i = 0; i < d->sys->nvars; i++)
+            if (i >= d->nmodel && orb_param_index(d->sys->names[i]) < 0)
+            {
+                char * s = fmpq_get_str(NULL, 10, vals + i);
+                if (json)
+                    printf(", \"%s\": \"%s\"", d->sys->names[i], s);
+                else
+                    printf("  %-4s = %s\n", d->sys->names[i], s);
+                flint_free(s);
+            }
         if (json)
             printf("}\n");
         orb_model_clear(m2);

@@ -252,6 +252,12 @@ if diff -u tests/expected/eval-symmetric.txt "$tmp/out" >"$tmp/diff"; then
 else
     fail "eval output differs"; head -n 20 "$tmp/diff" | sed 's/^/    /'
 fi
+expect_status 0 "eval a branch of the plane gamma3 = c0 + c1*gamma1" \
+    "$tool" eval --model data/models/heavy-gyrostat.model --fix A=1,B=1,C=1 \
+    --ansatz 'gamma3 = c0 + c1*gamma1' --branch 8754135cb9cd5298 \
+    --set s3=-1/2,k3=1/3,c0=1/4,c1=1/5
+expect_text "  s1   = 1/10" "eval on a plane: s along the normal (-c1, 0, 1)"
+expect_text "  c1   = 1/5" "eval on a plane: the ansatz constants listed"
 expect_status 2 "eval refuses a dependent unknown" "$tool" eval $evalargs \
     --set K11=1/2,s1=3
 expect_text "s1 is a dependent unknown" "eval: dependent unknown named"
