@@ -5,6 +5,8 @@
       (d1f) the fluid model (10), A = 1, B = 1, C = 17/10 (target 5 s),
             the solve capped at MAXSTEPS steps;
       (d1h) the heavy gyrostat, A = 1, B = 1, C = 17/10;
+      (d1c) the fluid model, A = 1, B = 5/4, C = 17/10 (target 5 s),
+            capped as (d1f);
       (d1s) the fluid model, all parameters symbolic: derive only (target
             60 s for the whole run), when ORBITAL_BENCH_LONG is set.
     Prints "name value unit" lines (bench/run.sh).
@@ -94,6 +96,7 @@ int main(void)
 {
     row("d1h", "data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10", 1);
     row("d1f", NULL, "A=1,B=1,C=17/10", 1);
+    row("d1c", NULL, "A=1,B=5/4,C=17/10", 1);
     if (getenv("ORBITAL_BENCH_LONG") != NULL)
         row("d1s", NULL, NULL, 0);
     else

@@ -94,8 +94,10 @@ row "degree-1 ansatz, heavy (d1h): derive+solve" \
     "$(sum "$(get derive.d1h)" "$(get solve.d1h)")" ""
 row "degree-1 ansatz, fluid (d1f): derive" "$(get derive.d1f)" ""
 row "  solve, capped at 30000 steps" "$(get solve.d1f)" ""
-echo "(degree-1 targets: 5 s with A, B, C fixed, 60 s all symbolic; the"
-echo " fluid solve is not complete within 30000 steps: see b-ansatz above)"
+row "degree-1 ansatz, fluid, B = 5/4 (d1c): derive" "$(get derive.d1c)" ""
+row "  solve, capped at 30000 steps" "$(get solve.d1c)" ""
+echo "(degree-1 targets: 5 s with A, B, C fixed, 60 s all symbolic; steps,"
+echo " branches, completeness and peak memory: see b-ansatz above)"
 for dg in 50 1000; do
     row "period at $dg digits (Arb, proven) vs mpmath" \
         "$(get period_${dg}_ms)" "$(get mpmath_period_${dg}_ms)"

@@ -107,6 +107,18 @@ int orb_branch_add_nonzero(orb_branch_t b, const fmpq_mpoly_t p,
    factors (so p != 0 on b), 0 otherwise. */
 int orb_branch_known_nonzero(const orb_branch_t b, const fmpq_mpoly_t p,
                              const fmpq_mpoly_ctx_t ctx);
+/* Returns the index of the triangular relation of b with main unknown x,
+   or -1. */
+slong orb_branch_tri_index(const orb_branch_t b, slong x);
+/* Returns 1 if b has a triangular relation in x alone. */
+int orb_branch_tri_univariate(const orb_branch_t b, slong x,
+                              const fmpq_mpoly_ctx_t ctx);
+/* Returns 1 if p involves only main unknowns of triangular relations of
+   b and is shown nonzero at every point of b: its resultants with the
+   triangular relations (last first) end in a known nonzero polynomial.
+   0 means unknown. */
+int orb_branch_tri_nonzero(const orb_branch_t b, const fmpq_mpoly_t p,
+                           const fmpq_mpoly_ctx_t ctx);
 /* Sets r to p (nonzero) with every recorded nonzero factor of b divided
    out as often as it divides: p = r times a product of recorded nonzero
    factors, and none of them divides r. */
@@ -144,6 +156,13 @@ void orb_branch_reduce(fmpq_mpoly_t r, const fmpq_mpoly_t f,
    factors in fac), ORB_NORM_OK otherwise. */
 int orb_solve_normalise(orb_branch_t b, orb_solve_pvec_t fac,
                         const fmpq_mpoly_ctx_t ctx);
+
+/* If two polynomials of b (equations or triangular relations) involve
+   the same two unknowns x, y only, neither with a triangular relation in
+   itself alone, appends their resultant in x (y having no triangular
+   relation) to the equations of b and returns 1; else returns 0.  The
+   resultant lies in the ideal of the two, so the solutions stay. */
+int orb_solve_add_eliminant(orb_branch_t b, const fmpq_mpoly_ctx_t ctx);
 
 #define ORB_STEP_ALIVE 1
 #define ORB_STEP_ALT 2

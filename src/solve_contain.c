@@ -81,27 +81,57 @@ static int nonvanishing(const orb_branch_t b, const fmpq_mpoly_t g,
     return !orb_branch_check(b, g, 1, ctx);
 }
 
+/* Returns the indices of the relations of y, shortest (numerator plus
+   denominator) first (free with flint_free). */
+static slong * relations_by_size(const orb_branch_t y,
+                                 const fmpq_mpoly_ctx_t ctx)
+{
+    slong n = y->nrel, i, j, t;
+    slong * ord = flint_malloc(sizeof(slong) * (n > 0 ? n : 1));
+    slong * len = flint_malloc(sizeof(slong) * (n > 0 ? n : 1));
+    for (i = 0; i < n; i++)
+    {
+        ord[i] = i;
+        len[i] = fmpq_mpoly_length(y->rel_num->p + i, ctx)
+                 + fmpq_mpoly_length(y->rel_den->p + i, ctx);
+    }
+    /* insertion sort, stable: n is the number of unknowns */
+    for (i = 1; i < n; i++)
+        for (j = i; j > 0 && len[ord[j - 1]] > len[ord[j]]; j--)
+        {
+            t = ord[j];
+            ord[j] = ord[j - 1];
+            ord[j - 1] = t;
+        }
+    flint_free(len);
+    return ord;
+}
+
 /* orb_branch_contained, with the arc test only if arcs is set. */
 static int contained(const orb_branch_t x, const orb_branch_t y, int mode,
                      int arcs, const fmpq_mpoly_ctx_t ctx)
 {
     fmpq_mpoly_t r, I;
-    slong i, d;
+    slong i, d, * order;
     int ok = 1;
 
     if (mode == ORB_CONTAIN_NONE || x->open || y->open)
         return 0;
     fmpq_mpoly_init(r, ctx);
     fmpq_mpoly_init(I, ctx);
+    /* a conjunction: the triangular relations and the short relations
+       first, as they are the quickest to fail */
+    ok = orb_branch_check(x, y->tri->p, y->tri->len, ctx);
+    order = relations_by_size(y, ctx);
     for (i = 0; i < y->nrel && ok; i++)
     {
-        fmpq_mpoly_gen(r, y->rel_var[i], ctx);
-        fmpq_mpoly_mul(r, r, y->rel_den->p + i, ctx);
-        fmpq_mpoly_sub(r, r, y->rel_num->p + i, ctx);
+        slong k = order[i];
+        fmpq_mpoly_gen(r, y->rel_var[k], ctx);
+        fmpq_mpoly_mul(r, r, y->rel_den->p + k, ctx);
+        fmpq_mpoly_sub(r, r, y->rel_num->p + k, ctx);
         ok = orb_branch_check(x, r, 1, ctx);
     }
-    if (ok)
-        ok = orb_branch_check(x, y->tri->p, y->tri->len, ctx);
+    flint_free(order);
     if (ok && mode == ORB_CONTAIN_SET)
     {
         for (i = 0; i < y->nz->len && ok; i++)

@@ -70,7 +70,8 @@ static int choose_linear(slong * ei, slong * xi, int * cls,
             else if (found && best[0] == 0)
                 s[0] = 2;       /* cannot win on the first key anyway */
             else
-                s[0] = orb_branch_known_nonzero(b, a, ctx) ? 1 : 2;
+                s[0] = orb_branch_known_nonzero(b, a, ctx)
+                       || orb_branch_tri_nonzero(b, a, ctx) ? 1 : 2;
             s[1] = fmpq_mpoly_length(a, ctx);
             s[2] = fmpq_mpoly_total_degree_si(a, ctx);
             s[3] = fmpq_mpoly_length(e, ctx);
@@ -142,13 +143,42 @@ static slong num_unknowns(const fmpq_mpoly_t p, const fmpq_mpoly_ctx_t ctx)
 
 #define SMALL_UNKNOWNS 2
 
+/* Returns 1 if e, in x and one other unknown y only, may replace the
+   triangular relation of x: y has a triangular relation in y alone, x
+   occurs in no other triangular relation, and e has a lower degree in x.
+   Each such exchange lowers the degree in x of the relation of x while
+   that of y stays, so they cannot go on forever. */
+static int lowers_relation(const orb_branch_t b, const fmpq_mpoly_t e,
+                           slong x, const fmpq_mpoly_ctx_t ctx)
+{
+    slong j, y, n = ctx->zctx->minfo->nvars;
+    slong jx = orb_branch_tri_index(b, x);
+    slong * deg;
+    int ok = jx >= 0;
+
+    for (j = 0; j < b->tri->len && ok; j++)
+        if (j != jx && fmpq_mpoly_degree_si(b->tri->p + j, x, ctx) > 0)
+            ok = 0;
+    if (!ok || fmpq_mpoly_degree_si(e, x, ctx)
+                   >= fmpq_mpoly_degree_si(b->tri->p + jx, x, ctx))
+        return 0;
+    deg = flint_malloc(sizeof(slong) * n);
+    fmpq_mpoly_degrees_si(deg, e, ctx);
+    for (y = 0; y < n && (y == x || deg[y] <= 0); y++)
+        ;
+    ok = y < n && orb_branch_tri_univariate(b, y, ctx);
+    flint_free(deg);
+    return ok;
+}
+
 /* Finds the best (equation e, unknown x) for a triangular relation: x not
    occurring in the triangular set yet, low degree, short e.  If small is
    set, only equations in at most SMALL_UNKNOWNS unknowns whose initial in
-   x is a nonzero constant are candidates, fewest unknowns first, and x
-   must not occur in the triangular set unless e is in x alone (so that
-   such steps never hand a triangular relation back and forth between two
-   unknowns).  Returns 0 if there is no candidate. */
+   x is a nonzero constant or nonzero modulo the triangular relations are
+   candidates, fewest unknowns first, and x must not occur in the
+   triangular set unless e is in x alone or lowers_relation holds (so
+   that such steps never hand a triangular relation back and forth
+   between two unknowns).  Returns 0 if there is no candidate. */
 static int choose_triangular(slong * ei, slong * xi, slong * di, int small,
                              const orb_branch_t b, const slong * occ,
                              const fmpq_mpoly_ctx_t ctx)
@@ -169,12 +199,13 @@ static int choose_triangular(slong * ei, slong * xi, slong * di, int small,
             if (d <= 0)
                 continue;
             s[1] = orb_branch_in_tri(b, v, ctx);
-            if (small && nu > 1 && s[1])
+            if (small && nu > 1 && s[1] && !lowers_relation(b, e, v, ctx))
                 continue;
             if (small)
             {
                 coeff_x(I, e, v, d, ctx);
-                if (!fmpq_mpoly_is_fmpq(I, ctx))
+                if (!fmpq_mpoly_is_fmpq(I, ctx)
+                        && !orb_branch_tri_nonzero(b, I, ctx))
                     continue;
             }
             s[0] = small ? nu : 0;  /* fewest unknowns first */
@@ -216,7 +247,9 @@ static int step_triangular(orb_branch_t b, orb_branch_t alt, slong ei,
     fmpq_mpoly_init(I, ctx);
     fmpq_mpoly_init(t, ctx);
     coeff_x(I, b->eqs->p + ei, x, d, ctx);
-    if (!orb_branch_known_nonzero(b, I, ctx))
+    if (orb_branch_tri_nonzero(b, I, ctx))
+        orb_branch_add_nonzero(b, I, ctx);
+    else if (!orb_branch_known_nonzero(b, I, ctx))
     {
         orb_branch_set(alt, b, ctx);
         fmpq_mpoly_gen(t, x, ctx);
@@ -252,9 +285,9 @@ static int step_triangular(orb_branch_t b, orb_branch_t alt, slong ei,
 }
 
 /* Order of preference: a linear step needing no case split, a
-   triangular relation with a constant initial from an equation in few
-   unknowns, a linear step with the split on its coefficient, any
-   triangular relation. */
+   triangular relation with an initial known nonzero without a split from
+   an equation in few unknowns, an eliminant, a linear step with the split
+   on its coefficient, any triangular relation. */
 int orb_solve_step(orb_branch_t b, orb_branch_t alt,
                    const fmpq_mpoly_ctx_t ctx)
 {
@@ -268,6 +301,8 @@ int orb_solve_step(orb_branch_t b, orb_branch_t alt,
         ret = step_linear(b, alt, ei, x, cls, ctx);
     else if (choose_triangular(&ei, &x, &d, 1, b, occ, ctx))
         ret = step_triangular(b, alt, ei, x, d, ctx);
+    else if (orb_solve_add_eliminant(b, ctx))
+        ret = ORB_STEP_ALIVE;
     else if (lin)
         ret = step_linear(b, alt, ei, x, cls, ctx);
     else if (choose_triangular(&ei, &x, &d, 0, b, occ, ctx))
