@@ -479,6 +479,25 @@ void orb_cert_stmt_nonzero(orb_cert_t c, const orb_derived_t d,
                  " conditions is exactly nonzero at the point and its Arb"
                  " ball excludes 0", (long) n);
     }
+    if (st->status != ORB_CERT_DISPROVEN)
+    {
+        /* and (5) is defined on the orbit there */
+        slong z = orb_cert_orbit_zero(c, d);
+        size_t len = strlen(st->reason);
+        if (z >= 0)
+        {
+            st->status = ORB_CERT_DISPROVEN;
+            snprintf(st->reason, sizeof(st->reason), "disproven: %s vanishes"
+                     " identically on the orbit at the point (exact): (5) is"
+                     " not defined on it", d->orbit[z].name);
+        }
+        else
+            snprintf(st->reason + len, sizeof(st->reason) - len, "; the %ld"
+                     " conditions not identically zero on the orbit (rho,"
+                     " 2D(U + h), the cleared denominators) are not, reduced"
+                     " modulo the orbit at the point (exact)",
+                     (long) d->norbit);
+    }
     _arb_vec_clear(x, c->nvars + 1);
 }
 

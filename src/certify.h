@@ -169,6 +169,12 @@ int orb_cert_point(orb_cert_t c, const orb_branch_t b, const orb_derived_t d,
 int orb_certify(orb_cert_t c, const orb_model_t m, const orb_derived_t d,
                 const orb_branch_t b);
 
+/* Returns the index in d->orbit of the first condition "not identically
+   zero on the orbit" that is identically zero on the orbit at the exact
+   point of c (reduced modulo the orbit with the point's values), or -1
+   when none is (certify_orbit_conds.c). */
+slong orb_cert_orbit_zero(const orb_cert_t c, const orb_derived_t d);
+
 /* Statements 4 to 6 (and their titles) on an orbit other than the
    circle (certify_curve.c): a real motion proven at a dyadic gamma1 by
    balls, the period not computed, the direct route from (1) exact at the

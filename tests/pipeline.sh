@@ -345,6 +345,14 @@ expect_status 2 "emit refuses a certificate of a plane" \
 expect_text "is for the circle gamma3 = c" "emit: the circle only, said so"
 if [ -e "$tmp/plane.c" ]; then fail "emit refusal left no file"
 else pass "emit refusal left no file"; fi
+expect_status 1 "certify refuses a point where U + h vanishes on the whole orbit" \
+    "$tool" certify --model data/models/heavy-gyrostat.model \
+    --fix A=1,B=1,C=17/10 --ansatz 'gamma3 = c0/(1 + d*gamma1)' \
+    --branch abbf2e813f25d361 --set c0=1/4,d=1/3 --digits 30 \
+    -o "$tmp/equil.json"
+expect_text "2D(U + h) vanishes identically on the orbit at the point (exact)" "the degenerate orbit condition is named"
+if [ -e "$tmp/equil.json" ]; then fail "a degenerate orbit left a file"
+else pass "a degenerate orbit leaves no file"; fi
 expect_status 2 "certify refuses a box on a plane" \
     "$tool" certify --model data/models/heavy-gyrostat.model \
     --fix A=1,B=1,C=1 --ansatz 'gamma3 = c0 + c1*gamma1' \
