@@ -8,7 +8,9 @@
       (d1c) the fluid model, A = 1, B = 5/4, C = 17/10 (target 5 s),
             capped as (d1f);
       (d1s) the fluid model, all parameters symbolic: derive only (target
-            60 s for the whole run), when ORBITAL_BENCH_LONG is set.
+            60 s for the whole run), when ORBITAL_BENCH_LONG is set;
+      (rat) the rational gamma3 = (c0 + c1*gamma1)/(1 + d*gamma1) on the
+            heavy gyrostat, A = 1, B = 1, C = 17/10 (no target).
     Prints "name value unit" lines (bench/run.sh).
 */
 #include <stdio.h>
@@ -35,10 +37,11 @@ static long peak_kb(void)
     return u.ru_maxrss;
 }
 
-static void row(const char * tag, const char * file, const char * set,
-                int solve)
+/* Derives (and, if solve, solves) ansatz on the model file with set and
+   prints its rows under tag. */
+static void row_ansatz(const char * tag, const char * file,
+                       const char * set, const char * ansatz, int solve)
 {
-    const char * ansatz = "gamma3 = c0 + c1*gamma1";
     orb_model_t m;
     orb_ansatz_t a;
     orb_derived_t d;
@@ -92,9 +95,18 @@ static void row(const char * tag, const char * file, const char * set,
     orb_model_clear(m);
 }
 
+/* row_ansatz for the degree-1 ansatz. */
+static void row(const char * tag, const char * file, const char * set,
+                int solve)
+{
+    row_ansatz(tag, file, set, "gamma3 = c0 + c1*gamma1", solve);
+}
+
 int main(void)
 {
     row("d1h", "data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10", 1);
+    row_ansatz("rat", "data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10",
+               "gamma3 = (c0 + c1*gamma1)/(1 + d*gamma1)", 1);
     row("d1f", NULL, "A=1,B=1,C=17/10", 1);
     row("d1c", NULL, "A=1,B=5/4,C=17/10", 1);
     if (getenv("ORBITAL_BENCH_LONG") != NULL)
