@@ -238,17 +238,24 @@ int orb_cert_point(orb_cert_t c, const orb_branch_t b, const orb_derived_t d,
             if (list == NULL)
                 continue;
             orb_model_init(tmp);
+            /* the ansatz constants among the unknowns are names too */
+            for (i = 0; i < S->nvars; i++)
+                if (orb_param_index(S->names[i]) < 0)
+                {
+                    orb_err_t e2;
+                    orb_model_declare(tmp, S->names[i], e2);
+                }
             bad = read_list(tmp, list, opt, job);
-            for (k = 0; k < ORB_NPARAMS && !bad; k++)
+            for (k = 0; k < orb_model_nparams(tmp) && !bad; k++)
             {
+                const char * nm = orb_model_param_name(tmp, k);
                 if (!tmp->known[k])
                     continue;
-                i = orb_polysys_var(S, orb_param_names[k]);
+                i = orb_polysys_var(S, nm);
                 if (i < 0 || orb_branch_is_dependent(b, i) != pass)
                 {
                     fprintf(stderr, "orbital: %s: %s: %s is not a %s"
-                            " unknown of branch %s\n", job, opt,
-                            orb_param_names[k],
+                            " unknown of branch %s\n", job, opt, nm,
                             pass ? "dependent" : "free", b->id);
                     bad = 1;
                 }

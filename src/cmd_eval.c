@@ -87,7 +87,11 @@ int orb_cmd_eval(int argc, char ** argv)
         printf(json ? "{" : "branch %s at the given values:\n", id);
         for (i = 0; i < ORB_NPARAMS; i++)
         {
-            char * s = fmpq_get_str(NULL, 10, m2->value + i);
+            char * s;
+            if (i == ORB_P_CC && !m->known[i]
+                && orb_polysys_var(d->sys, "c") < 0)
+                continue;       /* an ansatz without c */
+            s = fmpq_get_str(NULL, 10, m2->value + i);
             if (json)
                 printf("%s\"%s\": \"%s\"", i ? ", " : "", orb_param_names[i],
                        s);

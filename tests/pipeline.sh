@@ -258,6 +258,8 @@ expect_status 0 "eval a branch of the plane gamma3 = c0 + c1*gamma1" \
     --set s3=-1/2,k3=1/3,c0=1/4,c1=1/5
 expect_text "  s1   = 1/10" "eval on a plane: s along the normal (-c1, 0, 1)"
 expect_text "  c1   = 1/5" "eval on a plane: the ansatz constants listed"
+if grep -q "^  c    =" "$tmp/out"; then fail "eval on a plane lists c, which it does not use"
+else pass "eval on a plane: no c"; fi
 expect_status 2 "eval refuses a dependent unknown" "$tool" eval $evalargs \
     --set K11=1/2,s1=3
 expect_text "s1 is a dependent unknown" "eval: dependent unknown named"
@@ -345,6 +347,12 @@ expect_status 2 "emit refuses a certificate of a plane" \
 expect_text "is for the circle gamma3 = c" "emit: the circle only, said so"
 if [ -e "$tmp/plane.c" ]; then fail "emit refusal left no file"
 else pass "emit refusal left no file"; fi
+expect_status 1 "certify refuses a plane point with an ansatz constant moved" \
+    "$tool" certify --model data/models/heavy-gyrostat.model \
+    --fix A=1,B=1,C=1 --ansatz 'gamma3 = c0 + c1*gamma1' \
+    --branch 8754135cb9cd5298 --set s3=-1/2,k3=1/3,c0=1/4,c1=1/5 \
+    --perturb c1=1/1000 --digits 30
+expect_text "refused: statement 2" "the moved constant names statement 2"
 expect_status 1 "certify refuses a point where U + h vanishes on the whole orbit" \
     "$tool" certify --model data/models/heavy-gyrostat.model \
     --fix A=1,B=1,C=17/10 --ansatz 'gamma3 = c0/(1 + d*gamma1)' \
