@@ -100,6 +100,14 @@ int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
    otherwise. */
 int orb_classify_curve(char * reason, size_t size, const orb_branch_t b,
                        const orb_derived_t d);
+/* For a branch b of d->sys (with or without triangular relations) on a
+   curve gamma3 = g that is not a circle: returns ORB_CLASS_NOARC, with
+   the reason written, if R = M^2 (1 - gamma1^2) - N^2 has degree 2 in
+   gamma1 on the whole branch and its discriminant vanishes on it (both
+   exactly, orb_branch_check): R = a (gamma1 - r)^2 with a < 0, a tangent
+   orbit; -1 otherwise. */
+int orb_classify_tangent(char * reason, size_t size, const orb_branch_t b,
+                         const orb_derived_t d);
 
 /* Classifies the branch b of d's generic system, for the model m (which
    gives the values of the parameters that are not unknowns): exactly, U +

@@ -9,7 +9,8 @@
     orbit (the plane misses the sphere), = 0 a single point.  On any
     other curve gamma3 = N/M (M = 1 for a polynomial) fixed on the branch:
     no arc when M^2 (1 - gamma1^2) - N^2 has no real root of odd
-    multiplicity.
+    multiplicity; on any branch, a quadratic R with zero discriminant (a
+    tangent orbit).
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
@@ -438,5 +439,80 @@ int orb_classify_curve(char * reason, size_t size, const orb_branch_t b,
     fmpq_poly_clear(N); fmpq_poly_clear(M); fmpq_poly_clear(R);
     fmpq_poly_clear(t);
     _fmpq_vec_clear(q, 2 * n);
+    return kind;
+}
+
+int orb_classify_tangent(char * reason, size_t size, const orb_branch_t b,
+                         const orb_derived_t d)
+{
+    const orb_polysys_struct * S = d->sys;
+    slong nu = S->nvars, nf = fmpq_mpoly_ctx_nvars(d->full_ctx), k, top;
+    slong * map;
+    fmpq_mpoly_ctx_t ext;
+    fmpq_mpoly_t N, M, R, t, disc;
+    fmpq_mpoly_struct * co;
+    int kind = -1;
+
+    /* (a plane gamma3 = c0 + c1 gamma1 records 1 + c1^2 - c0^2 != 0,
+       which is this discriminant) */
+    if (d->square || orb_derived_is_circle(d)
+        || (!orb_derived_rational(d) && d->g_deg <= 1))
+        return -1;
+    /* R = M^2 (1 - x^2) - N^2 in the unknowns and x = gamma1 */
+    fmpq_mpoly_ctx_init(ext, nu + 1, ORD_LEX);
+    map = malloc(sizeof(slong) * nf);
+    for (k = 0; k < nf; k++)
+        map[k] = k <= nu ? k : -1;
+    fmpq_mpoly_init(N, ext); fmpq_mpoly_init(M, ext);
+    fmpq_mpoly_init(R, ext); fmpq_mpoly_init(t, ext);
+    fmpq_mpoly_init(disc, S->ctx);
+    fmpq_mpoly_compose_fmpq_mpoly_gen(N, d->g, map, d->full_ctx, ext);
+    fmpq_mpoly_compose_fmpq_mpoly_gen(M, d->g_den, map, d->full_ctx, ext);
+    fmpq_mpoly_gen(t, nu, ext);
+    fmpq_mpoly_mul(t, t, t, ext);
+    fmpq_mpoly_neg(t, t, ext);
+    fmpq_mpoly_add_si(t, t, 1, ext);
+    fmpq_mpoly_mul(R, M, M, ext);
+    fmpq_mpoly_mul(R, R, t, ext);
+    fmpq_mpoly_mul(t, N, N, ext);
+    fmpq_mpoly_sub(R, R, t, ext);
+    top = fmpq_mpoly_degree_si(R, nu, ext);
+    co = malloc(sizeof(fmpq_mpoly_struct) * (top + 1));
+    for (k = 0; k <= top; k++)
+    {
+        ulong e = k;
+        slong x = nu;
+        fmpq_mpoly_init(co + k, S->ctx);
+        fmpq_mpoly_get_coeff_vars_ui(t, R, &x, &e, 1, ext);
+        fmpq_mpoly_compose_fmpq_mpoly_gen(co + k, t, map, ext, S->ctx);
+    }
+    /* the degree of R in gamma1 on the whole branch */
+    while (top > 0 && orb_branch_check(b, co + top, 1, S->ctx))
+        top--;
+    if (top == 2)
+    {
+        fmpq_mpoly_mul(disc, co + 1, co + 1, S->ctx);
+        fmpq_mpoly_mul(co + 0, co + 0, co + 2, S->ctx);
+        fmpq_mpoly_scalar_mul_si(co + 0, co + 0, 4, S->ctx);
+        fmpq_mpoly_sub(disc, disc, co + 0, S->ctx);
+        if (orb_branch_check(b, disc, 1, S->ctx))
+        {
+            kind = ORB_CLASS_NOARC;
+            snprintf(reason, size, "gamma2^2 M^2 = R is quadratic in gamma1"
+                     " on the whole branch with discriminant zero on it"
+                     " (exact, the branch's relations substituted): R = a"
+                     " (gamma1 - r)^2 with a < 0, so the orbit only touches"
+                     " the sphere, at one point at most (a permanent"
+                     " rotation at most)");
+        }
+    }
+    for (k = 0; k <= fmpq_mpoly_degree_si(R, nu, ext); k++)
+        fmpq_mpoly_clear(co + k, S->ctx);
+    free(co);
+    fmpq_mpoly_clear(disc, S->ctx);
+    fmpq_mpoly_clear(N, ext); fmpq_mpoly_clear(M, ext);
+    fmpq_mpoly_clear(R, ext); fmpq_mpoly_clear(t, ext);
+    fmpq_mpoly_ctx_clear(ext);
+    free(map);
     return kind;
 }

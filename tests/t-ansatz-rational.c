@@ -14,6 +14,9 @@
       quotient); the genuine branches have d = 0 (proven on the whole
       branch), so the body has no motion on such a curve with d != 0;
       the point orbits c0 = +-1, d = 0 are "no arc" exactly.
+    - (c0 + c1*gamma1)/(1 + d*gamma1) on the same body with A = B = C = 1:
+      the tangent planes d = 0, c0^2 = 1 + c1^2 (a triangular relation)
+      are "no arc" exactly, by the zero discriminant of R.
 */
 #include <math.h>
 #include <string.h>
@@ -255,6 +258,43 @@ static void check_solve(orb_rand_t r)
     orb_model_clear(m);
 }
 
+/* The tangent planes d = 0, c0^2 = 1 + c1^2 of (c0 + c1*gamma1)/(1 +
+   d*gamma1) on the heavy gyrostat with A = B = C = 1: a branch with a
+   triangular relation, "no arc" exactly (orb_classify_tangent). */
+static void check_tangent(orb_rand_t r)
+{
+    orb_model_t m;
+    orb_derived_t d;
+    orb_solve_result_t res;
+    slong i, nexact = 0;
+    orb_model_init(m);
+    test_derive(d, m, "data/models/heavy-gyrostat.model", "A=1,B=1,C=1",
+                "gamma3 = (c0 + c1*gamma1)/(1 + d*gamma1)");
+    orb_solve_result_init(res, d->sys);
+    TEST_ASSERT(orb_solve(res, d->sys, NULL) == ORB_SOLVE_COMPLETE,
+                "incomplete");
+    for (i = 0; i < res->len; i++)
+    {
+        orb_class_t cl;
+        orb_class_init(cl, d->sys->nvars);
+        orb_classify(cl, res->b + i, d, m, 20, r);
+        if (cl->kind == ORB_CLASS_NOARC && res->b[i].tri->len > 0
+            && strstr(cl->reason, "discriminant zero") != NULL)
+            nexact++;
+        TEST_ASSERT(cl->kind != ORB_CLASS_NOARC
+                    || strstr(cl->reason, "evidence") == NULL, "branch %s:"
+                    " no arc by sampling only: %s", res->b[i].id, cl->reason);
+        orb_class_clear(cl);
+    }
+    printf("t-ansatz-rational: (c0 + c1*gamma1)/(1 + d*gamma1), A = B = C ="
+           " 1: %ld branches, %ld tangent (exact, with a triangular"
+           " relation)\n", (long) res->len, (long) nexact);
+    TEST_ASSERT(nexact == 1, "%ld exact tangent branches", (long) nexact);
+    orb_solve_result_clear(res);
+    orb_derived_clear(d);
+    orb_model_clear(m);
+}
+
 int main(void)
 {
     flint_rand_t st;
@@ -266,6 +306,7 @@ int main(void)
     check_reduce(st);
     check_curve(r);
     check_solve(r);
+    check_tangent(r);
     flint_randclear(st);
     flint_cleanup();
     printf("t-ansatz-rational: all checks pass\n");
