@@ -1,6 +1,4 @@
 /* branch_find.c: a branch by id, and its free values (branch_find.h). */
-#define _GNU_SOURCE
-#include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
@@ -67,64 +65,15 @@ int orb_branch_find(orb_model_t m, orb_derived_t d, orb_solve_result_t res,
     return 0;
 }
 
-/* Splits list into the items that name an unknown of S that is not a
-   model parameter (an ansatz constant: read into vals, given) and the
-   others (copied to rest, for the model's reader).  Returns 0, or 1 after
-   printing a malformed value. */
-static int constant_items(fmpq * vals, int * given, char * rest,
-                          const char * list, const orb_polysys_t S,
-                          const char * job)
+void orb_model_declare_constants(orb_model_t m, const orb_polysys_t S)
 {
-    const char * p = list;
-    size_t nr = 0;
-    rest[0] = '\0';
-    while (*p != '\0')
-    {
-        const char * end = strchr(p, ',');
-        size_t n = end ? (size_t) (end - p) : strlen(p), k = 0, kl;
-        const char * eq = memchr(p, '=', n);
-        char key[64];
-        slong i = -1;
-        if (eq != NULL)
+    slong i;
+    for (i = 0; i < S->nvars; i++)
+        if (orb_model_param_find(m, S->names[i]) < 0)
         {
-            while (p + k < eq && isspace((unsigned char) p[k]))
-                k++;
-            kl = (size_t) (eq - p) - k;
-            while (kl > 0 && isspace((unsigned char) p[k + kl - 1]))
-                kl--;
-            if (kl < sizeof(key))
-            {
-                memcpy(key, p + k, kl);
-                key[kl] = '\0';
-                if (orb_param_index(key) < 0)
-                    i = orb_polysys_var(S, key);
-            }
+            orb_err_t err;
+            orb_model_declare(m, S->names[i], err);
         }
-        if (i >= 0)
-        {
-            char * v = strndup(eq + 1, n - (size_t) (eq + 1 - p));
-            size_t col;
-            const char * why;
-            int bad = orb_parse_rational(vals + i, v, &col, &why);
-            if (bad)
-                fprintf(stderr, "orbital: %s: value of %s, column %zu: %s in"
-                        " '%s'\n", job, key, col + 1, why, v);
-            free(v);
-            if (bad)
-                return 1;
-            given[i] = 1;
-        }
-        else
-        {
-            if (nr > 0)
-                rest[nr++] = ',';
-            memcpy(rest + nr, p, n);
-            nr += n;
-            rest[nr] = '\0';
-        }
-        p = end ? end + 1 : p + n;
-    }
-    return 0;
 }
 
 int orb_branch_values(fmpq * vals, int * given, const char * list,
@@ -133,40 +82,33 @@ int orb_branch_values(fmpq * vals, int * given, const char * list,
 {
     orb_model_t tmp;
     orb_err_t err;
-    slong i;
-    int k, bad = 0;
-    char * rest = malloc(strlen(list) + 1);
-    if (constant_items(vals, given, rest, list, S, job))
-    {
-        free(rest);
-        return 1;
-    }
+    slong i, k;
+    int bad = 0;
     orb_model_init(tmp);
-    if (orb_model_set_list(tmp, rest, err))
+    orb_model_declare_constants(tmp, S);
+    if (orb_model_set_list(tmp, list, err))
     {
         fprintf(stderr, "orbital: %s\n", err->msg);
         orb_model_clear(tmp);
-        free(rest);
         return 1;
     }
-    free(rest);
-    for (k = 0; k < ORB_NPARAMS && !bad; k++)
+    for (k = 0; k < orb_model_nparams(tmp) && !bad; k++)
     {
+        const char * nm = orb_model_param_name(tmp, k);
         if (!tmp->known[k])
             continue;
-        i = orb_polysys_var(S, orb_param_names[k]);
+        i = orb_polysys_var(S, nm);
         if (i < 0)
         {
             fprintf(stderr, "orbital: %s: %s is not an unknown of this"
-                    " system (it was fixed before solving)\n", job,
-                    orb_param_names[k]);
+                    " system (it was fixed before solving)\n", job, nm);
             bad = 1;
         }
         else if (orb_branch_is_dependent(b, i))
         {
             fprintf(stderr, "orbital: %s: %s is a dependent unknown of"
                     " branch %s; give values to its free unknowns only\n",
-                    job, orb_param_names[k], b->id);
+                    job, nm, b->id);
             bad = 1;
         }
         else

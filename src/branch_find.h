@@ -28,6 +28,11 @@ int orb_branch_find(orb_model_t m, orb_derived_t d, orb_solve_result_t res,
                     const char * fix, const char * ansatz, const char * id,
                     const char * job);
 
+/* Declares in m (as orb_model_declare) every unknown of S that is not a
+   parameter of m (the ansatz constants), so that orb_model_set_list
+   reads values for them too. */
+void orb_model_declare_constants(orb_model_t m, const orb_polysys_t S);
+
 /* Parses "NAME=VALUE,..." (list; NAME a parameter or an ansatz constant)
    into values of the unknowns of S and
    checks that every free unknown of b got one.  A return value of 0

@@ -3,6 +3,7 @@
 #include <string.h>
 #include <time.h>
 #include "certify.h"
+#include "branch_find.h"
 
 const char * const orb_cert_status_names[3] =
 {
@@ -238,13 +239,7 @@ int orb_cert_point(orb_cert_t c, const orb_branch_t b, const orb_derived_t d,
             if (list == NULL)
                 continue;
             orb_model_init(tmp);
-            /* the ansatz constants among the unknowns are names too */
-            for (i = 0; i < S->nvars; i++)
-                if (orb_param_index(S->names[i]) < 0)
-                {
-                    orb_err_t e2;
-                    orb_model_declare(tmp, S->names[i], e2);
-                }
+            orb_model_declare_constants(tmp, S);
             bad = read_list(tmp, list, opt, job);
             for (k = 0; k < orb_model_nparams(tmp) && !bad; k++)
             {

@@ -210,14 +210,7 @@ static void curve_direct(orb_cert_t c, const orb_model_t m,
     }
     kn = malloc(sizeof(char *) * (ORB_NPARAMS_MAX + a->nconst + 1));
     kv = malloc(sizeof(fmpq) * (ORB_NPARAMS_MAX + a->nconst + 1));
-    nk = orb_model_known_list(kn, kv, m);
-    for (k = 0; k < a->nconst; k++)
-        if (a->known[k] && strcmp(a->names[k], "c") != 0)
-        {
-            kn[nk] = a->names[k];
-            kv[nk] = a->value[k];       /* shallow: read only */
-            nk++;
-        }
+    nk = orb_ansatz_known_list(kn, kv, m, a);
     if (vfy_direct_orbit(D, d->sys->nvars,
                          (const char * const *) d->sys->names, m->V,
                          (const char * const *) m->l, a->rhs, nk, kn, kv,
@@ -267,11 +260,17 @@ void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
     int k;
     for (k = 0; k < 3; k++)
         c->title[3 + k] = curve_titles[k];
-    if (c->point_ok)
-        curve_motion(c, d);
-    else
+    /* the motion keeps to the orbit only on the branch */
+    if (!c->point_ok)
         snprintf(c->st[3].reason, sizeof(c->st[3].reason), "not proven:"
                  " the point is not defined (statement 3)");
+    else if (c->st[0].status != ORB_CERT_PROVEN
+             || c->st[1].status != ORB_CERT_PROVEN)
+        snprintf(c->st[3].reason, sizeof(c->st[3].reason), "not proven:"
+                 " statements 1 and 2 (the point on the branch) are not"
+                 " both proven, so the orbit need not be invariant there");
+    else
+        curve_motion(c, d);
     st->status = ORB_CERT_NOTPROVEN;
     snprintf(st->reason, sizeof(st->reason), "not proven: the period is"
              " computed on the circle gamma3 = c only (where the quadrature"

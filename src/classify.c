@@ -319,7 +319,7 @@ static void classify(orb_class_t cl, const orb_branch_t b,
                  " %s| <= %.1e%s", cl->near ? " (a root of the triangular"
                  " relations rounded to a rational: within 2^-150 of the"
                  " branch, not on it)" : "", d->square ? "^2" : "",
-                 d->g_deg == 0 && !d->square ? "c" : "g(gamma1)", cl->drift,
+                 orb_derived_is_circle(d) ? "c" : "g(gamma1)", cl->drift,
                  oneway ? (sv > 0 ? " (started with gamma1dot > 0; a motion"
                            " of the circulating case runs one way)"
                            : " (started with gamma1dot < 0; a motion of the"

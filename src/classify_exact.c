@@ -107,7 +107,7 @@ int orb_classify_tri(char * reason, size_t size, const orb_branch_t b,
             snprintf(reason, size, "no real member: %s = 0 has no real"
                      " root (Sturm, exact)", s);
         }
-        else if (d->g_deg == 0 && !d->square
+        else if (orb_derived_is_circle(d)
                  && strcmp(S->names[x], "c") == 0
                  && roots_in_unit_interval(z) == 0)
         {
@@ -207,113 +207,6 @@ static int square_verdict(char * reason, size_t size, const fmpq_t a0,
     return kind;
 }
 
-int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
-                       const orb_derived_t d)
-{
-    orb_rand_t r;
-    const orb_polysys_struct * S = d->sys;
-    slong nu = S->nvars, nf = fmpq_mpoly_ctx_nvars(d->full_ctx), k, t;
-    slong * map;
-    fmpq * vals;
-    fmpq ** ptr;
-    fmpq q[2];
-    fmpq_t N;
-    fmpq_mpoly_t e, c;
-    int kind = -1, constant = 1, found = 0;
-
-    if ((d->square ? d->g_deg != 1 : d->g_deg > 1) || b->tri->len > 0
-            || fmpq_mpoly_is_fmpq(d->g, d->full_ctx)
-            || orb_derived_rational(d))
-        return -1;
-    map = malloc(sizeof(slong) * nf);
-    for (k = 0; k < nf; k++)
-        map[k] = k < nu ? k : -1;
-    fmpq_mpoly_init(e, d->full_ctx);
-    fmpq_mpoly_init(c, S->ctx);
-    /* a coefficient in a free unknown of b varies along b */
-    for (k = 0; k < 2 && constant; k++)
-    {
-        ulong ek = k;
-        fmpq_mpoly_get_coeff_vars_ui(e, d->g, &nu, &ek, 1, d->full_ctx);
-        fmpq_mpoly_compose_fmpq_mpoly_gen(c, e, map, d->full_ctx, S->ctx);
-        constant = !has_free_var(c, b, S->ctx);
-    }
-    if (!constant)
-    {
-        fmpq_mpoly_clear(e, d->full_ctx);
-        fmpq_mpoly_clear(c, S->ctx);
-        free(map);
-        return -1;
-    }
-    /* its own stream: the caller's sampling is left as it was */
-    orb_rand_init(r, 1);
-    vals = _fmpq_vec_init(nu);
-    ptr = malloc(sizeof(fmpq *) * nu);
-    for (k = 0; k < nu; k++)
-        ptr[k] = vals + k;
-    for (t = 0; t < 20 && !found; t++)
-        found = (orb_branch_point(vals, NULL, b,
-                                  (const char * const *) S->names, S->ctx,
-                                  r) == 0);
-    fmpq_init(q + 0);
-    fmpq_init(q + 1);
-    fmpq_init(N);
-    /* c_k is the number q_k on the whole branch: c_k - q_k vanishes on it
-       (exact), q_k its value at one point */
-    for (k = 0; k < 2 && found && constant; k++)
-    {
-        ulong ek = k;
-        fmpq_mpoly_get_coeff_vars_ui(e, d->g, &nu, &ek, 1, d->full_ctx);
-        fmpq_mpoly_compose_fmpq_mpoly_gen(c, e, map, d->full_ctx, S->ctx);
-        fmpq_mpoly_evaluate_all_fmpq(q + k, c, ptr, S->ctx);
-        fmpq_mpoly_sub_fmpq(c, c, q + k, S->ctx);
-        constant = orb_branch_check(b, c, 1, S->ctx);
-    }
-    if (found && constant)
-    {
-        char * s0 = fmpq_get_str(NULL, 10, q + 0);
-        char * s1 = fmpq_get_str(NULL, 10, q + 1);
-        char * sn;
-        fmpq_mul(N, q + 1, q + 1);
-        fmpq_add_si(N, N, 1);
-        fmpq_submul(N, q + 0, q + 0);
-        sn = fmpq_get_str(NULL, 10, N);
-        if (d->square)
-            kind = square_verdict(reason, size, q + 0, q + 1);
-        else if (fmpq_sgn(N) <= 0 && d->g_deg == 0)
-        {
-            kind = ORB_CLASS_NOARC;
-            snprintf(reason, size, "gamma3 = %s on the whole branch: 1 -"
-                     " c^2 = %s (exact)%s", s0, sn, fmpq_sgn(N) < 0
-                     ? ", |c| > 1: no orbit on the sphere"
-                     : ", |c| = 1: the orbit is a point (a permanent"
-                     " rotation at most)");
-        }
-        else if (fmpq_sgn(N) <= 0)
-        {
-            kind = ORB_CLASS_NOARC;
-            snprintf(reason, size, "the plane gamma3 = %s + (%s) gamma1 on"
-                     " the whole branch %s the sphere: 1 + c1^2 - c0^2 = %s"
-                     " (exact)%s", s0, s1, fmpq_sgn(N) < 0 ? "misses"
-                     : "touches", sn, fmpq_sgn(N) < 0 ? ", no orbit"
-                     : ", the orbit is a point (a permanent rotation at"
-                     " most)");
-        }
-        flint_free(s0);
-        flint_free(s1);
-        flint_free(sn);
-    }
-    fmpq_clear(q + 0);
-    fmpq_clear(q + 1);
-    fmpq_clear(N);
-    fmpq_mpoly_clear(e, d->full_ctx);
-    fmpq_mpoly_clear(c, S->ctx);
-    _fmpq_vec_clear(vals, nu);
-    free(ptr);
-    free(map);
-    return kind;
-}
-
 /* Sets q[0..2n) to the values of the coefficients of gamma1^0..n-1 in g
    and then in g_den on b, n = d->g_deg + 1, when each of them is one
    number on the whole branch (proven: no free unknown of b occurs in it
@@ -369,6 +262,63 @@ static int fixed_coeffs(fmpq * q, const orb_branch_t b, const orb_derived_t d)
     free(ptr);
     free(map);
     return ok;
+}
+
+int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
+                       const orb_derived_t d)
+{
+    slong n = d->g_deg + 1;
+    fmpq * q;
+    fmpq_t N, a1;
+    int kind = -1;
+
+    if ((d->square ? d->g_deg != 1 : d->g_deg > 1) || b->tri->len > 0
+            || fmpq_mpoly_is_fmpq(d->g, d->full_ctx)
+            || orb_derived_rational(d))
+        return -1;
+    q = _fmpq_vec_init(2 * n);
+    fmpq_init(N);
+    fmpq_init(a1);
+    if (fixed_coeffs(q, b, d))
+    {
+        char * s0, * s1, * sn;
+        if (n > 1)
+            fmpq_set(a1, q + 1);
+        s0 = fmpq_get_str(NULL, 10, q + 0);
+        s1 = fmpq_get_str(NULL, 10, a1);
+        fmpq_mul(N, a1, a1);
+        fmpq_add_si(N, N, 1);
+        fmpq_submul(N, q + 0, q + 0);
+        sn = fmpq_get_str(NULL, 10, N);
+        if (d->square)
+            kind = square_verdict(reason, size, q + 0, a1);
+        else if (fmpq_sgn(N) <= 0 && d->g_deg == 0)
+        {
+            kind = ORB_CLASS_NOARC;
+            snprintf(reason, size, "gamma3 = %s on the whole branch: 1 -"
+                     " c^2 = %s (exact)%s", s0, sn, fmpq_sgn(N) < 0
+                     ? ", |c| > 1: no orbit on the sphere"
+                     : ", |c| = 1: the orbit is a point (a permanent"
+                     " rotation at most)");
+        }
+        else if (fmpq_sgn(N) <= 0)
+        {
+            kind = ORB_CLASS_NOARC;
+            snprintf(reason, size, "the plane gamma3 = %s + (%s) gamma1 on"
+                     " the whole branch %s the sphere: 1 + c1^2 - c0^2 = %s"
+                     " (exact)%s", s0, s1, fmpq_sgn(N) < 0 ? "misses"
+                     : "touches", sn, fmpq_sgn(N) < 0 ? ", no orbit"
+                     : ", the orbit is a point (a permanent rotation at"
+                     " most)");
+        }
+        flint_free(s0);
+        flint_free(s1);
+        flint_free(sn);
+    }
+    fmpq_clear(N);
+    fmpq_clear(a1);
+    _fmpq_vec_clear(q, 2 * n);
+    return kind;
 }
 
 int orb_classify_curve(char * reason, size_t size, const orb_branch_t b,

@@ -1,7 +1,7 @@
 /*
     classify_orbit.c: motions on an orbit gamma3 = g(gamma1) (or gamma3^2 =
-    g(gamma1)) of the sphere, g a polynomial or a quotient of two, from the integrals alone,
-    and their check by integrating (1).  The circle
+    g(gamma1)) of the sphere, g a polynomial or a quotient of two, from
+    the integrals alone, and their check by integrating (1).  The circle
     (verify/circle_motion.c) is the case of a constant g; this file is
     its generalisation and does not use (5).
 */
@@ -245,8 +245,7 @@ int orb_orbit_drift_sq(double * drift, double * g1, const vfy_system_t sys,
 int orb_orbit_drift_oneway(double * drift, double * g1, int * sv,
                            const vfy_system_t sys,
                            const orb_curve_struct * gc, int sq, double f,
-                           double h,
-                           double tmax)
+                           double h, double tmax)
 {
     double dr, gs;
     int k, st, any = 0, failed = 0, arc = 0;

@@ -124,8 +124,8 @@ static void print_text(const orb_derived_t d, const char * ansatz,
     if (d->circ->neqs == 0)
         printf("\n  circulating case (%s*2D(U+h) a perfect square on the"
                " orbit): not derived\n    (--circulating derives it)\n",
-               d->g_deg == 0 && !d->square ? "lambda1" : "rho");
-    else if (d->g_deg == 0 && !d->square)
+               orb_derived_is_circle(d) ? "lambda1" : "rho");
+    else if (orb_derived_is_circle(d))
         printf("\n  circulating case (lambda1*2D(U+h) = S^2 on the orbit, S ="
            " r0 + r1 g1 + r2 g1^2 + r3 g1^3\n    + gamma2 (t0 + t1 g1 + t2"
            " g1^2)): %ld equations in %ld unknowns\n",

@@ -352,16 +352,9 @@ int orb_cmd_solve(int argc, char ** argv)
         const char ** kn = malloc(sizeof(char *)
                                   * (ORB_NPARAMS_MAX + a->nconst + 1));
         fmpq * kv = malloc(sizeof(fmpq) * (ORB_NPARAMS_MAX + a->nconst + 1));
-        slong nk = orb_model_known_list(kn, kv, m), k;
+        slong nk = orb_ansatz_known_list(kn, kv, m, a);
         char msg[256];
         int fail;
-        for (k = 0; k < a->nconst; k++)
-            if (a->known[k] && strcmp(a->names[k], "c") != 0)
-            {
-                kn[nk] = a->names[k];
-                kv[nk] = a->value[k];   /* shallow: read only */
-                nk++;
-            }
         fail = vfy_direct_orbit(D, d->sys->nvars,
                                 (const char * const *) d->sys->names, m->V,
                                 (const char * const *) m->l, a->rhs, nk, kn,

@@ -101,12 +101,32 @@ static void plane_condition(fmpq_mpoly_t N, char * name, size_t len,
     fmpq_mpoly_clear(a1, d->full_ctx);
 }
 
+/* Records p (in full_ctx, free of gamma1, gamma2, gamma3) as a nonzero
+   condition of S (whose unknowns are those of d->sys) named name, unless
+   p is a number. */
+static void add_param_nonzero(orb_polysys_t S, const orb_derived_t d,
+                              const fmpq_mpoly_t p, const char * name)
+{
+    slong nu = d->sys->nvars, nv = fmpq_mpoly_ctx_nvars(d->full_ctx), k;
+    slong * map;
+    fmpq_mpoly_t q;
+    if (fmpq_mpoly_is_fmpq(p, d->full_ctx))
+        return;
+    map = malloc(sizeof(slong) * nv);
+    for (k = 0; k < nv; k++)
+        map[k] = k < nu ? k : -1;
+    fmpq_mpoly_init(q, S->ctx);
+    fmpq_mpoly_compose_fmpq_mpoly_gen(q, p, map, d->full_ctx, S->ctx);
+    orb_polysys_add_nonzero(S, q, name);
+    fmpq_mpoly_clear(q, S->ctx);
+    free(map);
+}
+
 void _orb_derive_param_conds(orb_polysys_t S, const orb_derived_t d,
                              const fmpq_mpoly_t N, const char * name)
 {
     static const char * const abc[3] = { "A", "B", "C" };
-    slong nu = d->sys->nvars, nv = d->full_ctx->zctx->minfo->nvars, i, v;
-    slong * map = malloc(sizeof(slong) * nv);
+    slong i, v;
     fmpq_mpoly_t p;
     fmpq_mpoly_init(p, S->ctx);
     for (i = 0; i < 3; i++)
@@ -115,36 +135,9 @@ void _orb_derive_param_conds(orb_polysys_t S, const orb_derived_t d,
             fmpq_mpoly_gen(p, v, S->ctx);
             orb_polysys_add_nonzero(S, p, abc[i]);
         }
-    if (name != NULL && !fmpq_mpoly_is_fmpq(N, d->full_ctx))
-    {
-        for (i = 0; i < nv; i++)
-            map[i] = i < nu ? i : -1;
-        fmpq_mpoly_compose_fmpq_mpoly_gen(p, N, map, d->full_ctx, S->ctx);
-        orb_polysys_add_nonzero(S, p, name);
-    }
     fmpq_mpoly_clear(p, S->ctx);
-    free(map);
-}
-
-/* Records p (in full_ctx, free of gamma1, gamma2) as a nonzero condition
-   of d->sys named name, unless p is a number. */
-static void add_param_nonzero(orb_derived_t d, const fmpq_mpoly_t p,
-                              const char * name)
-{
-    slong nu = d->sys->nvars, k;
-    slong * map = malloc(sizeof(slong) * (nu + 2));
-    fmpq_mpoly_t q;
-    if (!fmpq_mpoly_is_fmpq(p, d->full_ctx))
-    {
-        for (k = 0; k < nu + 2; k++)
-            map[k] = k < nu ? k : -1;
-        fmpq_mpoly_init(q, d->sys->ctx);
-        fmpq_mpoly_compose_fmpq_mpoly_gen(q, p, map, d->full_ctx,
-                                          d->sys->ctx);
-        orb_polysys_add_nonzero(d->sys, q, name);
-        fmpq_mpoly_clear(q, d->sys->ctx);
-    }
-    free(map);
+    if (name != NULL)
+        add_param_nonzero(S, d, N, name);
 }
 
 /* For gamma3 = g/g_den: folds a number g_den into g; refuses a
@@ -191,15 +184,15 @@ static int rational_orbit(orb_derived_t d, const orb_ansatz_t a,
     {
         ulong e = deg;
         fmpq_mpoly_get_coeff_vars_ui(co, d->g_den, &g1, &e, 1, d->full_ctx);
-        add_param_nonzero(d, co, "leading coefficient of the ansatz"
-                          " denominator");
+        add_param_nonzero(d->sys, d, co, "leading coefficient of the"
+                          " ansatz denominator");
     }
     /* where N and M share a factor the orbit is that of a smaller ansatz
        (gamma3 = c where c1 = c0 d in (c0 + c1 gamma1)/(1 + d gamma1)):
        excluded, as the plane condition excludes the point orbit */
     if (fmpq_mpoly_resultant(co, d->g, d->g_den, g1, d->full_ctx))
-        add_param_nonzero(d, co, "Res(N, M) in gamma1 (gamma3 = N/M in"
-                          " lowest terms)");
+        add_param_nonzero(d->sys, d, co, "Res(N, M) in gamma1 (gamma3 ="
+                          " N/M in lowest terms)");
     fmpq_mpoly_clear(co, d->full_ctx);
     return 0;
 }
@@ -411,16 +404,10 @@ static int derive(orb_derived_struct * d, const orb_model_t m,
     if (!bad)
     {
         /* the four parts and their coefficients */
-        orb_reduce_orbit_frac(p0, p1, d->P, d->g, d->g_den, d->full_ctx);
-        d->neq_from[0] = orb_polysys_add_coeffs(d->sys, p0, d->full_ctx,
-                                                -1, "P0");
-        d->neq_from[1] = orb_polysys_add_coeffs(d->sys, p1, d->full_ctx,
-                                                -1, "P1");
-        orb_reduce_orbit_frac(p0, p1, d->F, d->g, d->g_den, d->full_ctx);
-        d->neq_from[2] = orb_polysys_add_coeffs(d->sys, p0, d->full_ctx,
-                                                -1, "F0");
-        d->neq_from[3] = orb_polysys_add_coeffs(d->sys, p1, d->full_ctx,
-                                                -1, "F1");
+        orb_polysys_add_orbit_parts(d->sys, d->neq_from, d->P, d->g,
+                                    d->g_den, d->full_ctx, "P");
+        orb_polysys_add_orbit_parts(d->sys, d->neq_from + 2, d->F, d->g,
+                                    d->g_den, d->full_ctx, "F");
         _orb_derive_param_conds(d->sys, d, N,
                                 d->g_deg <= 1 ? nname : NULL);
         if (flags & ORB_DERIVE_CIRCULATING)

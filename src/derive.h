@@ -73,6 +73,13 @@ slong orb_ansatz_const_index(const orb_ansatz_t a, const char * name);
 int orb_ansatz_set_list(orb_ansatz_t a, orb_model_t m, const char * list,
                         orb_err_t err);
 
+/* orb_model_known_list of m followed by the constants of a that have a
+   value (c's comes from m): names[] and vals[] need room for
+   ORB_NPARAMS_MAX + a->nconst entries; vals are shallow copies, read
+   only.  Returns their number. */
+slong orb_ansatz_known_list(const char ** names, fmpq * vals,
+                            const orb_model_t m, const orb_ansatz_t a);
+
 /* Refuses a constant of a that is a parameter declared by m; then, if
    the right side of a is a number, sets the model's c to it and a to
    gamma3 = c (as orb_ansatz_parse did).  Returns 0, or 1 with err set. */
@@ -245,6 +252,17 @@ void orb_reduce_circle(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
 slong orb_polysys_add_coeffs(orb_polysys_t S, const fmpq_mpoly_t p,
                              const fmpq_mpoly_ctx_t fctx, int parity,
                              const char * prefix);
+
+/* Reduces p modulo the orbit gamma3 = g/gd (orb_reduce_orbit_frac; gd
+   NULL for a polynomial g) and appends the coefficients of both parts to
+   S (orb_polysys_add_coeffs) with the prefixes "STEM0" and "STEM1".  Sets
+   added[0], added[1] to their numbers unless added is NULL; returns the
+   sum. */
+slong orb_polysys_add_orbit_parts(orb_polysys_t S, slong * added,
+                                  const fmpq_mpoly_t p, const fmpq_mpoly_t g,
+                                  const fmpq_mpoly_t gd,
+                                  const fmpq_mpoly_ctx_t fctx,
+                                  const char * stem);
 
 /* Parses an ansatz text for the jobs that handle the circle only:
    "gamma3 = c" or "gamma3 = VALUE" (a constant); orb_ansatz_parse_poly

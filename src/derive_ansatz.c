@@ -417,3 +417,17 @@ int orb_ansatz_bind(orb_ansatz_t a, orb_model_t m, orb_err_t err)
     }
     return 0;
 }
+
+slong orb_ansatz_known_list(const char ** names, fmpq * vals,
+                            const orb_model_t m, const orb_ansatz_t a)
+{
+    slong n = orb_model_known_list(names, vals, m), k;
+    for (k = 0; k < a->nconst; k++)
+        if (a->known[k] && strcmp(a->names[k], "c") != 0)
+        {
+            names[n] = a->names[k];
+            vals[n] = a->value[k];      /* shallow: read only */
+            n++;
+        }
+    return n;
+}

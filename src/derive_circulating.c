@@ -64,7 +64,7 @@ static void s_form(orb_derived_t d)
     slong * map = malloc(sizeof(slong) * (nu + 2));
     const char ** names = malloc(sizeof(char *) * (nu + 7));
     fmpq_mpoly_ctx_t cctx;
-    fmpq_mpoly_t P, Pd, F, D, W, L, S, t, u, p0, p1, g;
+    fmpq_mpoly_t P, Pd, F, D, W, L, S, t, u, g;
     fmpq_mpoly_struct * in[6] = { d->P, d->Pd, d->F, d->D, d->W, d->lambda1 };
     fmpq_mpoly_struct * out[6];
 
@@ -84,8 +84,7 @@ static void s_form(orb_derived_t d)
     fmpq_mpoly_init(F, cctx); fmpq_mpoly_init(D, cctx);
     fmpq_mpoly_init(W, cctx); fmpq_mpoly_init(L, cctx);
     fmpq_mpoly_init(S, cctx); fmpq_mpoly_init(t, cctx);
-    fmpq_mpoly_init(u, cctx); fmpq_mpoly_init(p0, cctx);
-    fmpq_mpoly_init(p1, cctx);
+    fmpq_mpoly_init(u, cctx);
     fmpq_mpoly_init(g, cctx);
     fmpq_mpoly_compose_fmpq_mpoly_gen(g, d->g, map, d->full_ctx, cctx);
     out[0] = P; out[1] = Pd; out[2] = F; out[3] = D; out[4] = W; out[5] = L;
@@ -114,21 +113,16 @@ static void s_form(orb_derived_t d)
     fmpq_mpoly_mul(u, u, S, cctx);
     fmpq_mpoly_mul(u, u, F, cctx);
     fmpq_mpoly_add(t, t, u, cctx);
-    orb_reduce_orbit(p0, p1, t, g, cctx);
-    orb_polysys_add_coeffs(d->circ, p0, cctx, -1, "E0");
-    orb_polysys_add_coeffs(d->circ, p1, cctx, -1, "E1");
+    orb_polysys_add_orbit_parts(d->circ, NULL, t, g, NULL, cctx, "E");
     /* S^2 - lambda1 W */
     fmpq_mpoly_mul(t, S, S, cctx);
     fmpq_mpoly_mul(u, L, W, cctx);
     fmpq_mpoly_sub(t, t, u, cctx);
-    orb_reduce_orbit(p0, p1, t, g, cctx);
-    orb_polysys_add_coeffs(d->circ, p0, cctx, -1, "S0");
-    orb_polysys_add_coeffs(d->circ, p1, cctx, -1, "S1");
+    orb_polysys_add_orbit_parts(d->circ, NULL, t, g, NULL, cctx, "S");
     for (i = 0; i < 6; i++)
         fmpq_mpoly_clear(out[i], cctx);
     fmpq_mpoly_clear(S, cctx); fmpq_mpoly_clear(t, cctx);
-    fmpq_mpoly_clear(u, cctx); fmpq_mpoly_clear(p0, cctx);
-    fmpq_mpoly_clear(p1, cctx);
+    fmpq_mpoly_clear(u, cctx);
     fmpq_mpoly_clear(g, cctx);
     fmpq_mpoly_ctx_clear(cctx);
     free(map);
@@ -182,7 +176,7 @@ static void q_form(orb_derived_t d)
 
 void _orb_derive_circulating(orb_derived_t d, int flags)
 {
-    if (d->g_deg == 0 && !d->square && !orb_derived_rational(d)
+    if (orb_derived_is_circle(d)
         && !(flags & ORB_DERIVE_SQUARED))
         s_form(d);
     else

@@ -230,6 +230,32 @@ slong orb_polysys_add_coeffs(orb_polysys_t S, const fmpq_mpoly_t p,
     return added;
 }
 
+slong orb_polysys_add_orbit_parts(orb_polysys_t S, slong * added,
+                                  const fmpq_mpoly_t p, const fmpq_mpoly_t g,
+                                  const fmpq_mpoly_t gd,
+                                  const fmpq_mpoly_ctx_t fctx,
+                                  const char * stem)
+{
+    fmpq_mpoly_t q0, q1;
+    char prefix[96];
+    slong n0, n1;
+    fmpq_mpoly_init(q0, fctx);
+    fmpq_mpoly_init(q1, fctx);
+    orb_reduce_orbit_frac(q0, q1, p, g, gd, fctx);
+    snprintf(prefix, sizeof(prefix), "%s0", stem);
+    n0 = orb_polysys_add_coeffs(S, q0, fctx, -1, prefix);
+    snprintf(prefix, sizeof(prefix), "%s1", stem);
+    n1 = orb_polysys_add_coeffs(S, q1, fctx, -1, prefix);
+    if (added != NULL)
+    {
+        added[0] = n0;
+        added[1] = n1;
+    }
+    fmpq_mpoly_clear(q0, fctx);
+    fmpq_mpoly_clear(q1, fctx);
+    return n0 + n1;
+}
+
 int orb_ansatz_parse(orb_model_t m, const char * text, orb_err_t err)
 {
     const char * p = text, * rhs;

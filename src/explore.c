@@ -257,8 +257,7 @@ int orb_explore_run(orb_explore_t x, const orb_explore_opts_struct * o,
     x->nb = rs->len + (x->has_circ ? rc->len : 0);
     x->b = calloc(x->nb > 0 ? x->nb : 1, sizeof(orb_xbranch_struct));
     orb_rand_init(r, o->seed);
-    circle = (d->g_deg == 0 && strncmp(o->ansatz + strspn(o->ansatz, " "),
-                                       "gamma3^", 7) != 0);
+    circle = orb_derived_is_circle(d);
     for (i = 0; i < rs->len; i++)
     {
         orb_xbranch_struct * xb = x->b + i;

@@ -110,6 +110,10 @@ int orb_branch_known_nonzero(const orb_branch_t b, const fmpq_mpoly_t p,
 /* Returns the index of the triangular relation of b with main unknown x,
    or -1. */
 slong orb_branch_tri_index(const orb_branch_t b, slong x);
+/* Returns the only unknown of p, or -1 if p has none or several; deg
+   (room for the number of variables) receives the degrees of p. */
+slong orb_solve_single_var(const fmpq_mpoly_t p, slong * deg,
+                          const fmpq_mpoly_ctx_t ctx);
 /* Returns 1 if b has a triangular relation in x alone. */
 int orb_branch_tri_univariate(const orb_branch_t b, slong x,
                               const fmpq_mpoly_ctx_t ctx);

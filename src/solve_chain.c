@@ -20,16 +20,13 @@ slong orb_branch_tri_index(const orb_branch_t b, slong x)
 int orb_branch_tri_univariate(const orb_branch_t b, slong x,
                               const fmpq_mpoly_ctx_t ctx)
 {
-    slong j = orb_branch_tri_index(b, x), n = ctx->zctx->minfo->nvars, v;
+    slong j = orb_branch_tri_index(b, x), n = ctx->zctx->minfo->nvars;
     slong * deg;
-    int uni = 1;
+    int uni;
     if (j < 0)
         return 0;
     deg = flint_malloc(sizeof(slong) * n);
-    fmpq_mpoly_degrees_si(deg, b->tri->p + j, ctx);
-    for (v = 0; v < n; v++)
-        if (v != x && deg[v] > 0)
-            uni = 0;
+    uni = orb_solve_single_var(b->tri->p + j, deg, ctx) == x;
     flint_free(deg);
     return uni;
 }

@@ -35,9 +35,8 @@ static int in_list(const orb_solve_pvec_t v, const fmpq_mpoly_t p,
     return 0;
 }
 
-/* Returns the only unknown of p, or -1 if p has none or several. */
-static slong univariate_var(const fmpq_mpoly_t p, slong * deg,
-                            const fmpq_mpoly_ctx_t ctx)
+slong orb_solve_single_var(const fmpq_mpoly_t p, slong * deg,
+                          const fmpq_mpoly_ctx_t ctx)
 {
     slong n = ctx->zctx->minfo->nvars, v, x = -1;
     fmpq_mpoly_degrees_si(deg, p, ctx);
@@ -64,7 +63,7 @@ static int univariate_clash(const orb_solve_pvec_t v,
     int clash = 0;
     for (i = 0; i < v->len && !clash; i++)
     {
-        x = univariate_var(v->p + i, deg, ctx);
+        x = orb_solve_single_var(v->p + i, deg, ctx);
         if (x < 0)
             continue;
         clash = seen[x];
@@ -92,7 +91,7 @@ static int merge_univariate(orb_solve_pvec_t v, const fmpq_mpoly_ctx_t ctx)
         first[x] = -1;
     for (i = k = 0; i < v->len; i++)
     {
-        x = univariate_var(v->p + i, deg, ctx);
+        x = orb_solve_single_var(v->p + i, deg, ctx);
         if (x >= 0 && first[x] >= 0
                 && fmpq_mpoly_gcd(g, v->p + first[x], v->p + i, ctx))
         {

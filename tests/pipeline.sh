@@ -22,6 +22,10 @@ expect_status() {
         fail "$name (exit $got, expected $want)"; tail -n 5 "$tmp/out" | sed 's/^/    /'
     fi
 }
+# expect_no_file PATH NAME: a refused or failed command left no PATH
+expect_no_file() {
+    if [ -e "$1" ]; then fail "$2 (but $1 exists)"; else pass "$2"; fi
+}
 # expect_text TEXT NAME: the last command's output contains TEXT
 expect_text() {
     if grep -qF -- "$1" "$tmp/out"; then pass "$2"; else
@@ -210,8 +214,7 @@ expect_status 2 "certify refuses a model with declared parameters" \
     --ansatz 'gamma3 = 1/3' --branch 0 --set k3=1 --digits 30 \
     -o "$tmp/declared.json"
 expect_text "covers models in the 24 parameters only" "certify: declared parameters message"
-if [ -e "$tmp/declared.json" ]; then fail "certify refusal left no file"
-else pass "certify refusal left no file"; fi
+expect_no_file "$tmp/declared.json" "certify refusal leaves no file"
 
 # the branches of gamma3 = c
 expect_status 0 "solve, A = B = 1, C = 17/10, c = 1/3" \
@@ -282,8 +285,7 @@ expect_status 1 "compare refuses a bad paper file" \
     "$tool" compare --paper tests/data/bad/syntax.model
 expect_status 1 "compare: a missing paper file" \
     "$tool" compare --paper "$tmp/none.txt" -o "$tmp/never.md"
-if [ -e "$tmp/never.md" ]; then fail "compare left a partial output file"
-else pass "compare writes no partial output on error"; fi
+expect_no_file "$tmp/never.md" "compare writes no partial output on error"
 
 # (5) printed for a numeric model: against the checked-in expected output
 expect_status 0 "equation for the Lagrange example" \
@@ -317,8 +319,7 @@ expect_text "refused: statement 2" "the forced dependent names statement 2"
 expect_status 1 "certify refuses a free value moved by 1e-30" \
     "$tool" certify $cb $cs --perturb K11=1e-30 --digits 30 -o "$tmp/bad.json"
 expect_text "refused: statement 2" "the perturbed point names statement 2"
-if [ -e "$tmp/bad.json" ]; then fail "a refused point left a file"
-else pass "a refused point leaves no file"; fi
+expect_no_file "$tmp/bad.json" "a refused point leaves no file"
 expect_status 3 "too low a precision is not proven" \
     "$tool" certify $cb $cs --digits 30 --prec 40
 expect_text "not proven: T is known to" "low precision says why"
@@ -345,22 +346,26 @@ expect_status 0 "recheck the plane certificate" "$tool" recheck "$tmp/plane.json
 expect_status 2 "emit refuses a certificate of a plane" \
     "$tool" emit "$tmp/plane.json" -o "$tmp/plane.c"
 expect_text "is for the circle gamma3 = c" "emit: the circle only, said so"
-if [ -e "$tmp/plane.c" ]; then fail "emit refusal left no file"
-else pass "emit refusal left no file"; fi
+expect_no_file "$tmp/plane.c" "emit refusal leaves no file"
 expect_status 1 "certify refuses a plane point with an ansatz constant moved" \
     "$tool" certify --model data/models/heavy-gyrostat.model \
     --fix A=1,B=1,C=1 --ansatz 'gamma3 = c0 + c1*gamma1' \
     --branch 8754135cb9cd5298 --set s3=-1/2,k3=1/3,c0=1/4,c1=1/5 \
     --perturb c1=1/1000 --digits 30
 expect_text "refused: statement 2" "the moved constant names statement 2"
+expect_status 2 "certify refuses a value for a dependent ansatz constant" \
+    "$tool" certify --model data/models/heavy-gyrostat.model \
+    --fix A=1,B=1,C=1 --ansatz 'gamma3 = c0 + c1*gamma1' \
+    --branch 20505f0c61302420 --set s1=1/2,s2=0,k3=1/3,h=1,c1=1/5,c0=1/4 \
+    --digits 30
+expect_text "c0 is a dependent unknown of branch 20505f0c61302420" "the dependent constant is named"
 expect_status 1 "certify refuses a point where U + h vanishes on the whole orbit" \
     "$tool" certify --model data/models/heavy-gyrostat.model \
     --fix A=1,B=1,C=17/10 --ansatz 'gamma3 = c0/(1 + d*gamma1)' \
     --branch abbf2e813f25d361 --set c0=1/4,d=1/3 --digits 30 \
     -o "$tmp/equil.json"
 expect_text "2D(U + h) vanishes identically on the orbit at the point (exact)" "the degenerate orbit condition is named"
-if [ -e "$tmp/equil.json" ]; then fail "a degenerate orbit left a file"
-else pass "a degenerate orbit leaves no file"; fi
+expect_no_file "$tmp/equil.json" "a degenerate orbit leaves no file"
 expect_status 2 "certify refuses a box on a plane" \
     "$tool" certify --model data/models/heavy-gyrostat.model \
     --fix A=1,B=1,C=1 --ansatz 'gamma3 = c0 + c1*gamma1' \
@@ -406,8 +411,7 @@ expect_status 1 "statement 3 refuses a degenerate point (K13 = 0)" \
     "$tool" certify $zb --set "K13=0,$zs" --digits 30 -o "$tmp/deg3.json"
 expect_text "refused: statement 3 (every nonzero condition of the branch and the system is nonzero at the point) is disproven: the branch condition K13 != 0 vanishes at the point (exact)" \
     "the degenerate point names statement 3 and K13 != 0"
-if [ -e "$tmp/deg3.json" ]; then fail "a degenerate point left a file"
-else pass "a degenerate point leaves no file"; fi
+expect_no_file "$tmp/deg3.json" "a degenerate point leaves no file"
 expect_status 3 "a box so wide that a condition's ball contains 0" \
     "$tool" certify $zb --set "K13=[-1,3],$zs" --digits 30
 expect_text "not proven: the ball of the branch condition K13 != 0 over the box contains 0 (at the midpoint it is nonzero); split the box" \
@@ -426,8 +430,7 @@ expect_text "--set, column 5: unbalanced '['" "the malformed interval is named"
 expect_status 2 "an empty interval is refused" \
     "$tool" certify $cb --set "K11=[0.51,0.49],$cr" --digits 30 -o "$tmp/mal.json"
 expect_text "the interval of K11 is empty" "the empty interval is named"
-if [ -e "$tmp/mal.json" ]; then fail "a malformed interval left a file"
-else pass "a malformed interval leaves no file"; fi
+expect_no_file "$tmp/mal.json" "a malformed interval leaves no file"
 sed 's/"hi": "51\/100"/"hi": "13\/25"/' "$tmp/box.json" >"$tmp/box1.json"
 expect_status 1 "recheck fails a box certificate with an end changed" \
     "$tool" recheck "$tmp/box1.json"
@@ -459,8 +462,7 @@ expect_status 0 "certify a sweep from a points file" "$tool" certify \
 expect_status 2 "a bad points file" "$tool" certify $sweepargs \
     --points tests/data/bad/sweep-points.txt -o "$tmp/never.jsonl"
 expect_text "sweep-points.txt:2: expected NAME=VALUE" "bad points file: line named"
-if [ -e "$tmp/never.jsonl" ]; then fail "a failed sweep left an output file"
-else pass "a failed sweep writes no output"; fi
+expect_no_file "$tmp/never.jsonl" "a failed sweep writes no output"
 printf 'K11=[0.49,0.51],f=1/2\n' >"$tmp/boxpoints.txt"
 expect_status 0 "a points file with a box" "$tool" certify $sweepargs \
     --points "$tmp/boxpoints.txt" -o "$tmp/boxsweep.jsonl"

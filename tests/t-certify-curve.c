@@ -8,7 +8,8 @@
       state the classification integrates (orb_orbit_state, doubles), and
       that state keeps to the plane under (1).
     - With a free value perturbed (off the branch), statement 2 and
-      statement 6 (the direct route from (1), exact) are disproven.
+      statement 6 (the direct route from (1), exact) are disproven, and
+      statement 4 is not proven (the orbit need not be invariant there).
     - The rational gamma3 = c0/(1 + d*gamma1) (branch with d = 0) and the
       square gamma3^2 = a0 + a1*gamma1 (Bobylev-Steklov, a0 = 0): a
       motion proven; statement 6 proven for the quotient and not proven
@@ -173,7 +174,8 @@ int main(void)
 
     run(st, "A=1,B=1,C=1", "gamma3 = c0 + c1*gamma1",
         "s3=-1/2,k3=1/3,c0=1/4,c1=1/5", "k3=1/1000", NULL, NULL, NULL);
-    TEST_ASSERT(st[1] == '1' && st[5] == '1', "perturbed: statuses %s", st);
+    TEST_ASSERT(st[1] == '1' && st[3] == '2' && st[5] == '1', "perturbed:"
+                " statuses %s", st);
 
     run(st, "A=1,B=1,C=17/10", "gamma3 = c0/(1 + d*gamma1)",
         "s3=-1/2,f=1/3,c0=1/4", NULL, path, NULL, NULL);

@@ -52,27 +52,6 @@ static void free3(sym_expr x[3])
         sym_free(x[i]);
 }
 
-/* Adds the coefficients (in gamma1) of both parts of p modulo the orbit
-   gamma3 = gp/gd (gamma2^2 = 1 - gamma1^2 - gp^2/gd^2) to S, the parts
-   multiplied by a power of gd (nonzero on the orbit); p, gp and gd are in
-   (unknowns, gamma1, gamma2). */
-static void add_parts(orb_polysys_t S, const fmpq_mpoly_t p,
-                      const fmpq_mpoly_t gp, const fmpq_mpoly_t gd,
-                      const fmpq_mpoly_ctx_t fctx, const char * what)
-{
-    fmpq_mpoly_t q0, q1;
-    char prefix[64];
-    fmpq_mpoly_init(q0, fctx);
-    fmpq_mpoly_init(q1, fctx);
-    orb_reduce_orbit_frac(q0, q1, p, gp, gd, fctx);
-    snprintf(prefix, sizeof(prefix), "%s0", what);
-    orb_polysys_add_coeffs(S, q0, fctx, -1, prefix);
-    snprintf(prefix, sizeof(prefix), "%s1", what);
-    orb_polysys_add_coeffs(S, q1, fctx, -1, prefix);
-    fmpq_mpoly_clear(q0, fctx);
-    fmpq_mpoly_clear(q1, fctx);
-}
-
 /* The expression of the polynomial q in the variables vars of ctx. */
 static sym_expr poly_expr(xb_t b, const fmpq_mpoly_t q,
                           const sym_expr * vars, const fmpq_mpoly_ctx_t ctx)
@@ -312,7 +291,7 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
             fmpq_mpoly_compose_fmpq_mpoly_gen(p, r + k, map, vctx, fctx);
             snprintf(what, sizeof(what), "E%ld%s/", i + 1,
                      k ? "odd" : "even");
-            add_parts(S, p, gp, gd, fctx, what);
+            orb_polysys_add_orbit_parts(S, NULL, p, gp, gd, fctx, what);
         }
     }
     if (b->status != SYM_OK && !bad)
