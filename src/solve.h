@@ -129,6 +129,12 @@ int orb_branch_tri_nonzero(const orb_branch_t b, const fmpq_mpoly_t p,
 void orb_branch_strip_nonzero(fmpq_mpoly_t r, const fmpq_mpoly_t p,
                               const orb_branch_t b,
                               const fmpq_mpoly_ctx_t ctx);
+/* Cancels the common factors of n/d (d nonzero) and makes d monic: the
+   recorded nonzero factors of b by trial division, then, unless d was a
+   product of them, the gcd of what is left. */
+void orb_branch_cancel_fraction(fmpq_mpoly_t n, fmpq_mpoly_t d,
+                                const orb_branch_t b,
+                                const fmpq_mpoly_ctx_t ctx);
 /* Adds the relation x = n/d (d a product of recorded nonzero factors, n,
    d free of dependent unknowns) and substitutes it everywhere in b;
    triangular relations involving x become equations again.  Returns 0 if
@@ -140,6 +146,11 @@ int orb_branch_substitute(orb_branch_t b, slong x, const fmpq_mpoly_t n,
 void orb_solve_subst(fmpq_mpoly_t r, const fmpq_mpoly_t f, slong x,
                      const fmpq_mpoly_t n, const fmpq_mpoly_t d,
                      const fmpq_mpoly_ctx_t ctx);
+/* Sets r = I^k f - q t with I the initial of t in x, deg_x r < deg_x t
+   (r = f if t is free of x), not scaled; returns k >= 0. */
+slong orb_solve_prem_count(fmpq_mpoly_t r, const fmpq_mpoly_t f,
+                           const fmpq_mpoly_t t, slong x,
+                           const fmpq_mpoly_ctx_t ctx);
 /* Sets r to a pseudo-remainder of f by t in x: r = I^k f - q t with I the
    initial of t in x, k >= 0, deg_x r < deg_x t; r is made monic. */
 void orb_solve_prem(fmpq_mpoly_t r, const fmpq_mpoly_t f,
@@ -149,6 +160,12 @@ void orb_solve_prem(fmpq_mpoly_t r, const fmpq_mpoly_t f,
    first); r = 0 implies f = 0 on b. */
 void orb_branch_reduce(fmpq_mpoly_t r, const fmpq_mpoly_t f,
                        const orb_branch_t b, const fmpq_mpoly_ctx_t ctx);
+
+/* Reduces every relation x = N/D of b whose N or D reaches the degree
+   of a triangular relation in its main unknown: N, D become N', D' with
+   N'/D' = N/D at every point of b and lower degrees; the factors of D'
+   are recorded nonzero.  Returns 0 if b is shown empty, 1 otherwise. */
+int orb_branch_reduce_relations(orb_branch_t b, const fmpq_mpoly_ctx_t ctx);
 
 #define ORB_NORM_DEAD 0
 #define ORB_NORM_OK 1

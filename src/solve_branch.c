@@ -230,28 +230,61 @@ int orb_branch_known_nonzero(const orb_branch_t b, const fmpq_mpoly_t p,
     return ok;
 }
 
-/* Cancels the common factor of n/d and makes d monic. */
-static void simplify_fraction(fmpq_mpoly_t n, fmpq_mpoly_t d,
-                              const fmpq_mpoly_ctx_t ctx)
+/* Every irreducible factor of d that is recorded is divided out of n
+   and d together as often as it divides both; what is left of d is then
+   a constant exactly when d is a product of recorded factors, and then
+   n/d is in lowest terms (a common factor would be a product of d's
+   irreducible factors).  Otherwise the gcd of what is left is cancelled.
+   Finally d is made monic. */
+void orb_branch_cancel_fraction(fmpq_mpoly_t n, fmpq_mpoly_t d,
+                                const orb_branch_t b,
+                                const fmpq_mpoly_ctx_t ctx)
 {
-    fmpq_mpoly_t g;
+    slong nv = ctx->zctx->minfo->nvars, i, k;
+    slong * dr = flint_malloc(sizeof(slong) * nv);
+    slong * dg = flint_malloc(sizeof(slong) * nv);
+    fmpq_mpoly_t rest, q;
     fmpq_t c;
-    fmpq_mpoly_init(g, ctx);
+
+    fmpq_mpoly_init(rest, ctx);
+    fmpq_mpoly_init(q, ctx);
     fmpq_init(c);
-    if (!fmpq_mpoly_is_fmpq(d, ctx))
+    fmpq_mpoly_set(rest, d, ctx);
+    fmpq_mpoly_degrees_si(dr, rest, ctx);
+    for (i = 0; i < b->nz->len && !fmpq_mpoly_is_fmpq(rest, ctx); i++)
     {
-        fmpq_mpoly_gcd(g, n, d, ctx);
-        if (!fmpq_mpoly_is_fmpq(g, ctx))
+        const fmpq_mpoly_struct * g = b->nz->p + i;
+        fmpq_mpoly_degrees_si(dg, g, ctx);
+        for (k = 0; degrees_fit(dg, dr, nv)
+                    && fmpq_mpoly_divides(q, rest, g, ctx); k++)
         {
-            fmpq_mpoly_divides(n, n, g, ctx);
-            fmpq_mpoly_divides(d, d, g, ctx);
+            fmpq_mpoly_swap(rest, q, ctx);
+            fmpq_mpoly_degrees_si(dr, rest, ctx);
+        }
+        for (; k > 0 && fmpq_mpoly_divides(q, n, g, ctx); k--)
+        {
+            fmpq_mpoly_swap(n, q, ctx);
+            fmpq_mpoly_divides(q, d, g, ctx);
+            fmpq_mpoly_swap(d, q, ctx);
+        }
+    }
+    if (!fmpq_mpoly_is_fmpq(rest, ctx))
+    {
+        fmpq_mpoly_gcd(q, n, d, ctx);
+        if (!fmpq_mpoly_is_fmpq(q, ctx))
+        {
+            fmpq_mpoly_divides(n, n, q, ctx);
+            fmpq_mpoly_divides(d, d, q, ctx);
         }
     }
     fmpq_mpoly_get_term_coeff_fmpq(c, d, 0, ctx);
     fmpq_mpoly_scalar_div_fmpq(n, n, c, ctx);
     fmpq_mpoly_scalar_div_fmpq(d, d, c, ctx);
     fmpq_clear(c);
-    fmpq_mpoly_clear(g, ctx);
+    fmpq_mpoly_clear(rest, ctx);
+    fmpq_mpoly_clear(q, ctx);
+    flint_free(dr);
+    flint_free(dg);
 }
 
 /* On the branch x = n/d with d != 0, so f = 0 iff f(n/d) d^k = 0 and
@@ -291,8 +324,23 @@ int orb_branch_substitute(orb_branch_t b, slong x, const fmpq_mpoly_t n,
     while (b->tri->len > j)
         orb_solve_pvec_remove(b->tri, b->tri->len - 1, ctx);
 
+    /* the nonzero factors first: the fractions below are cancelled by
+       them */
+    old->p = b->nz->p;
+    old->len = b->nz->len;
+    old->alloc = b->nz->alloc;
+    orb_solve_pvec_init(b->nz);
+    for (i = 0; i < old->len && alive; i++)
+    {
+        orb_solve_subst(t, old->p + i, x, n, d, ctx);
+        alive = orb_branch_add_nonzero(b, t, ctx);
+    }
+    orb_solve_pvec_clear(old, ctx);
+    if (alive)
+        alive = orb_branch_add_nonzero(b, d, ctx);
+
     /* x_i = N/D becomes N(n/d) d^q / (D(n/d) d^p) */
-    for (i = 0; i < b->nrel; i++)
+    for (i = 0; i < b->nrel && alive; i++)
     {
         fmpq_mpoly_struct * N = b->rel_num->p + i, * D = b->rel_den->p + i;
         p = fmpq_mpoly_degree_si(N, x, ctx);
@@ -310,29 +358,16 @@ int orb_branch_substitute(orb_branch_t b, slong x, const fmpq_mpoly_t n,
             fmpq_mpoly_mul(D, D, t, ctx);
         else
             fmpq_mpoly_mul(N, N, t, ctx);
-        simplify_fraction(N, D, ctx);
+        orb_branch_cancel_fraction(N, D, b, ctx);
     }
 
     b->rel_var[b->nrel] = x;
     fmpq_mpoly_set(t, n, ctx);
     fmpq_mpoly_set(u, d, ctx);
-    simplify_fraction(t, u, ctx);
+    orb_branch_cancel_fraction(t, u, b, ctx);
     orb_solve_pvec_push(b->rel_num, t, ctx);
     orb_solve_pvec_push(b->rel_den, u, ctx);
     b->nrel++;
-
-    old->p = b->nz->p;
-    old->len = b->nz->len;
-    old->alloc = b->nz->alloc;
-    orb_solve_pvec_init(b->nz);
-    for (i = 0; i < old->len && alive; i++)
-    {
-        orb_solve_subst(t, old->p + i, x, n, d, ctx);
-        alive = orb_branch_add_nonzero(b, t, ctx);
-    }
-    orb_solve_pvec_clear(old, ctx);
-    if (alive)
-        alive = orb_branch_add_nonzero(b, d, ctx);
 
     fmpq_mpoly_clear(t, ctx);
     fmpq_mpoly_clear(u, ctx);

@@ -120,6 +120,8 @@ static int merge_univariate(orb_solve_pvec_t v, const fmpq_mpoly_ctx_t ctx)
      factor is left, e = 0 has no solution on the branch;
    - repeated factors: g^k = 0 iff g = 0;
    - a nonzero condition reducing to 0 vanishes on the whole branch;
+   - the relations are reduced by orb_branch_reduce_relations, which
+     keeps their values at every point of the branch;
    - equations in one and the same unknown only vanish together iff
      their gcd does; two distinct irreducible ones have no common
      solution. */
@@ -135,6 +137,11 @@ int orb_solve_normalise(orb_branch_t b, orb_solve_pvec_t fac,
     orb_solve_pvec_init(out);
     orb_solve_pvec_init(flist);
 
+    if (!orb_branch_reduce_relations(b, ctx))
+    {
+        status = ORB_NORM_DEAD;
+        goto cleanup;
+    }
     if (b->tri->len > 0)
     {
         for (i = 0; i < b->nz->len; i++)

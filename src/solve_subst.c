@@ -74,20 +74,19 @@ void orb_solve_subst(fmpq_mpoly_t r, const fmpq_mpoly_t f, slong x,
    I r - lc_x(r) x^(m-d) t.  Each pass multiplies r by I (nonzero on the
    branch) and subtracts a multiple of t, so where t = 0 and I != 0 the
    result vanishes iff f does. */
-void orb_solve_prem(fmpq_mpoly_t r, const fmpq_mpoly_t f,
-                    const fmpq_mpoly_t t, slong x,
-                    const fmpq_mpoly_ctx_t ctx)
+slong orb_solve_prem_count(fmpq_mpoly_t r, const fmpq_mpoly_t f,
+                           const fmpq_mpoly_t t, slong x,
+                           const fmpq_mpoly_ctx_t ctx)
 {
-    slong d = fmpq_mpoly_degree_si(t, x, ctx), m;
-    fmpq_mpoly_t I, c, g, s;
+    slong d = fmpq_mpoly_degree_si(t, x, ctx), m, k = 0;
+    fmpq_mpoly_t I, c, g;
 
     fmpq_mpoly_set(r, f, ctx);
     if (d <= 0)
-        return;
+        return 0;
     fmpq_mpoly_init(I, ctx);
     fmpq_mpoly_init(c, ctx);
     fmpq_mpoly_init(g, ctx);
-    fmpq_mpoly_init(s, ctx);
     coeff_x(I, t, x, d, ctx);
     while ((m = fmpq_mpoly_degree_si(r, x, ctx)) >= d)
     {
@@ -95,16 +94,24 @@ void orb_solve_prem(fmpq_mpoly_t r, const fmpq_mpoly_t f,
         fmpq_mpoly_gen(g, x, ctx);
         fmpq_mpoly_pow_ui(g, g, m - d, ctx);
         fmpq_mpoly_mul(g, g, c, ctx);
-        fmpq_mpoly_mul(s, g, t, ctx);
+        fmpq_mpoly_mul(g, g, t, ctx);
         fmpq_mpoly_mul(r, r, I, ctx);
-        fmpq_mpoly_sub(r, r, s, ctx);
+        fmpq_mpoly_sub(r, r, g, ctx);
+        k++;
     }
-    if (!fmpq_mpoly_is_zero(r, ctx))
-        fmpq_mpoly_make_monic(r, r, ctx);
     fmpq_mpoly_clear(I, ctx);
     fmpq_mpoly_clear(c, ctx);
     fmpq_mpoly_clear(g, ctx);
-    fmpq_mpoly_clear(s, ctx);
+    return k;
+}
+
+void orb_solve_prem(fmpq_mpoly_t r, const fmpq_mpoly_t f,
+                    const fmpq_mpoly_t t, slong x,
+                    const fmpq_mpoly_ctx_t ctx)
+{
+    orb_solve_prem_count(r, f, t, x, ctx);
+    if (fmpq_mpoly_degree_si(t, x, ctx) > 0 && !fmpq_mpoly_is_zero(r, ctx))
+        fmpq_mpoly_make_monic(r, r, ctx);
 }
 
 /* The set is proper (the main unknown of T_j does not occur in T_k, k <

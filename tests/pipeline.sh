@@ -243,7 +243,9 @@ expect_status 0 "solve with the circulating case (heavy symmetric top)" \
     --model data/models/heavy-gyrostat.model \
     --set A=1,B=1,C=17/10,s1=0,s2=0,s3=1/2,k1=0,k2=0,k3=0 --circulating
 expect_text "no real motion at 40 sample points" "heavy top: no generic motion"
-expect_text "h = 45/97*f^2 + 2025/6596*r0^2 + 1/6" "heavy top: regular precession"
+# h is reduced modulo the relation of degree 2 in f
+expect_text "h = -11205/5432*f*r0 + 423225/369376*r0^2 + 37/28" \
+    "heavy top: regular precession"
 expect_text "runs one way" "heavy top: the precession confirmed by (1), started both ways"
 
 # a branch evaluated at given free values

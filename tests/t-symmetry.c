@@ -109,6 +109,8 @@ int main(void)
     check(heavy, "gamma3^2 = a0 + a1*gamma1",
           "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0", 0, 8);
     check(fluid, "gamma3 = c", "A=11/16,B=17/16,C=7/8", 0, 8);
+    /* relations reduced modulo triangular ones of degree 12 in c0 */
+    check(fluid, "gamma3 = c0 + c1*gamma1", "A=1,B=5/4,C=17/10", 0, 8);
     /* c = 1/3 keeps only the turn about axis 3 (and time reversal) */
     check(fluid, "gamma3 = 1/3", "A=1,B=1,C=17/10", 0, 4);
     /* k3 = 1 (k3 -> tau r3 k3) keeps the turn about axis 3 and time
