@@ -34,6 +34,7 @@ void orb_cert_init(orb_cert_t c)
                  "not proven: not implemented");
     }
     fmpq_init(c->cval);
+    fmpq_init(c->curve_q);
     fmpq_poly_init(c->Gnum);
     fmpq_poly_init(c->Gden);
 }
@@ -59,9 +60,21 @@ void orb_cert_clear(orb_cert_t c)
     if (c->roots != NULL)
         _acb_vec_clear(c->roots, c->nroots);
     fmpq_clear(c->cval);
+    fmpq_clear(c->curve_q);
     fmpq_poly_clear(c->Gnum);
     fmpq_poly_clear(c->Gden);
     orb_cert_box_free(c->box);
+}
+
+/* Returns the ball of statement k of c named name, or NULL (certify.h). */
+const arb_struct * orb_cert_find_ball(const orb_cert_t c, int k,
+                                      const char * name)
+{
+    slong i;
+    for (i = 0; i < c->st[k].nballs; i++)
+        if (strcmp(c->st[k].balls[i].name, name) == 0)
+            return c->st[k].balls[i].ball;
+    return NULL;
 }
 
 void orb_cert_add_ball(orb_cert_stmt_struct * st, const char * name,

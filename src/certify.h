@@ -1,6 +1,6 @@
 /*
     certify.h: certified parameter sets of a branch of the gamma3 = c
-    system (and, statements 4 to 6 in certify_curve.c, of any other
+    system (and, statements 4 to 6 in certify_curve*.c, of any other
     ansatz), in arbitrary precision, with a certificate (doc/certificate.md)
     that orbital recheck verifies by a second path.
 
@@ -121,6 +121,8 @@ typedef struct
     slong nroots, nreal, ia;/* roots of Gnum; motion between real roots
                                ia and ia + 1 */
     acb_ptr roots;
+    fmpq_t curve_q;         /* another orbit: the gamma1 of statement 4's
+                               state (when c->motion = 1) */
 }
 orb_cert_struct;
 typedef orb_cert_struct orb_cert_t[1];
@@ -144,6 +146,11 @@ int orb_cert_values(orb_cert_t c, fmpq * vals, int * given,
    to statement st. */
 void orb_cert_add_ball(orb_cert_stmt_struct * st, const char * name,
                        const arb_t x, const fmpq_t ex);
+
+/* Returns the ball named name of statement k (0-based) of c, or NULL if
+   it has none. */
+const arb_struct * orb_cert_find_ball(const orb_cert_t c, int k,
+                                      const char * name);
 
 /* Returns the default working precision for digits decimal digits. */
 slong orb_cert_prec(slong digits);
@@ -177,10 +184,28 @@ slong orb_cert_orbit_zero(const orb_cert_t c, const orb_derived_t d);
 
 /* Statements 4 to 6 (and their titles) on an orbit other than the
    circle (certify_curve.c): a real motion proven at a dyadic gamma1 by
-   balls, the period not computed, the direct route from (1) exact at the
-   point (for gamma3 = g(gamma1)).  Reads the ansatz from c->in. */
+   balls, its period (orb_cert_curve_period), the direct route from (1)
+   exact at the point (for gamma3 = g(gamma1)).  Reads the ansatz from
+   c->in. */
 void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
                                const orb_derived_t d);
+
+/* Statement 5 on an orbit gamma3 = g(gamma1) or N/M other than the
+   circle (certify_curve_period.c): a status "proven" guarantees that the
+   ball "T" contains the period of gamma1(t) for the motion through
+   statement 4's state (gamma1 = c->curve_q), turning at the simple roots
+   "a" < c->curve_q < "b" (balls) of the numerator of gamma1dot^2.  Not
+   proven for gamma3^2 = P, and whenever a step cannot be shown. */
+void orb_cert_curve_period(orb_cert_t c, const orb_derived_t d);
+
+/* Sets r to the univariate polynomial in gamma1 of p (full_ctx, free of
+   gamma2) at the point of c (certify_motion.c). */
+void orb_cert_univ(fmpq_poly_t r, const fmpq_mpoly_t p, const orb_cert_t c,
+                   const orb_derived_t d);
+/* Returns 1 if den is proven positive at q and without a real root in
+   the hull of the balls a, b (so positive on it), 0 if not shown. */
+int orb_cert_poly_positive(const fmpq_poly_t den, const arb_t a,
+                           const arb_t b, const fmpq_t q, slong prec);
 
 /* Statements, each setting c->st[k] (certify*.c). */
 void orb_cert_stmt_system(orb_cert_t c, const orb_derived_t d,

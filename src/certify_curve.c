@@ -7,7 +7,8 @@
       orbit has a point with gamma2 != 0 (exact rational comparisons), and
       there gamma1dot^2 = 2D(U + h) gamma2^2/rho > 0 with rho > 0 for one
       choice of the signs of gamma2 (and gamma3), by Arb balls;
-    5 the period: not computed on such an orbit (not proven, says so);
+    5 the period of gamma1(t) for that motion (certify_curve_period.c;
+      not proven for gamma3^2 = P);
     6 the direct route from (1) (verify/direct_circle.c), which does not
       use (5), vanishes exactly at the point (gamma3 = g(gamma1) only).
 
@@ -21,7 +22,7 @@
 static const char * const curve_titles[3] =
 {
     "a real motion exists on the orbit of the ansatz",
-    "the period of that motion (computed on the circle gamma3 = c only)",
+    "the period of gamma1(t) for that motion",
     "the equations of the direct route from (1) vanish exactly at the point"
 };
 
@@ -140,6 +141,8 @@ static void curve_motion(orb_cert_t c, const orb_derived_t d)
     {
         char * sq = fmpq_get_str(NULL, 10, q);
         st->status = ORB_CERT_PROVEN;
+        c->motion = 1;
+        fmpq_set(c->curve_q, q);
         orb_cert_add_ball(st, "gamma1", x + c->nvars, q);
         orb_cert_add_ball(st, "gamma2^2", r2b, r2);
         if (d->square)
@@ -256,7 +259,6 @@ static void curve_direct(orb_cert_t c, const orb_model_t m,
 void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
                                const orb_derived_t d)
 {
-    orb_cert_stmt_struct * st = c->st + 4;
     int k;
     for (k = 0; k < 3; k++)
         c->title[3 + k] = curve_titles[k];
@@ -271,10 +273,7 @@ void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
                  " both proven, so the orbit need not be invariant there");
     else
         curve_motion(c, d);
-    st->status = ORB_CERT_NOTPROVEN;
-    snprintf(st->reason, sizeof(st->reason), "not proven: the period is"
-             " computed on the circle gamma3 = c only (where the quadrature"
-             " (8) is elliptic), not on this orbit");
+    orb_cert_curve_period(c, d);
     if (c->point_ok)
         curve_direct(c, m, d);
     else

@@ -10,10 +10,9 @@
 #include <arb_fmpz_poly.h>
 #include "certify.h"
 
-/* Sets r to the univariate polynomial in gamma1 of p (full_ctx, free of
-   gamma2) at the point. */
-static void to_univ(fmpq_poly_t r, const fmpq_mpoly_t p, const orb_cert_t c,
-                    const orb_derived_t d)
+/* Sets r to p (free of gamma2) in gamma1 at the point (certify.h). */
+void orb_cert_univ(fmpq_poly_t r, const fmpq_mpoly_t p, const orb_cert_t c,
+                   const orb_derived_t d)
 {
     slong nu = c->nvars, i;
     fmpq_poly_struct * v = malloc(sizeof(fmpq_poly_struct) * (nu + 2));
@@ -104,10 +103,10 @@ static int squarefree(fmpz_poly_t z, const fmpq_poly_t p)
     return r;
 }
 
-/* Returns 1 if lambda1 = den has no real root in the hull of the balls
-   a, b and is positive at q (proven), 0 otherwise. */
-static int den_positive(const fmpq_poly_t den, const arb_t a, const arb_t b,
-                        const fmpq_t q, slong prec)
+/* Returns 1 if den is proven positive at q and on the hull of the balls
+   a, b (certify.h). */
+int orb_cert_poly_positive(const fmpq_poly_t den, const arb_t a,
+                           const arb_t b, const fmpq_t q, slong prec)
 {
     fmpz_poly_t z, dz, g;
     fmpq_t v;
@@ -175,11 +174,11 @@ void orb_cert_stmt_motion(orb_cert_t c, const orb_derived_t d)
     fmpq_init(s2);
     arb_init(x);
     orb_reduce_circle(p0, p1, d->W, cvar, d->c_value, d->full_ctx);
-    to_univ(w0, p0, c, d);
-    to_univ(w1, p1, c, d);
+    orb_cert_univ(w0, p0, c, d);
+    orb_cert_univ(w1, p1, c, d);
     orb_reduce_circle(p0, p1, d->lambda1, cvar, d->c_value, d->full_ctx);
-    to_univ(l0, p0, c, d);
-    to_univ(l1, p1, c, d);
+    orb_cert_univ(l0, p0, c, d);
+    orb_cert_univ(l1, p1, c, d);
     /* s2 = 1 - c^2 */
     fmpq_mul(s2, c->cval, c->cval);
     fmpq_sub_si(s2, s2, 1);
@@ -259,7 +258,7 @@ void orb_cert_stmt_motion(orb_cert_t c, const orb_derived_t d)
             neg++;
             continue;
         }
-        if (!den_positive(c->Gden, a, b, q, c->prec))
+        if (!orb_cert_poly_positive(c->Gden, a, b, q, c->prec))
         {
             lam++;
             continue;

@@ -334,15 +334,20 @@ expect_status 1 "certify: c = 1" \
     --branch 4bcc03c18ef06ea0 $cs --digits 30
 expect_text "c = 1: degenerate" "c = 1 is refused with its reason"
 # a certificate on another orbit (doc/certificate.md, "Curves")
-expect_status 3 "certify a point of a plane gamma3 = c0 + c1*gamma1" \
+expect_status 0 "certify a point of a plane gamma3 = c0 + c1*gamma1" \
     "$tool" certify --model data/models/heavy-gyrostat.model \
     --fix A=1,B=1,C=1 --ansatz 'gamma3 = c0 + c1*gamma1' \
     --branch 8754135cb9cd5298 --set s3=-1/2,k3=1/3,c0=1/4,c1=1/5 \
     --digits 30 -o "$tmp/plane.json"
 expect_text "4. a real motion exists on the orbit of the ansatz: proven" "plane certificate: a motion proven"
 expect_text "6. the equations of the direct route from (1) vanish exactly at the point: proven" "plane certificate: the direct route exact"
-expect_text "5. the period of that motion (computed on the circle gamma3 = c only): not proven" "plane certificate: no period, said so"
+expect_text "5. the period of gamma1(t) for that motion: proven" "plane certificate: the period proven"
+expect_text "T = [4.2404080758528348038552034909843968 +/- 5.81e-37]" "plane certificate: the period's ball"
 expect_status 0 "recheck the plane certificate" "$tool" recheck "$tmp/plane.json"
+sed '/"name": "T"/s/"mid": "4\.24/"mid": "4.25/' "$tmp/plane.json" >"$tmp/plane-t.json"
+expect_status 1 "recheck fails a plane certificate with one digit of T changed" \
+    "$tool" recheck "$tmp/plane-t.json"
+expect_text "statement 5, 'T'" "the plane's changed digit is named"
 expect_status 2 "emit refuses a certificate of a plane" \
     "$tool" emit "$tmp/plane.json" -o "$tmp/plane.c"
 expect_text "is for the circle gamma3 = c" "emit: the circle only, said so"

@@ -77,16 +77,6 @@ static void run(orb_cert_t c, char * st, const branch_t * B,
     free(given);
 }
 
-/* The ball named name in statement k of c, or NULL. */
-static const arb_struct * ball(const orb_cert_t c, int k, const char * name)
-{
-    slong i;
-    for (i = 0; i < c->st[k].nballs; i++)
-        if (strcmp(c->st[k].balls[i].name, name) == 0)
-            return c->st[k].balls[i].ball;
-    return NULL;
-}
-
 /* Copies the file a to b changing the first line containing key: its
    text from "from" on gets to. */
 static void tamper(const char * a, const char * b, const char * key,
@@ -209,8 +199,8 @@ int main(void)
         TEST_ASSERT(strcmp(st, "000000") == 0, "point %s: %s", set, st);
         for (k = 0; k < 3; k++)
         {
-            const arb_struct * x = ball(p, 4, stat5[k]),
-                             * y = ball(c, 4, stat5[k]);
+            const arb_struct * x = orb_cert_find_ball(p, 4, stat5[k]),
+                             * y = orb_cert_find_ball(c, 4, stat5[k]);
             TEST_ASSERT(x && y && arb_contains(y, x), "point %s: the box's"
                         " %s does not contain the point's", set, stat5[k]);
         }

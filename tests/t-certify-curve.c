@@ -2,18 +2,21 @@
     t-certify-curve.c: certificates on orbits other than the circle
     (src/certify_curve.c).
     - The plane gamma3 = c0 + c1*gamma1 on the heavy gyrostat with A = B =
-      C = 1 (k and s along the normal): statements 1 to 4 and 6 proven, 5
-      not proven (the period is for the circle), and the round trip
-      through recheck.  Statement 4's ball for gamma1dot^2 agrees with the
-      state the classification integrates (orb_orbit_state, doubles), and
-      that state keeps to the plane under (1).
+      C = 1 (k and s along the normal): all six statements proven, and
+      the round trip through recheck.  Statement 4's ball for gamma1dot^2
+      agrees with the state the classification integrates
+      (orb_orbit_state, doubles), and that state keeps to the plane under
+      (1); statement 5's period T agrees with the time gamma1 takes in (1)
+      to come back to statement 4's gamma1 (within 1e-9; T moved by 1e-6
+      of itself does not).
     - With a free value perturbed (off the branch), statement 2 and
       statement 6 (the direct route from (1), exact) are disproven, and
       statement 4 is not proven (the orbit need not be invariant there).
     - The rational gamma3 = c0/(1 + d*gamma1) (branch with d = 0) and the
       square gamma3^2 = a0 + a1*gamma1 (Bobylev-Steklov, a0 = 0): a
-      motion proven; statement 6 proven for the quotient and not proven
-      for the square (the direct route is for gamma3 = g(gamma1)).
+      motion proven; statements 5 (T against (1) as for the plane) and 6
+      proven for the quotient and not proven for the square (the period
+      and the direct route are for gamma3 = g(gamma1)).
 */
 #include <math.h>
 #include <stdio.h>
@@ -107,17 +110,19 @@ static void run(char * st, const char * fix, const char * ansatz,
     printf("t-certify-curve: %s, branch %s at %s%s%s: statuses %s\n",
            ansatz, id, set, perturb ? ", perturbed " : "",
            perturb ? perturb : "", st);
-    if (gball != NULL && c->st[3].status == ORB_CERT_PROVEN)
+    if (c->st[3].status == ORB_CERT_PROVEN && !d->square)
     {
-        /* statement 4's gamma1dot^2 against the classification's state */
+        /* statement 4's gamma1dot^2 against the classification's state,
+           statement 5's period against the return time of gamma1 */
         vfy_system_t sys;
         orb_err_t err;
         orb_curve_struct cv;
         fmpq * gq = _fmpq_vec_init(ORB_ORBIT_NCOEFFS(d));
         double * gc = malloc(sizeof(double) * ORB_ORBIT_NCOEFFS(d));
-        double y[6], g1 = 0, v, dr;
+        double y[6], g1 = 0, v, dr, f, h;
         for (k = 0; k < c->st[3].nballs; k++)
-            if (strcmp(c->st[3].balls[k].name, "gamma1dot^2") == 0)
+            if (gball != NULL
+                && strcmp(c->st[3].balls[k].name, "gamma1dot^2") == 0)
                 *gball = arf_get_d(arb_midref(c->st[3].balls[k].ball),
                                    ARF_RND_NEAR);
             else if (strcmp(c->st[3].balls[k].name, "gamma1") == 0)
@@ -125,23 +130,40 @@ static void run(char * st, const char * fix, const char * ansatz,
                                ARF_RND_NEAR);
         orb_model_init(m2);
         orb_model_set_point(m2, m, d, c->point);
+        f = fmpq_get_d(m2->value + ORB_P_F);
+        h = fmpq_get_d(m2->value + ORB_P_H);
         vfy_system_init(sys);
         TEST_ASSERT(orb_model_get_system(sys, m2, err) == 0, "%s", err->msg);
         TEST_ASSERT(orb_orbit_coeffs_at(gc, gq, &cv, d, c->point) == 0,
                     "g at the point");
-        TEST_ASSERT(orb_orbit_state(y, sys, &cv, g1, 1, 1,
-                                    fmpq_get_d(m2->value + ORB_P_F),
-                                    fmpq_get_d(m2->value + ORB_P_H)) == 0,
-                    "no state at the certified gamma1");
-        v = y[1] * y[5] - y[2] * y[4];  /* gamma1dot = gamma2 w3 - gamma3 w2 */
-        *gstate = v * v;
-        dr = test_orbit_drift(sys, &cv, g1, 0, 1, 1,
-                              fmpq_get_d(m2->value + ORB_P_F),
-                              fmpq_get_d(m2->value + ORB_P_H));
-        printf("t-certify-curve: gamma1dot^2 at gamma1 = %g: ball %.15g,"
-               " state %.15g; (1) from it keeps to the orbit within %.1e\n",
-               g1, *gball, *gstate, dr);
-        TEST_ASSERT(dr >= 0 && dr <= 1e-9, "drift %g", dr);
+        if (gball != NULL)
+        {
+            TEST_ASSERT(orb_orbit_state(y, sys, &cv, g1, 1, 1, f, h) == 0,
+                        "no state at the certified gamma1");
+            v = y[1] * y[5] - y[2] * y[4];  /* gamma1dot = gamma2 w3 -
+                                               gamma3 w2 */
+            *gstate = v * v;
+            dr = test_orbit_drift(sys, &cv, g1, 0, 1, 1, f, h);
+            printf("t-certify-curve: gamma1dot^2 at gamma1 = %g: ball"
+                   " %.15g, state %.15g; (1) from it keeps to the orbit"
+                   " within %.1e\n", g1, *gball, *gstate, dr);
+            TEST_ASSERT(dr >= 0 && dr <= 1e-9, "drift %g", dr);
+        }
+        if (c->st[4].status == ORB_CERT_PROVEN)
+        {
+            const arb_struct * Tb = orb_cert_find_ball(c, 4, "T");
+            double T, t;
+            TEST_ASSERT(Tb != NULL, "statement 5 proven without T");
+            T = arf_get_d(arb_midref(Tb), ARF_RND_NEAR);
+            t = test_orbit_return_time(sys, &cv, g1, f, h, T);
+            printf("t-certify-curve: T = %.16f (radius %.1e), return time"
+                   " of gamma1 to %g in (1) %.16f, difference %.1e\n", T,
+                   mag_get_d(arb_radref(Tb)), g1, t, fabs(t - T));
+            TEST_ASSERT(t > 0 && fabs(t - T) <= 1e-9, "the period"
+                        " disagrees: T = %.16g, (1) %.16g", T, t);
+            TEST_ASSERT(fabs(t - T * (1 + 1e-6)) > 1e-9, "T moved by 1e-6"
+                        " of itself still agrees");
+        }
         vfy_system_clear(sys);
         orb_model_clear(m2);
         _fmpq_vec_clear(gq, ORB_ORBIT_NCOEFFS(d));
@@ -166,7 +188,7 @@ int main(void)
 
     run(st, "A=1,B=1,C=1", "gamma3 = c0 + c1*gamma1",
         "s3=-1/2,k3=1/3,c0=1/4,c1=1/5", NULL, path, &gb, &gs);
-    TEST_ASSERT(strcmp(st, "000020") == 0, "plane: statuses %s", st);
+    TEST_ASSERT(strcmp(st, "000000") == 0, "plane: statuses %s", st);
     TEST_ASSERT(fabs(gb - gs) <= 1e-12 * fabs(gb) && gb > 0, "gamma1dot^2:"
                 " ball %g, state %g", gb, gs);
     TEST_ASSERT(vfy_recheck_file(path, stdout) == 0, "recheck");
@@ -179,8 +201,7 @@ int main(void)
 
     run(st, "A=1,B=1,C=17/10", "gamma3 = c0/(1 + d*gamma1)",
         "s3=-1/2,f=1/3,c0=1/4", NULL, path, NULL, NULL);
-    TEST_ASSERT(st[0] == '0' && st[1] == '0' && st[2] == '0'
-                && st[5] == '0', "rational: statuses %s", st);
+    TEST_ASSERT(strcmp(st, "000000") == 0, "rational: statuses %s", st);
     TEST_ASSERT(vfy_recheck_file(path, stdout) == 0, "recheck rational");
     remove(path);
 

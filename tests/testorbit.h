@@ -1,6 +1,7 @@
 /*
     testorbit.h: a motion of (1) on an orbit curve, for the tests of the
-    ansaetze (t-ansatz, t-ansatz-bs, t-ansatz-rational).
+    ansaetze (t-ansatz, t-ansatz-bs, t-ansatz-rational) and of the
+    certificates on them (t-certify-curve, t-certify-curve-period).
 */
 #ifndef TESTORBIT_H
 #define TESTORBIT_H
@@ -40,6 +41,53 @@ static inline double test_orbit_drift(const vfy_system_t sys,
     }
     free(ys);
     return dr;
+}
+
+/* The time (1) takes from the state on the orbit c at gamma1 = q (gamma2
+   > 0, gamma1dot > 0, constants f and h) for gamma1 to come back to q
+   moving upwards: sampled on 4000 steps over [0, 1.5 T] (T an estimate
+   of the period), then three Newton steps on gamma1(t) = q.  Returns -1
+   if there is no state, the integration fails or gamma1 does not come
+   back. */
+static inline double test_orbit_return_time(const vfy_system_t sys,
+                                            const orb_curve_struct * c,
+                                            double q, double f, double h,
+                                            double T)
+{
+    enum { NS = 4000 };
+    double y0[6], y[6], dy[6], t = -1.0, prev, g, * ts, * ys;
+    vfy_stats_t stats;
+    int i, it;
+    if (orb_orbit_state(y0, sys, c, q, 1, 1, f, h))
+        return -1.0;
+    ts = malloc(sizeof(double) * NS);
+    ys = malloc(sizeof(double) * 6 * NS);
+    for (i = 0; i < NS; i++)
+        ts[i] = 1.5 * T * (i + 1) / NS;
+    if (vfy_ode_d(ys, sys, y0, ts, NS, 1e-15, stats) == 0)
+    {
+        prev = ys[0];
+        for (i = 1; i < NS && t < 0; i++)
+        {
+            g = ys[6 * i];
+            if (prev < q && g >= q)
+                t = ts[i - 1] + (ts[i] - ts[i - 1]) * (q - prev) / (g - prev);
+            prev = g;
+        }
+    }
+    for (it = 0; it < 3 && t > 0; it++)
+    {
+        if (vfy_ode_d(y, sys, y0, &t, 1, 1e-15, stats))
+            t = -1.0;
+        else
+        {
+            vfy_rhs_d(dy, sys, y);
+            t -= (y[0] - q) / dy[0];
+        }
+    }
+    free(ts);
+    free(ys);
+    return t;
 }
 
 #endif

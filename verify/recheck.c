@@ -132,12 +132,15 @@ static int check_box(const vfy_json_struct * bx, const orb_cert_t c,
 }
 
 /* K(m) by the AGM: pi / (2 agm(1, sqrt(1 - m))); 1 if the stated K
-   ball (index ik of statement 5) does not contain it. */
+   ball (the second of statement 5, after m) does not overlap it.  Not
+   asked of another orbit (its statement 5 has no m). */
 static int check_agm(const orb_cert_stmt_struct * st, slong prec)
 {
     arb_t s, k;
     int bad;
-    if (st->status != ORB_CERT_PROVEN || st->nballs < 2)
+    if (st->status != ORB_CERT_PROVEN || st->nballs < 2
+        || strcmp(st->balls[0].name, "m") != 0
+        || strcmp(st->balls[1].name, "K(m)") != 0)
         return 0;
     arb_init(s);
     arb_init(k);
