@@ -147,7 +147,8 @@ void orb_solve_subst(fmpq_mpoly_t r, const fmpq_mpoly_t f, slong x,
                      const fmpq_mpoly_t n, const fmpq_mpoly_t d,
                      const fmpq_mpoly_ctx_t ctx);
 /* Sets r = I^k f - q t with I the initial of t in x, deg_x r < deg_x t
-   (r = f if t is free of x), not scaled; returns k >= 0. */
+   (r = f if t is free of x), not scaled; returns k >= 0 (0 when I is a
+   number: r is then the remainder). */
 slong orb_solve_prem_count(fmpq_mpoly_t r, const fmpq_mpoly_t f,
                            const fmpq_mpoly_t t, slong x,
                            const fmpq_mpoly_ctx_t ctx);

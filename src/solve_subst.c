@@ -73,7 +73,8 @@ void orb_solve_subst(fmpq_mpoly_t r, const fmpq_mpoly_t f, slong x,
 /* Sparse pseudo-division: while deg_x r >= deg_x t, replace r by
    I r - lc_x(r) x^(m-d) t.  Each pass multiplies r by I (nonzero on the
    branch) and subtracts a multiple of t, so where t = 0 and I != 0 the
-   result vanishes iff f does. */
+   result vanishes iff f does.  With a numeric I the passes divide the
+   subtracted multiple by I instead (k = 0: the remainder). */
 slong orb_solve_prem_count(fmpq_mpoly_t r, const fmpq_mpoly_t f,
                            const fmpq_mpoly_t t, slong x,
                            const fmpq_mpoly_ctx_t ctx)
@@ -82,13 +83,31 @@ slong orb_solve_prem_count(fmpq_mpoly_t r, const fmpq_mpoly_t f,
     fmpq_mpoly_t I, c, g;
 
     fmpq_mpoly_set(r, f, ctx);
-    if (d <= 0)
+    if (d <= 0 || fmpq_mpoly_degree_si(r, x, ctx) < d)
         return 0;
     fmpq_mpoly_init(I, ctx);
     fmpq_mpoly_init(c, ctx);
     fmpq_mpoly_init(g, ctx);
     coeff_x(I, t, x, d, ctx);
-    while ((m = fmpq_mpoly_degree_si(r, x, ctx)) >= d)
+    if (fmpq_mpoly_is_fmpq(I, ctx))
+    {
+        /* a numeric initial: the remainder itself, r = f - q t */
+        fmpq_t i0;
+        fmpq_init(i0);
+        fmpq_mpoly_get_fmpq(i0, I, ctx);
+        while ((m = fmpq_mpoly_degree_si(r, x, ctx)) >= d)
+        {
+            coeff_x(c, r, x, m, ctx);
+            fmpq_mpoly_scalar_div_fmpq(c, c, i0, ctx);
+            fmpq_mpoly_gen(g, x, ctx);
+            fmpq_mpoly_pow_ui(g, g, m - d, ctx);
+            fmpq_mpoly_mul(g, g, c, ctx);
+            fmpq_mpoly_mul(g, g, t, ctx);
+            fmpq_mpoly_sub(r, r, g, ctx);
+        }
+        fmpq_clear(i0);
+    }
+    else while ((m = fmpq_mpoly_degree_si(r, x, ctx)) >= d)
     {
         coeff_x(c, r, x, m, ctx);
         fmpq_mpoly_gen(g, x, ctx);
