@@ -128,6 +128,104 @@ static void s_form(orb_derived_t d)
     free(map);
 }
 
+/* Parts on a polynomial orbit gamma3 = g (gamma2^2 = r): x = x0 +
+   gamma2 x1, kept reduced through the products below. */
+typedef struct
+{
+    fmpq_mpoly_t p[2];
+}
+orbit_elt;
+
+static void elt_init(orbit_elt * x, const fmpq_mpoly_t f,
+                     const orb_derived_t d)
+{
+    fmpq_mpoly_init(x->p[0], d->full_ctx);
+    fmpq_mpoly_init(x->p[1], d->full_ctx);
+    orb_reduce_orbit(x->p[0], x->p[1], f, d->g, d->full_ctx);
+}
+
+static void elt_clear(orbit_elt * x, const fmpq_mpoly_ctx_t c)
+{
+    fmpq_mpoly_clear(x->p[0], c);
+    fmpq_mpoly_clear(x->p[1], c);
+}
+
+/* x = x y modulo gamma2^2 = r: (x0 y0 + r x1 y1) + gamma2 (x0 y1 + x1 y0),
+   the parts of the product reduced on the orbit. */
+static void elt_mul(orbit_elt * x, const orbit_elt * y, const fmpq_mpoly_t r,
+                    const fmpq_mpoly_ctx_t c)
+{
+    fmpq_mpoly_t a, b, t;
+    fmpq_mpoly_init(a, c);
+    fmpq_mpoly_init(b, c);
+    fmpq_mpoly_init(t, c);
+    fmpq_mpoly_mul(a, x->p[0], y->p[0], c);
+    fmpq_mpoly_mul(t, x->p[1], y->p[1], c);
+    fmpq_mpoly_mul(t, t, r, c);
+    fmpq_mpoly_add(a, a, t, c);
+    fmpq_mpoly_mul(b, x->p[0], y->p[1], c);
+    fmpq_mpoly_mul(t, x->p[1], y->p[0], c);
+    fmpq_mpoly_add(b, b, t, c);
+    fmpq_mpoly_swap(x->p[0], a, c);
+    fmpq_mpoly_swap(x->p[1], b, c);
+    fmpq_mpoly_clear(a, c);
+    fmpq_mpoly_clear(b, c);
+    fmpq_mpoly_clear(t, c);
+}
+
+/* x = x times f (reduced on the orbit) k times. */
+static void elt_mul_poly(orbit_elt * x, const fmpq_mpoly_t f, slong k,
+                         const fmpq_mpoly_t r, const orb_derived_t d)
+{
+    orbit_elt y;
+    elt_init(&y, f, d);
+    for (; k > 0; k--)
+        elt_mul(x, &y, r, d->full_ctx);
+    elt_clear(&y, d->full_ctx);
+}
+
+/* The parts q[0], q[1] of Q (below) on a polynomial orbit, each factor
+   reduced first and every product reduced at once: the normal form
+   modulo gamma2^2 = r is unique, so these are the parts of Q reduced
+   after expansion, without Q's high powers of gamma2. */
+static void q_parts_polynomial(fmpq_mpoly_struct * q, const fmpq_mpoly_t L,
+                               const orb_derived_t d)
+{
+    const fmpq_mpoly_ctx_struct * c = d->full_ctx;
+    slong nv = fmpq_mpoly_ctx_nvars(c);
+    orbit_elt a, b;
+    fmpq_mpoly_t r, one;
+    fmpq_mpoly_init(r, c);
+    fmpq_mpoly_init(one, c);
+    fmpq_mpoly_gen(r, nv - 2, c);
+    fmpq_mpoly_mul(r, r, r, c);
+    fmpq_mpoly_neg(r, r, c);
+    fmpq_mpoly_add_si(r, r, 1, c);
+    fmpq_mpoly_mul(one, d->g, d->g, c);
+    fmpq_mpoly_sub(r, r, one, c);       /* r = 1 - gamma1^2 - g^2 */
+    fmpq_mpoly_one(one, c);
+    /* a = (P D F_den)^2 W rho_den^3 */
+    elt_init(&a, one, d);
+    elt_mul_poly(&a, d->P, 2, r, d);
+    elt_mul_poly(&a, d->D, 2, r, d);
+    elt_mul_poly(&a, d->F_den, 2, r, d);
+    elt_mul_poly(&a, d->W, 1, r, d);
+    elt_mul_poly(&a, d->rho_den, 3, r, d);
+    /* b = L^3 (Pd F D_den)^2 W_den */
+    elt_init(&b, one, d);
+    elt_mul_poly(&b, L, 3, r, d);
+    elt_mul_poly(&b, d->Pd, 2, r, d);
+    elt_mul_poly(&b, d->F, 2, r, d);
+    elt_mul_poly(&b, d->D_den, 2, r, d);
+    elt_mul_poly(&b, d->W_den, 1, r, d);
+    fmpq_mpoly_sub(q + 0, a.p[0], b.p[0], c);
+    fmpq_mpoly_sub(q + 1, a.p[1], b.p[1], c);
+    elt_clear(&a, c);
+    elt_clear(&b, c);
+    fmpq_mpoly_clear(r, c);
+    fmpq_mpoly_clear(one, c);
+}
+
 /* Q = Pn^2 m^3 D^2 W - rn'^3 Pd^2 F^2 on the orbit, in the unknowns of
    d->sys; on a rational orbit, with D, W, F the numerators and their
    denominators Dd, Wd, Fd nonzero there, Pn^2 m^3 D^2 W Fd^2 - rn'^3 Pd^2
@@ -145,6 +243,13 @@ static void q_form(orb_derived_t d)
     fmpq_mpoly_init(u, c);
     fmpq_mpoly_init(L, c);
     fmpq_mpoly_scalar_div_fmpq(L, d->lambda1, d->rho_scale, c);
+    for (k = 0; k < np; k++)
+        fmpq_mpoly_init(q + k, c);
+    if (!orb_derived_rational(d) && !d->square)
+    {
+        q_parts_polynomial(q, L, d);
+        goto system;
+    }
     fmpq_mpoly_mul(t, d->P, d->D, c);
     fmpq_mpoly_mul(t, t, d->F_den, c);
     fmpq_mpoly_mul(t, t, t, c);
@@ -158,9 +263,8 @@ static void q_form(orb_derived_t d)
     fmpq_mpoly_mul(u, u, L, c);
     fmpq_mpoly_mul(u, u, d->W_den, c);
     fmpq_mpoly_sub(t, t, u, c);
-    for (k = 0; k < np; k++)
-        fmpq_mpoly_init(q + k, c);
     orb_derived_reduce(q, t, d);
+system:
     orb_polysys_clear(d->circ);
     orb_polysys_init(d->circ, nu, (const char * const *) d->sys->names);
     for (k = 0; k < np; k++)

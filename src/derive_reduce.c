@@ -13,24 +13,59 @@ void orb_reduce_orbit(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
     orb_reduce_orbit_frac(p0, p1, p, g, NULL, ctx);
 }
 
+/* The coefficient of v^k in p (free of v). */
+static void coeff_of_power(fmpq_mpoly_t c, const fmpq_mpoly_t p, slong v, ulong k,
+                     const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_get_coeff_vars_ui(c, p, &v, &k, 1, ctx);
+}
+
+/* Sets s[0], s[1] (initialised) to the parts of p by the parity of its
+   degree in variable v, with v^2 replaced by w: p = s[0] + v s[1], one
+   product per power of v.  With dp (dp[j] = gd^(2 j), j <= top) the term
+   of v^k is also multiplied by dp[top - k div 2]. */
+static void split_power(fmpq_mpoly_struct * s, const fmpq_mpoly_t p,
+                        slong v, const fmpq_mpoly_t w,
+                        const fmpq_mpoly_struct * dp, slong top,
+                        const fmpq_mpoly_ctx_t ctx)
+{
+    slong deg = fmpq_mpoly_degree_si(p, v, ctx), k;
+    fmpq_mpoly_t term, wp;
+    fmpq_mpoly_init(term, ctx);
+    fmpq_mpoly_init(wp, ctx);
+    fmpq_mpoly_zero(s + 0, ctx);
+    fmpq_mpoly_zero(s + 1, ctx);
+    fmpq_mpoly_one(wp, ctx);
+    for (k = 0; k <= deg; k++)
+    {
+        if (k > 0 && k % 2 == 0)
+            fmpq_mpoly_mul(wp, wp, w, ctx);     /* w^(k div 2) */
+        coeff_of_power(term, p, v, (ulong) k, ctx);
+        if (fmpq_mpoly_is_zero(term, ctx))
+            continue;
+        fmpq_mpoly_mul(term, term, wp, ctx);
+        if (dp != NULL)
+            fmpq_mpoly_mul(term, term, dp + top - k / 2, ctx);
+        fmpq_mpoly_add(s + k % 2, s + k % 2, term, ctx);
+    }
+    fmpq_mpoly_clear(term, ctx);
+    fmpq_mpoly_clear(wp, ctx);
+}
+
 void orb_reduce_orbit_frac(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
                            const fmpq_mpoly_t p, const fmpq_mpoly_t g,
                            const fmpq_mpoly_t gd, const fmpq_mpoly_ctx_t ctx)
 {
-    slong nv = ctx->zctx->minfo->nvars, g1 = nv - 2, g2 = nv - 1, i, len;
-    slong top;
-    ulong * e = malloc(sizeof(ulong) * nv);
-    fmpq_mpoly_t r, term, rp, s0, s1, dp;
-    fmpq_t co;
+    slong nv = ctx->zctx->minfo->nvars, g1 = nv - 2, g2 = nv - 1, j;
+    slong top, deg;
+    fmpq_mpoly_t r, term;
+    fmpq_mpoly_struct * dp = NULL, s[2];
     int frac = gd != NULL && !fmpq_mpoly_is_one(gd, ctx);
 
     fmpq_mpoly_init(r, ctx);
     fmpq_mpoly_init(term, ctx);
-    fmpq_mpoly_init(rp, ctx);
-    fmpq_mpoly_init(s0, ctx);
-    fmpq_mpoly_init(s1, ctx);
-    fmpq_mpoly_init(dp, ctx);
-    fmpq_init(co);
+    fmpq_mpoly_init(s + 0, ctx);
+    fmpq_mpoly_init(s + 1, ctx);
     /* r = 1 - gamma1^2 - g^2, or gd^2 (1 - gamma1^2) - g^2 when gamma3 =
        g/gd: then gamma2^2 = r/gd^2 */
     fmpq_mpoly_gen(r, g1, ctx);
@@ -45,116 +80,76 @@ void orb_reduce_orbit_frac(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
     fmpq_mpoly_mul(term, g, g, ctx);
     fmpq_mpoly_sub(r, r, term, ctx);
     /* the parts are multiplied by gd^(2 top), top = (deg_gamma2 p) div 2 */
-    top = fmpq_mpoly_degree_si(p, g2, ctx);
-    top = top < 0 ? 0 : top / 2;
-
-    /* built in s0, s1 so that p0 or p1 may be p */
-    len = fmpq_mpoly_length(p, ctx);
-    for (i = 0; i < len; i++)
+    deg = fmpq_mpoly_degree_si(p, g2, ctx);
+    top = deg < 0 ? 0 : deg / 2;
+    if (frac)
     {
-        ulong k;
-        fmpq_mpoly_get_term_coeff_fmpq(co, p, i, ctx);
-        fmpq_mpoly_get_term_exp_ui(e, p, i, ctx);
-        k = e[g2];
-        e[g2] = 0;
-        fmpq_mpoly_zero(term, ctx);
-        fmpq_mpoly_set_coeff_fmpq_ui(term, co, e, ctx);
-        /* gamma2^k = gamma2^(k mod 2) r^(k div 2) (/ gd^(2 (k div 2))) */
-        fmpq_mpoly_pow_ui(rp, r, k / 2, ctx);
-        fmpq_mpoly_mul(term, term, rp, ctx);
-        if (frac)
+        /* dp[j] = gd^(2 j), j = 0..top */
+        dp = flint_malloc(sizeof(fmpq_mpoly_struct) * (top + 1));
+        for (j = 0; j <= top; j++)
         {
-            fmpq_mpoly_pow_ui(dp, gd, 2 * (top - (slong) (k / 2)), ctx);
-            fmpq_mpoly_mul(term, term, dp, ctx);
+            fmpq_mpoly_init(dp + j, ctx);
+            if (j == 0)
+                fmpq_mpoly_one(dp, ctx);
+            else
+            {
+                fmpq_mpoly_mul(dp + j, dp + j - 1, gd, ctx);
+                fmpq_mpoly_mul(dp + j, dp + j, gd, ctx);
+            }
         }
-        if (k % 2 == 0)
-            fmpq_mpoly_add(s0, s0, term, ctx);
-        else
-            fmpq_mpoly_add(s1, s1, term, ctx);
     }
-    fmpq_mpoly_swap(p0, s0, ctx);
-    fmpq_mpoly_swap(p1, s1, ctx);
-    fmpq_clear(co);
+
+    /* gamma2^k = gamma2^(k mod 2) r^(k div 2) (/ gd^(2 (k div 2))); built
+       in s so that p0 or p1 may be p */
+    split_power(s, p, g2, r, dp, top, ctx);
+    fmpq_mpoly_swap(p0, s + 0, ctx);
+    fmpq_mpoly_swap(p1, s + 1, ctx);
+    if (frac)
+    {
+        for (j = 0; j <= top; j++)
+            fmpq_mpoly_clear(dp + j, ctx);
+        flint_free(dp);
+    }
     fmpq_mpoly_clear(r, ctx);
     fmpq_mpoly_clear(term, ctx);
-    fmpq_mpoly_clear(rp, ctx);
-    fmpq_mpoly_clear(s0, ctx);
-    fmpq_mpoly_clear(s1, ctx);
-    fmpq_mpoly_clear(dp, ctx);
-    free(e);
+    fmpq_mpoly_clear(s + 0, ctx);
+    fmpq_mpoly_clear(s + 1, ctx);
 }
 
 void orb_reduce_orbit_sq(fmpq_mpoly_struct * q, const fmpq_mpoly_t p,
                          const fmpq_mpoly_t g, const fmpq_mpoly_ctx_t ctx)
 {
-    slong nv = ctx->zctx->minfo->nvars, g3 = nv - 1, i, len;
-    ulong * e = malloc(sizeof(ulong) * nv);
-    fmpq_mpoly_t term, gp, s[2];
-    fmpq_t co;
+    slong nv = ctx->zctx->minfo->nvars, i;
+    fmpq_mpoly_struct s[2], t[2];
+    fmpq_mpoly_t r;
 
-    fmpq_mpoly_init(term, ctx);
-    fmpq_mpoly_init(gp, ctx);
-    fmpq_init(co);
-    fmpq_mpoly_init(s[0], ctx);
-    fmpq_mpoly_init(s[1], ctx);
+    fmpq_mpoly_init(s + 0, ctx);
+    fmpq_mpoly_init(s + 1, ctx);
+    fmpq_mpoly_init(t + 0, ctx);
+    fmpq_mpoly_init(t + 1, ctx);
+    fmpq_mpoly_init(r, ctx);
     /* first gamma3^k = gamma3^(k mod 2) g^(k div 2) */
-    len = fmpq_mpoly_length(p, ctx);
-    for (i = 0; i < len; i++)
-    {
-        ulong k;
-        fmpq_mpoly_get_term_coeff_fmpq(co, p, i, ctx);
-        fmpq_mpoly_get_term_exp_ui(e, p, i, ctx);
-        k = e[g3];
-        e[g3] = 0;
-        fmpq_mpoly_zero(term, ctx);
-        fmpq_mpoly_set_coeff_fmpq_ui(term, co, e, ctx);
-        fmpq_mpoly_pow_ui(gp, g, k / 2, ctx);
-        fmpq_mpoly_mul(term, term, gp, ctx);
-        fmpq_mpoly_add(s[k % 2], s[k % 2], term, ctx);
-    }
+    split_power(s, p, nv - 1, g, NULL, 0, ctx);
     /* then gamma2^k = gamma2^(k mod 2) r^(k div 2), r = 1 - gamma1^2 - g;
        q may be p: p is not read any more */
+    fmpq_mpoly_gen(r, nv - 3, ctx);
+    fmpq_mpoly_mul(r, r, r, ctx);
+    fmpq_mpoly_add(r, r, g, ctx);
+    fmpq_mpoly_neg(r, r, ctx);
+    fmpq_mpoly_add_si(r, r, 1, ctx);
     for (i = 0; i < 2; i++)
     {
-        fmpq_mpoly_t r, rp, t0, t1;
-        slong j, l2, g2 = nv - 2;
-        fmpq_mpoly_init(r, ctx);
-        fmpq_mpoly_init(rp, ctx);
-        fmpq_mpoly_init(t0, ctx);
-        fmpq_mpoly_init(t1, ctx);
-        fmpq_mpoly_gen(r, nv - 3, ctx);
-        fmpq_mpoly_mul(r, r, r, ctx);
-        fmpq_mpoly_add(r, r, g, ctx);
-        fmpq_mpoly_neg(r, r, ctx);
-        fmpq_mpoly_add_si(r, r, 1, ctx);
-        l2 = fmpq_mpoly_length(s[i], ctx);
-        for (j = 0; j < l2; j++)
-        {
-            ulong k;
-            fmpq_mpoly_get_term_coeff_fmpq(co, s[i], j, ctx);
-            fmpq_mpoly_get_term_exp_ui(e, s[i], j, ctx);
-            k = e[g2];
-            e[g2] = 0;
-            fmpq_mpoly_zero(term, ctx);
-            fmpq_mpoly_set_coeff_fmpq_ui(term, co, e, ctx);
-            fmpq_mpoly_pow_ui(rp, r, k / 2, ctx);
-            fmpq_mpoly_mul(term, term, rp, ctx);
-            fmpq_mpoly_add(k % 2 ? t1 : t0, k % 2 ? t1 : t0, term, ctx);
-        }
         /* s[i] = t0 + gamma2 t1: parts 2i (1 or gamma3) and 2i + 1 */
-        fmpq_mpoly_swap(q + 2 * i, t0, ctx);
-        fmpq_mpoly_swap(q + 2 * i + 1, t1, ctx);
-        fmpq_mpoly_clear(r, ctx);
-        fmpq_mpoly_clear(rp, ctx);
-        fmpq_mpoly_clear(t0, ctx);
-        fmpq_mpoly_clear(t1, ctx);
+        split_power(t, s + i, nv - 2, r, NULL, 0, ctx);
+        fmpq_mpoly_swap(q + 2 * i, t + 0, ctx);
+        fmpq_mpoly_swap(q + 2 * i + 1, t + 1, ctx);
     }
-    fmpq_mpoly_clear(s[0], ctx);
-    fmpq_mpoly_clear(s[1], ctx);
-    fmpq_mpoly_clear(term, ctx);
-    fmpq_mpoly_clear(gp, ctx);
-    fmpq_clear(co);
-    free(e);
+    for (i = 0; i < 2; i++)
+    {
+        fmpq_mpoly_clear(s + i, ctx);
+        fmpq_mpoly_clear(t + i, ctx);
+    }
+    fmpq_mpoly_clear(r, ctx);
 }
 
 slong orb_derived_reduce(fmpq_mpoly_struct * q, const fmpq_mpoly_t p,
