@@ -523,6 +523,27 @@ static double now_ms(void)
     return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
+/* The motion of statement 4 keeps to the circle only where the point is
+   on the branch: unless statements 1 and 2 are proven, statements 4 and
+   5 are not proven either (their computation stands, its claim does
+   not), and statement 6 has no motion to check. */
+static void gate_motion(orb_cert_t c)
+{
+    int k;
+    if (c->st[0].status == ORB_CERT_PROVEN
+        && c->st[1].status == ORB_CERT_PROVEN)
+        return;
+    for (k = 3; k <= 4; k++)
+    {
+        c->st[k].status = ORB_CERT_NOTPROVEN;
+        snprintf(c->st[k].reason, sizeof(c->st[k].reason), "not proven:"
+                 " statements 1 and 2 (the point on the branch) are not both"
+                 " proven, so the circle need not be invariant there");
+    }
+    c->motion = 0;
+}
+
+
 int orb_certify(orb_cert_t c, const orb_model_t m, const orb_derived_t d,
                 const orb_branch_t b)
 {
@@ -561,6 +582,7 @@ int orb_certify(orb_cert_t c, const orb_model_t m, const orb_derived_t d,
         orb_cert_stmt_equations(c, d);
         orb_cert_stmt_nonzero(c, d, b);
         orb_cert_stmt_motion(c, d);
+        gate_motion(c);
     }
     orb_cert_stmt_orbit(c, m, d);
     c->ms = now_ms() - t0;

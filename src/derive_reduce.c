@@ -14,8 +14,8 @@ void orb_reduce_orbit(fmpq_mpoly_t p0, fmpq_mpoly_t p1,
 }
 
 /* The coefficient of v^k in p (free of v). */
-static void coeff_of_power(fmpq_mpoly_t c, const fmpq_mpoly_t p, slong v, ulong k,
-                     const fmpq_mpoly_ctx_t ctx)
+static void coeff_of_power(fmpq_mpoly_t c, const fmpq_mpoly_t p, slong v,
+                           ulong k, const fmpq_mpoly_ctx_t ctx)
 {
     fmpq_mpoly_get_coeff_vars_ui(c, p, &v, &k, 1, ctx);
 }

@@ -74,6 +74,11 @@ int main(void)
     TEST_ASSERT(st[1] == '1', "forced: statement 2 is %c", st[1]);
     run(st, m, d, b, 30, 0, NULL, "K11=1e-30", NULL);
     TEST_ASSERT(st[1] == '1', "perturbed: statement 2 is %c", st[1]);
+    /* off the branch the circle need not be invariant: no motion claimed */
+    TEST_ASSERT(st[3] == '0' + ORB_CERT_NOTPROVEN
+                && st[4] == '0' + ORB_CERT_NOTPROVEN
+                && st[5] != '0' + ORB_CERT_PROVEN,
+                "perturbed: statuses %s", st);
     run(st, m, d, b, 30, 40, NULL, NULL, NULL);
     TEST_ASSERT(strchr(st, '0' + ORB_CERT_NOTPROVEN) != NULL
                 && st[4] != '0', "low precision: statuses %s", st);

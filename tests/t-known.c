@@ -519,8 +519,11 @@ static int golden(char * id, const char * path, orb_rand_t rs)
 /* A malformed file must be refused with want in the message. */
 static void refused(const char * text, const char * want)
 {
-    const char * path = "/tmp/t-known-bad.txt";
-    FILE * fp = fopen(path, "w");
+    char path[128];
+    FILE * fp;
+    snprintf(path, sizeof(path), "/tmp/%ld-t-known-bad.txt",
+             (long) getpid());
+    fp = fopen(path, "w");
     orb_known_t k;
     orb_err_t err;
     TEST_ASSERT(fp != NULL, "cannot write %s", path);
