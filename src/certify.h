@@ -182,6 +182,14 @@ int orb_certify(orb_cert_t c, const orb_model_t m, const orb_derived_t d,
    when none is (certify_orbit_conds.c). */
 slong orb_cert_orbit_zero(const orb_cert_t c, const orb_derived_t d);
 
+/* Returns -1 if every condition "not identically zero on the orbit" of
+   d is shown so at every point of the box of c (on the circle): one
+   coefficient in gamma1 of a part of it reduced modulo the circle, the
+   relations of b substituted, has an Arb ball over the box excluding 0
+   (certify_box_orbit.c); else the index of the first one not shown. */
+slong orb_cert_box_orbit_unproven(const orb_cert_t c, const orb_derived_t d,
+                                  const orb_branch_t b);
+
 /* Statements 4 to 6 (and their titles) on an orbit other than the
    circle (certify_curve.c): a real motion proven at a dyadic gamma1 by
    balls, its period (orb_cert_curve_period), the direct route from (1)

@@ -253,7 +253,7 @@ void orb_cert_box_nonzero(orb_cert_t c, const orb_derived_t d,
 {
     orb_cert_stmt_struct * st = c->st + 2;
     const orb_polysys_struct * S = d->sys;
-    slong i, n = b->nz->len + S->nnonzero;
+    slong i, z, n = b->nz->len + S->nnonzero;
     int r, worst = 0;
     char name[160], first[160] = "";
     arb_t v;
@@ -317,6 +317,18 @@ void orb_cert_box_nonzero(orb_cert_t c, const orb_derived_t d,
                  " the denominator of the relation of %s over the box"
                  " contains 0; split the box",
                  S->names[b->rel_var[c->box->den_bad]]);
+    else if ((z = orb_cert_orbit_zero(c, d)) >= 0)
+    {
+        st->status = ORB_CERT_DISPROVEN;
+        snprintf(st->reason, sizeof(st->reason), "disproven: %s vanishes"
+                 " identically on the orbit at the midpoint of the box"
+                 " (exact): (5) is not defined there", d->orbit[z].name);
+    }
+    else if ((z = orb_cert_box_orbit_unproven(c, d, b)) >= 0)
+        snprintf(st->reason, sizeof(st->reason), "not proven: %s is not"
+                 " shown not identically zero on the orbit over the box (no"
+                 " coefficient of it reduced modulo the circle has a ball"
+                 " excluding 0); split the box", d->orbit[z].name);
     else
     {
         st->status = ORB_CERT_PROVEN;
@@ -329,7 +341,11 @@ void orb_cert_box_nonzero(orb_cert_t c, const orb_derived_t d,
             snprintf(st->reason, sizeof(st->reason), "proven for every"
                      " point of the box: the Arb ball of each of the %ld"
                      " conditions over the box excludes 0, and so do those"
-                     " of the relations' denominators that depend on it",
-                     (long) n);
+                     " of the relations' denominators that depend on it;"
+                     " the %ld conditions not identically zero on the orbit"
+                     " (rho, 2D(U + h), the cleared denominators) are not at"
+                     " any point of it (a coefficient reduced modulo the"
+                     " circle has a ball excluding 0)",
+                     (long) n, (long) d->norbit);
     }
 }

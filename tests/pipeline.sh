@@ -412,6 +412,18 @@ expect_status 3 "a box too wide for statement 5 is not proven" \
     "$tool" certify $cb --set "K11=[0.2,0.8],$cr" --digits 30 -o "$tmp/wide.json"
 expect_text "not proven: the ball of m does not exclude 0 at 129 bits over the box; split the box" \
     "the wide box says to split it"
+expect_status 3 "a box where 2D(U + h) may vanish on the orbit is not proven" \
+    "$tool" certify $cb --digits 30 -o "$tmp/wideh.json" --set \
+    "K11=[0.49,0.51],K13=[-1,1],K23=0,K33=1/5,J11=1/7,J13=0,J23=0,J33=1/3,f=1/2,h=[-5,5]"
+expect_text "not proven: 2D(U + h) is not shown not identically zero on the orbit over the box" \
+    "the box names the orbit condition"
+expect_status 1 "a box on an equilibria branch is refused" \
+    "$tool" certify --fix A=1,B=5/4,C=17/10 --ansatz 'gamma3 = 1/3' \
+    --branch 75ad6fbdbf4bfebd --digits 30 -o "$tmp/eqbox.json" \
+    --set "K33=[0.49,0.51],J33=1/3,f=1/5,h=1/7"
+expect_text "disproven: 2D(U + h) vanishes identically on the orbit at the midpoint of the box (exact)" \
+    "the equilibria box names statement 3's orbit condition"
+expect_no_file "$tmp/eqbox.json" "a refused box leaves no file"
 zb="--fix A=1,B=1,C=17/10 --ansatz gamma3=0 --branch 3caf75c9d89a052a"
 zs="s1=13/32,s2=-13/32,k3=1/4,K23=-1/32,K33=-1/8,J11=-1/16,J12=31/32,J22=9/16,J33=-27/32,f=-25/32,h=-1/16"
 expect_status 1 "statement 3 refuses a degenerate point (K13 = 0)" \
