@@ -197,6 +197,13 @@ void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
    "a" < c->curve_q < "b" (balls) of the numerator of gamma1dot^2.  Not
    proven for gamma3^2 = P, and whenever a step cannot be shown. */
 void orb_cert_curve_period(orb_cert_t c, const orb_derived_t d);
+/* Sets num, den with gamma1dot^2 = num/den exactly on the orbit gamma3 =
+   g(gamma1) at the point of c (no common factor cancelled; den > 0 at
+   c->curve_q once statement 4 has set it); returns NULL, or the name of
+   a part whose gamma2-odd part does not vanish (then num/den is not
+   gamma1dot^2). */
+const char * orb_cert_curve_speed(fmpq_poly_t num, fmpq_poly_t den,
+                                  const orb_cert_t c, const orb_derived_t d);
 
 /* Sets r to the univariate polynomial in gamma1 of p (full_ctx, free of
    gamma2) at the point of c (certify_motion.c). */

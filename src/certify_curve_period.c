@@ -112,10 +112,9 @@ static int on_orbit(fmpq_poly_t n, slong * J, const fmpq_mpoly_t p,
 }
 
 /* Sets num, den with gamma1dot^2 = num/den on the orbit at the point
-   (exact, no common factor cancelled, den(q) > 0); returns NULL, or the
-   name of a part whose gamma2-odd part does not vanish. */
-static const char * speed_poly(fmpq_poly_t num, fmpq_poly_t den,
-                               const orb_cert_t c, const orb_derived_t d)
+   (certify.h). */
+const char * orb_cert_curve_speed(fmpq_poly_t num, fmpq_poly_t den,
+                                  const orb_cert_t c, const orb_derived_t d)
 {
     const fmpq_mpoly_struct * part[4] = { d->W, d->W_den, d->lambda1,
                                           d->rho_den };
@@ -327,7 +326,7 @@ void orb_cert_curve_period(orb_cert_t c, const orb_derived_t d)
     arb_init(T);
     arb_init(a);
     arb_init(b);
-    odd = speed_poly(num, den, c, d);
+    odd = orb_cert_curve_speed(num, den, c, d);
     if (odd != NULL)
     {
         snprintf(st->reason, sizeof(st->reason), "not proven:"

@@ -346,10 +346,14 @@ expect_text "6. the equations of the direct route from (1) vanish exactly at the
 expect_text "5. the period of gamma1(t) for that motion: proven" "plane certificate: the period proven"
 expect_text "T = [4.2404080758528348038552034909843968 +/- 5.81e-37]" "plane certificate: the period's ball"
 expect_status 0 "recheck the plane certificate" "$tool" recheck "$tmp/plane.json"
+expect_text "statement 5's T contains the elliptic period of the exact gamma1dot^2 (degree 2, K(m) by the AGM)" \
+    "recheck confirms the plane's period independently"
 sed '/"name": "T"/s/"mid": "4\.24/"mid": "4.25/' "$tmp/plane.json" >"$tmp/plane-t.json"
 expect_status 1 "recheck fails a plane certificate with one digit of T changed" \
     "$tool" recheck "$tmp/plane-t.json"
 expect_text "statement 5, 'T'" "the plane's changed digit is named"
+expect_text "does not contain the period 4 K(m)/sqrt(S)" \
+    "the plane's changed digit fails the independent period"
 expect_status 2 "emit refuses a certificate of a plane" \
     "$tool" emit "$tmp/plane.json" -o "$tmp/plane.c"
 expect_text "is for the circle gamma3 = c" "emit: the circle only, said so"

@@ -14,6 +14,20 @@
       point of the circle certificate of the README (the branch has c0 =
       1/3, c1 = 0; G quartic): the quadrature's ball overlaps the ball of
       the circle code, 2 sqrt(lambda1/|a|) g K(m).
+    - The independent period of recheck (verify/recheck_curve_period.c,
+      4 K(m)/sqrt(S) from the roots of the exact gamma1dot^2, K by the
+      AGM) against the quadrature's T: the plane gamma3 = c0 + c1*gamma1
+      of the heavy gyrostat with A = B = C = 1 (G quadratic), the great
+      circle above (cubic), the fluid plane (quartic, four real roots):
+      the balls overlap, the independent one to at least the bits asked;
+      a certificate with T moved by 2^-100 of itself fails recheck (on
+      the heavy gyrostat).  And every case of the independent period
+      (degree 2; 3 on either interval; 4 real roots on each of the three
+      intervals; two real roots and a complex pair) on polynomials with
+      known roots, a constant denominator and a common factor to cancel,
+      against a trapezoidal rule in double (within 1e-11); and the cases
+      it leaves to the quadrature (a denominator with a root, degree 6, a
+      repeated root: 0) or refuses (G(q) < 0: -1).
     - Refusals, with their reasons: gamma3^2 = P; gamma1dot^2 odd in
       gamma2 (s2 != 0); no motion (a free value moved off the branch).
 */
@@ -22,6 +36,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include <flint/profiler.h>
 #include "branch_find.h"
 #include "certify.h"
 #include "classify.h"
@@ -72,6 +87,175 @@ static void certify(cert_run_struct * r, const char * model,
            ansatz, id, set, orb_cert_status_names[r->c->st[4].status]);
     _fmpq_vec_clear(vals, r->d->sys->nvars + 1);
     free(given);
+}
+
+/* The independent period of r at twice its precision overlaps the
+   quadrature's T, to at least the bits the digits ask; returns the
+   degree of gamma1dot^2. */
+static slong independent(const cert_run_struct * r)
+{
+    const arb_struct * Tq = orb_cert_find_ball(r->c, 4, "T");
+    fmpq_poly_t num, den;
+    arb_t T, diff;
+    slong k, deg = -1, need = (slong) (r->c->in.digits * 3.33);
+    timeit_t tm;
+    int res = 0;
+    char * s, * sd;
+    fmpq_poly_init(num);
+    fmpq_poly_init(den);
+    arb_init(T);
+    arb_init(diff);
+    TEST_ASSERT(r->c->st[4].status == ORB_CERT_PROVEN && Tq != NULL
+                && orb_cert_curve_speed(num, den, r->c, r->d) == NULL,
+                "statement 5: %s", r->c->st[4].reason);
+    timeit_start(tm);
+    for (k = 0; k < 100; k++)
+        res = vfy_curve_period_elliptic(T, &deg, num, den, r->c->curve_q,
+                                        2 * r->c->prec);
+    timeit_stop(tm);
+    arb_sub(diff, T, Tq, 2 * r->c->prec);
+    s = arb_get_str(T, 40, 0);
+    sd = arb_get_str(diff, 3, 0);
+    printf("t-certify-curve-period: independent T = %s (degree %ld, %ld"
+           " bits, %.2f ms), T - quadrature = %s\n", s, (long) deg,
+           (long) arb_rel_accuracy_bits(T), tm->wall / 100.0, sd);
+    flint_free(sd);
+    flint_free(s);
+    TEST_ASSERT(res == 1, "the independent period is not computed (%d,"
+                " degree %ld)", res, (long) deg);
+    TEST_ASSERT(arb_overlaps(T, Tq), "the independent period differs from"
+                " the quadrature's");
+    TEST_ASSERT(arb_rel_accuracy_bits(T) >= need, "the independent period"
+                " to %ld bits only", (long) arb_rel_accuracy_bits(T));
+    fmpq_poly_clear(num);
+    fmpq_poly_clear(den);
+    arb_clear(T);
+    arb_clear(diff);
+    return deg;
+}
+
+/* A certificate of r with T moved by 2^-100 of itself fails recheck. */
+static void moved_T_fails(cert_run_struct * r, const char * path)
+{
+    orb_cert_stmt_struct * st = r->c->st + 4;
+    slong k;
+    for (k = 0; k < st->nballs; k++)
+        if (strcmp(st->balls[k].name, "T") == 0)
+        {
+            arb_t e;
+            arb_init(e);
+            arb_mul_2exp_si(e, st->balls[k].ball, -100);
+            arb_add(st->balls[k].ball, st->balls[k].ball, e, r->c->prec);
+            arb_clear(e);
+        }
+    TEST_ASSERT(orb_cert_write(r->c, path) == 0, "write %s", path);
+    TEST_ASSERT(vfy_recheck_file(path, stdout) == 1, "recheck of a moved T");
+    remove(path);
+}
+
+/* p(x) in double. */
+static double eval_d(const fmpq_poly_t p, double x)
+{
+    double y = 0;
+    slong k;
+    fmpq_t cf;
+    fmpq_init(cf);
+    for (k = fmpq_poly_degree(p); k >= 0; k--)
+    {
+        fmpq_poly_get_coeff_fmpq(cf, p, k);
+        y = y * x + fmpq_get_d(cf);
+    }
+    fmpq_clear(cf);
+    return y;
+}
+
+/* 2 int_a^b dx/sqrt(G), G = num/den, by the trapezoidal rule in theta
+   after x = (a + b)/2 + (b - a)/2 sin(theta) (G/((x - a)(b - x)) is
+   smooth: the rule converges geometrically), in double. */
+static double trapezoid_period(const fmpq_poly_t num, const fmpq_poly_t den,
+                               double a, double b)
+{
+    const double pi = 3.14159265358979323846;
+    double s = 0, m = (a + b) / 2, h = (b - a) / 2;
+    slong i, n = 2000;
+    for (i = 0; i < n; i++)
+    {
+        double th = -pi / 2 + pi * (i + 0.5) / n, x = m + h * sin(th);
+        /* dx/sqrt(G) = h cos(th) dth/sqrt(G) */
+        s += h * cos(th) / sqrt(eval_d(num, x) / eval_d(den, x));
+    }
+    return 2 * s * pi / n;
+}
+
+/* The independent period of num/den = k (x - r0)...(x - r_{deg-1}) /
+   den0 times (x + 7)/(x + 7) (a common factor to cancel), r given as
+   strings, between real roots a < q < b, against trapezoid_period
+   (within 1e-11 of itself); a pair of complex roots u +- iv given as
+   "u" "v" after the real ones when cplx. */
+static void synthetic(const char * lc, const char * den0, int nr,
+                      const char * const * r, int cplx, const char * q,
+                      double a, double b)
+{
+    fmpq_poly_t num, den, f;
+    fmpq_t t;
+    arb_t T;
+    slong deg;
+    int k, res;
+    double Tt;
+    fmpq_poly_init(num);
+    fmpq_poly_init(den);
+    fmpq_poly_init(f);
+    fmpq_init(t);
+    arb_init(T);
+    fmpq_set_str(t, lc, 10);
+    fmpq_poly_set_fmpq(num, t);
+    for (k = 0; k < nr; k++)
+    {
+        fmpq_set_str(t, r[k], 10);
+        fmpq_neg(t, t);
+        fmpq_poly_set_fmpq(f, t);
+        fmpq_poly_set_coeff_si(f, 1, 1);
+        fmpq_poly_mul(num, num, f);
+    }
+    if (cplx)
+    {
+        fmpq_t u, v;                    /* (x - u)^2 + v^2 */
+        fmpq_init(u);
+        fmpq_init(v);
+        fmpq_set_str(u, r[nr], 10);
+        fmpq_set_str(v, r[nr + 1], 10);
+        fmpq_poly_set_coeff_si(f, 2, 1);
+        fmpq_mul_si(t, u, -2);
+        fmpq_poly_set_coeff_fmpq(f, 1, t);
+        fmpq_mul(u, u, u);
+        fmpq_mul(v, v, v);
+        fmpq_add(t, u, v);
+        fmpq_poly_set_coeff_fmpq(f, 0, t);
+        fmpq_poly_mul(num, num, f);
+        fmpq_clear(u);
+        fmpq_clear(v);
+    }
+    fmpq_set_str(t, den0, 10);
+    fmpq_poly_set_fmpq(den, t);
+    Tt = trapezoid_period(num, den, a, b);
+    fmpq_poly_set_si(f, 7);
+    fmpq_poly_set_coeff_si(f, 1, 1);
+    fmpq_poly_mul(num, num, f);
+    fmpq_poly_mul(den, den, f);
+    fmpq_set_str(t, q, 10);
+    res = vfy_curve_period_elliptic(T, &deg, num, den, t, 128);
+    printf("t-certify-curve-period: synthetic, degree %ld%s on [%g, %g]:"
+           " independent T = %.15f, trapezoid %.15f\n", (long) deg,
+           cplx ? " (a complex pair)" : "", a, b,
+           arf_get_d(arb_midref(T), ARF_RND_NEAR), Tt);
+    TEST_ASSERT(res == 1 && fabs(arf_get_d(arb_midref(T), ARF_RND_NEAR)
+                                 - Tt) <= 1e-11 * Tt
+                && arb_rel_accuracy_bits(T) > 100, "synthetic period");
+    fmpq_poly_clear(num);
+    fmpq_poly_clear(den);
+    fmpq_poly_clear(f);
+    fmpq_clear(t);
+    arb_clear(T);
 }
 
 static void release(cert_run_struct * r)
@@ -163,6 +347,15 @@ int main(void)
     certify(&r, heavy, "A=1,B=1,C=17/10", "gamma3 = c0 + c1*gamma1",
             "fb1a962589a1d3a7", "s1=1/3,s2=0,k3=1/7,h=2", NULL);
     against_ode(&r, path);
+    TEST_ASSERT(independent(&r) == 3, "the great circle: G not cubic");
+    moved_T_fails(&r, path);
+    release(&r);
+
+    /* the plane of the heavy gyrostat, G quadratic */
+    certify(&r, heavy, "A=1,B=1,C=1", "gamma3 = c0 + c1*gamma1",
+            "8754135cb9cd5298", "s3=-1/2,k3=1/3,c0=1/4,c1=1/5", NULL);
+    TEST_ASSERT(independent(&r) == 2, "the plane: G not quadratic");
+    moved_T_fails(&r, path);
     release(&r);
 
     /* G quartic: the quadrature against the elliptic period */
@@ -188,8 +381,60 @@ int main(void)
         flint_free(sa);
         flint_free(sb);
     }
+    TEST_ASSERT(independent(&r) == 4, "the fluid plane: G not quartic");
     release(&r);
     release(&o);
+
+    /* every case of the independent period on known polynomials */
+    {
+        const char * r2[] = { "-1/3", "1/2" }, * r3[] = { "-1", "1/5", "2" },
+            * r4[] = { "-2", "-1/2", "1/3", "3/2" },
+            * r22[] = { "-1/2", "1/3", "1/5", "3/4" };
+        synthetic("-5/2", "3", 2, r2, 0, "0", -1.0 / 3, 0.5);
+        synthetic("3/7", "2", 3, r3, 0, "0", -1, 0.2);
+        synthetic("-3/7", "2", 3, r3, 0, "1", 0.2, 2);
+        synthetic("-2", "5", 4, r4, 0, "-1", -2, -0.5);
+        synthetic("2", "5", 4, r4, 0, "0", -0.5, 1.0 / 3);
+        synthetic("-2", "5", 4, r4, 0, "1", 1.0 / 3, 1.5);
+        synthetic("-2", "5", 2, r22, 1, "0", -0.5, 1.0 / 3);
+    }
+    /* not the elliptic case: 0, recheck falls back on the quadrature */
+    {
+        fmpq_poly_t n, e;
+        fmpq_t q;
+        arb_t T;
+        slong deg;
+        fmpq_poly_init(n);
+        fmpq_poly_init(e);
+        fmpq_init(q);
+        arb_init(T);
+        fmpq_poly_set_str(n, "3  1 0 -1");          /* 1 - x^2 */
+        fmpq_poly_set_str(e, "2  3 1");             /* 3 + x */
+        TEST_ASSERT(vfy_curve_period_elliptic(T, &deg, n, e, q, 64) == 0,
+                    "a denominator with a root taken for a constant");
+        fmpq_poly_set_str(e, "1  2");
+        TEST_ASSERT(vfy_curve_period_elliptic(T, &deg, n, e, q, 64) == 1
+                    && deg == 2, "1 - x^2 over 2");
+        fmpq_poly_set_str(n, "7  1 0 0 0 0 0 -1");  /* 1 - x^6 */
+        TEST_ASSERT(vfy_curve_period_elliptic(T, &deg, n, e, q, 64) == 0
+                    && deg == 6, "degree 6 taken for an elliptic case");
+        fmpq_poly_set_str(n, "5  -4 0 3 0 1");      /* (x^2 + 4)(x^2 - 1) */
+        fmpq_poly_neg(n, n);
+        TEST_ASSERT(vfy_curve_period_elliptic(T, &deg, n, e, q, 64) == 1,
+                    "(1 - x^2)(x^2 + 4) over 2");
+        fmpq_poly_set_str(n, "4  0 1 0 -1");        /* x (1 - x^2) */
+        fmpq_poly_mul(n, n, n);
+        TEST_ASSERT(vfy_curve_period_elliptic(T, &deg, n, e, q, 64) == 0,
+                    "a repeated root taken for an elliptic case");
+        fmpq_set_si(q, 1, 2);
+        fmpq_poly_set_str(n, "4  0 -1 0 1");        /* x^3 - x, < 0 at 1/2 */
+        TEST_ASSERT(vfy_curve_period_elliptic(T, &deg, n, e, q, 64) == -1,
+                    "G(q) < 0 not refused");
+        fmpq_poly_clear(n);
+        fmpq_poly_clear(e);
+        fmpq_clear(q);
+        arb_clear(T);
+    }
 
     /* refusals */
     refused(heavy, "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0",

@@ -6,7 +6,9 @@
    disproven statement must be reproduced; a not proven one may become
    proven), each exact value, and each ball: its decimal form must be the
    one its arb dump renders to, and both must contain the recomputed
-   ball.  K(m) is checked independently by the AGM. */
+   ball.  K(m) is checked independently by the AGM, and the period of a
+   curve, when gamma1dot^2 allows, by the elliptic integral of
+   recheck_curve_period.c. */
 #include <stdlib.h>
 #include <string.h>
 #include "recheck.h"
@@ -172,7 +174,7 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
     int bad = 0;
     long dg, pb = 0, stated_prec;
     slong i, k, nballs = 0;
-    char msg[300];
+    char msg[300], said[200] = "";
 
     orb_cert_init(c);
     if (vfy_cert_inputs(&c->in, j, path, "recheck"))
@@ -241,6 +243,13 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
                  || sts->n != ORB_CERT_NSTMT))
         bad = problem(path, sts ? sts->line : j->line, "statements must be"
                       " an array of 6");
+    /* a curve's period first by the independent path: the ball loop
+       below would name the same T by its comparison at 2P */
+    v = bad ? NULL : vfy_json_get(sts->kids + 4, "status");
+    if (v != NULL && v->type == VFY_JSON_STRING && c->box == NULL
+        && strcmp(v->str, orb_cert_status_names[ORB_CERT_PROVEN]) == 0)
+        bad = vfy_recheck_curve_period(said, sizeof(said), sts->kids + 4, c,
+                                       d, path);
     for (k = 0; !bad && k < ORB_CERT_NSTMT; k++)
     {
         const vfy_json_struct * e = sts->kids + k,
@@ -282,8 +291,8 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
                       " from pi/(2 agm(1, sqrt(1 - m)))");
     if (!bad && c->box == NULL)
         fprintf(out, "recheck %s: holds: hash, point (%ld values), 6"
-                " statuses and %ld balls reproduced at %ld bits\n", path,
-                (long) c->nvars, (long) nballs, (long) c->prec);
+                " statuses and %ld balls reproduced at %ld bits%s\n", path,
+                (long) c->nvars, (long) nballs, (long) c->prec, said);
     else if (!bad)
         fprintf(out, "recheck %s: holds: hash, midpoint (%ld values), box"
                 " (%ld intervals), 6 statuses and %ld balls over the box"

@@ -66,6 +66,26 @@ int vfy_cert_problem(const char * job, const char * path, long line,
    1 names the first failure (with its JSON line), 2 bad input. */
 int vfy_recheck_file(const char * path, FILE * out);
 
+/* Sets T to the period of gamma1(t) on a curve from gamma1dot^2 =
+   num/den (exact) between the real roots a < q < b of num, by the
+   complete elliptic integral 4 K(m)/sqrt(S), K by the AGM
+   (verify/recheck_curve_period.c), and *deg to the degree of num after
+   cancelling gcd(num, den).  Returns 1 with T containing the period; 0
+   if the case is not one of these (den not constant after cancelling,
+   degree outside 2..4, or a repeated root); -1 if it is but q was not
+   shown between two real roots with num(q)/den > 0 at prec. */
+int vfy_curve_period_elliptic(arb_t T, slong * deg, const fmpq_poly_t num,
+                              const fmpq_poly_t den, const fmpq_t q,
+                              slong prec);
+/* Re-checks the proven statement 5 of a curve certificate (e its JSON
+   object, c and d recomputed by recheck): returns 0 after writing to
+   said what was checked (empty for a circle or an unproven statement 5),
+   or 1 after printing that the stated "T" does not contain the
+   independent elliptic period. */
+int vfy_recheck_curve_period(char * said, size_t len,
+                             const vfy_json_struct * e, const orb_cert_t c,
+                             const orb_derived_t d, const char * path);
+
 #ifdef __cplusplus
 }
 #endif
