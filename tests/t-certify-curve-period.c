@@ -339,7 +339,7 @@ static void refused(const char * model, const char * fix,
 int main(void)
 {
     cert_run_struct r, o;
-    char path[64];
+    char path[64], fix[256];
     snprintf(path, sizeof(path), "/tmp/t-certify-curve-period-%ld.json",
              (long) getpid());
 
@@ -358,13 +358,11 @@ int main(void)
     moved_T_fails(&r, path);
     release(&r);
 
-    /* G quartic: the quadrature against the elliptic period */
-    {
-        char fix[256];
-        snprintf(fix, sizeof(fix), "%s,k1=4030/21429", fluid_fix);
-        certify(&r, NULL, fix, "gamma3 = c0 + c1*gamma1",
-                "419b61e3a6a6a648", "s1=458528797/2642581422,h=2", NULL);
-    }
+    /* G quartic: the quadrature against the elliptic period (the
+       certificate keeps a pointer to its inputs: fix outlives it) */
+    snprintf(fix, sizeof(fix), "%s,k1=4030/21429", fluid_fix);
+    certify(&r, NULL, fix, "gamma3 = c0 + c1*gamma1", "419b61e3a6a6a648",
+            "s1=458528797/2642581422,h=2", NULL);
     certify(&o, NULL, "A=1,B=1,C=17/10", "gamma3 = 1/3", "4bcc03c18ef06ea0",
             "K11=1/2,K13=1/3,K23=0,K33=1/5,J11=1/7,J13=0,J23=0,J33=1/3,"
             "f=1/2,h=2", NULL);
@@ -382,6 +380,7 @@ int main(void)
         flint_free(sb);
     }
     TEST_ASSERT(independent(&r) == 4, "the fluid plane: G not quartic");
+    moved_T_fails(&r, path);
     release(&r);
     release(&o);
 
