@@ -523,9 +523,9 @@ static double now_ms(void)
     return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
-/* The motion of statement 4 keeps to the circle only where the point is
-   on the branch: unless statements 1 and 2 are proven, statements 4 and
-   5 are not proven either (their computation stands, its claim does
+/* The motion of statement 4 keeps to the circle only where the point (or
+   every point of the box) is on the branch: unless statements 1 and 2 are
+   proven, statements 4 and 5 are not proven either (their computation stands, its claim does
    not), and statement 6 has no motion to check. */
 static void gate_motion(orb_cert_t c)
 {
@@ -576,6 +576,7 @@ int orb_certify(orb_cert_t c, const orb_model_t m, const orb_derived_t d,
         orb_cert_box_equations(c, d, b);
         orb_cert_box_nonzero(c, d, b);
         orb_cert_box_motion(c, d, b);
+        gate_motion(c);
     }
     else
     {
