@@ -197,6 +197,19 @@ void orb_cert_eval_exact(fmpq_t r, const fmpq_mpoly_t p, const fmpq * vals,
     free(v);
 }
 
+int orb_cert_point_from_inputs(orb_cert_t c, const orb_branch_t b,
+                               const orb_derived_t d, const char * job)
+{
+    slong n = d->sys->nvars + 1;
+    fmpq * vals = _fmpq_vec_init(n);
+    int * given = calloc(n, sizeof(int));
+    int bad = orb_cert_values(c, vals, given, c->in.set, d->sys, b, job)
+              || orb_cert_point(c, b, d, vals, job);
+    _fmpq_vec_clear(vals, n);
+    free(given);
+    return bad;
+}
+
 int orb_cert_point(orb_cert_t c, const orb_branch_t b, const orb_derived_t d,
                    const fmpq * vals, const char * job)
 {

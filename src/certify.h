@@ -169,6 +169,12 @@ void orb_cert_system_hash(char * out, const orb_polysys_t S);
 int orb_cert_point(orb_cert_t c, const orb_branch_t b, const orb_derived_t d,
                    const fmpq * vals, const char * job);
 
+/* orb_cert_values on c->in.set, then orb_cert_point: the same guarantees
+   (c->point and c->box set by the inputs); 1 means bad input, printed
+   with job. */
+int orb_cert_point_from_inputs(orb_cert_t c, const orb_branch_t b,
+                               const orb_derived_t d, const char * job);
+
 /* Decides the six statements at c->point (set by orb_cert_point) for the
    branch b of d, model m, at precision c->prec.  A status "proven" is
    only set on an exact or rigorous ball argument; a return value of 0

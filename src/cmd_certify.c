@@ -40,8 +40,6 @@ int orb_cmd_certify(int argc, char ** argv)
     orb_derived_t d;
     orb_solve_result_t res;
     const orb_branch_struct * b = NULL;
-    fmpq * vals;
-    int * given;
     int i, bad = 0, k, all = 1;
     long dg = 0, pb = 0;
 
@@ -146,10 +144,7 @@ int orb_cmd_certify(int argc, char ** argv)
         orb_cert_clear(c);
         return bad;
     }
-    vals = _fmpq_vec_init(d->sys->nvars + 1);
-    given = calloc(d->sys->nvars + 1, sizeof(int));
-    if (orb_cert_values(c, vals, given, c->in.set, d->sys, b, "certify")
-        || orb_cert_point(c, b, d, vals, "certify"))
+    if (orb_cert_point_from_inputs(c, b, d, "certify"))
         bad = 2;
     else if (c->box != NULL && !orb_derived_is_circle(d))
     {
@@ -176,8 +171,6 @@ int orb_cmd_certify(int argc, char ** argv)
         if (!bad && !all)
             bad = 3;
     }
-    _fmpq_vec_clear(vals, d->sys->nvars + 1);
-    free(given);
     orb_solve_result_clear(res);
     orb_derived_clear(d);
     orb_model_clear(m);

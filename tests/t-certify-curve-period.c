@@ -65,12 +65,8 @@ static void certify(cert_run_struct * r, const char * model,
                     const char * set, const char * perturb)
 {
     const orb_branch_struct * b;
-    fmpq * vals;
-    int * given;
     TEST_ASSERT(orb_branch_find(r->m, r->d, r->res, &b, model, fix, ansatz,
                                 id, "t") == 0, "branch %s", id);
-    vals = _fmpq_vec_init(r->d->sys->nvars + 1);
-    given = calloc(r->d->sys->nvars + 1, sizeof(int));
     orb_cert_init(r->c);
     r->c->in.branch = id;
     r->c->in.fix = fix;
@@ -79,14 +75,11 @@ static void certify(cert_run_struct * r, const char * model,
     r->c->in.set = set;
     r->c->in.perturb = perturb;
     r->c->in.digits = 30;
-    TEST_ASSERT(orb_cert_values(r->c, vals, given, set, r->d->sys, b, "t")
-                == 0 && orb_cert_point(r->c, b, r->d, vals, "t") == 0,
+    TEST_ASSERT(orb_cert_point_from_inputs(r->c, b, r->d, "t") == 0,
                 "point %s", set);
     orb_certify(r->c, r->m, r->d, b);
     printf("t-certify-curve-period: %s, branch %s at %s: statement 5 %s\n",
            ansatz, id, set, orb_cert_status_names[r->c->st[4].status]);
-    _fmpq_vec_clear(vals, r->d->sys->nvars + 1);
-    free(given);
 }
 
 /* The independent period of r at twice its precision overlaps the

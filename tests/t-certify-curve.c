@@ -91,8 +91,6 @@ static void run(char * st, const char * fix, const char * ansatz,
     }
     TEST_ASSERT(orb_branch_find(m, d, res, &b, file, fix, ansatz, id, "t")
                 == 0, "branch %s", id);
-    vals = _fmpq_vec_init(d->sys->nvars + 1);
-    given = calloc(d->sys->nvars + 1, sizeof(int));
     orb_cert_init(c);
     c->in.branch = id;
     c->in.fix = fix;
@@ -101,8 +99,7 @@ static void run(char * st, const char * fix, const char * ansatz,
     c->in.set = set;
     c->in.digits = 30;
     c->in.perturb = perturb;
-    TEST_ASSERT(orb_cert_values(c, vals, given, set, d->sys, b, "t") == 0
-                && orb_cert_point(c, b, d, vals, "t") == 0, "point");
+    TEST_ASSERT(orb_cert_point_from_inputs(c, b, d, "t") == 0, "point");
     orb_certify(c, m, d, b);
     for (k = 0; k < ORB_CERT_NSTMT; k++)
         st[k] = '0' + c->st[k].status;
@@ -172,8 +169,6 @@ static void run(char * st, const char * fix, const char * ansatz,
     if (path != NULL)
         TEST_ASSERT(orb_cert_write(c, path) == 0, "write %s", path);
     orb_cert_clear(c);
-    _fmpq_vec_clear(vals, d->sys->nvars + 1);
-    free(given);
     orb_solve_result_clear(res);
     orb_derived_clear(d);
     orb_model_clear(m);

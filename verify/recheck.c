@@ -169,8 +169,6 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
     orb_derived_t d;
     orb_solve_result_t res;
     const orb_branch_struct * b;
-    fmpq * vals;
-    int * given;
     int bad = 0;
     long dg, pb = 0, stated_prec;
     slong i, k, nballs = 0;
@@ -205,10 +203,7 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
         orb_cert_clear(c);
         return 2;
     }
-    vals = _fmpq_vec_init(d->sys->nvars + 1);
-    given = calloc(d->sys->nvars + 1, sizeof(int));
-    if (orb_cert_values(c, vals, given, c->in.set, d->sys, b, "recheck")
-        || orb_cert_point(c, b, d, vals, "recheck"))
+    if (orb_cert_point_from_inputs(c, b, d, "recheck"))
         bad = 2;
     if (!bad)
         orb_certify(c, m, d, b);
@@ -299,8 +294,6 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
                 " reproduced (overlapping) at %ld bits\n", path,
                 (long) c->nvars, (long) c->box->n, (long) nballs,
                 (long) c->prec);
-    _fmpq_vec_clear(vals, d->sys->nvars + 1);
-    free(given);
     orb_solve_result_clear(res);
     orb_derived_clear(d);
     orb_model_clear(m);
