@@ -24,12 +24,12 @@ CXX      ?= g++
 OPT      ?= -O2 -g
 WARN     := -Wall -Wextra
 CPPFLAGS += -Iinclude -Isymbolic -Isrc -Iverify
-CFLAGS   += -std=c99 -D_POSIX_C_SOURCE=200809L $(OPT) $(WARN) $(SANFLAGS) -MMD -MP
+CFLAGS   += -std=c99 -D_POSIX_C_SOURCE=200809L -pthread $(OPT) $(WARN) $(SANFLAGS) -MMD -MP
 CXXFLAGS += -std=c++17 $(OPT) $(WARN) $(SANFLAGS) -MMD -MP \
             $(shell pkg-config --cflags ginac 2>/dev/null)
 LDLIBS   += $(shell pkg-config --libs ginac 2>/dev/null) -lflint-arb -lflint \
             -lmpfr -lgmp -lstdc++ -lm
-LDFLAGS  += $(SANFLAGS)
+LDFLAGS  += -pthread $(SANFLAGS)
 
 ifeq ($(VERBOSE),1)
 Q :=

@@ -11,6 +11,8 @@
             60 s for the whole run), when ORBITAL_BENCH_LONG is set;
       (rat) the rational gamma3 = (c0 + c1*gamma1)/(1 + d*gamma1) on the
             heavy gyrostat, A = 1, B = 1, C = 17/10 (no target).
+    The solve runs orb_solve_default_threads() workers (ORBITAL_THREADS);
+    its wall time and its CPU time over all workers are both printed.
     Prints "name value unit" lines (bench/run.sh).
 */
 #include <stdio.h>
@@ -27,6 +29,14 @@ static double now_ms(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+/* CPU time of the process (all threads), in ms. */
+static double cpu_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
@@ -77,12 +87,17 @@ static void row_ansatz(const char * tag, const char * file,
         orb_solve_opts_t o;
         orb_solve_result_t res;
         int st;
+        double c0, c1;
         orb_solve_opts_init(o);
         o->max_steps = MAXSTEPS;
         orb_solve_result_init(res, d->sys);
+        c0 = cpu_ms();
         st = orb_solve(res, d->sys, o);
         t2 = now_ms();
+        c1 = cpu_ms();
         printf("solve.%-24s %12.2f ms\n", tag, t2 - t1);
+        printf("solve_cpu.%-20s %12.2f ms\n", tag, c1 - c0);
+        printf("workers.%-22s %12ld threads\n", tag, (long) o->threads);
         printf("steps.%-24s %12ld steps\n", tag, (long) res->steps);
         printf("branches.%-21s %12ld %s\n", tag, (long) res->len,
                st == ORB_SOLVE_COMPLETE ? "complete"

@@ -96,6 +96,7 @@ row "degree-1 ansatz, fluid (d1f): derive" "$(get derive.d1f)" ""
 row "  solve, capped at 30000 steps" "$(get solve.d1f)" ""
 row "degree-1 ansatz, fluid, B = 5/4 (d1c): derive" "$(get derive.d1c)" ""
 row "  solve, capped at 30000 steps" "$(get solve.d1c)" ""
+row "  solve, CPU time of all $(get workers.d1c) workers" "$(get solve_cpu.d1c)" ""
 row "rational ansatz, heavy (rat): derive+solve" \
     "$(sum "$(get derive.rat)" "$(get solve.rat)")" ""
 echo "(degree-1 targets: 5 s with A, B, C fixed, 60 s all symbolic; steps,"

@@ -7,13 +7,31 @@
 */
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include "solve.h"
+#include "solve_work.h"
 
 void orb_solve_opts_init(orb_solve_opts_t opts)
 {
     opts->max_branches = 10000;
     opts->max_steps = 100000;
     opts->containment = ORB_CONTAIN_CLOSURE;
+    opts->threads = orb_solve_default_threads();
+}
+
+slong orb_solve_default_threads(void)
+{
+    const char * e = getenv("ORBITAL_THREADS");
+    long n;
+    if (e != NULL && *e != '\0')
+    {
+        char * end;
+        n = strtol(e, &end, 10);
+        if (*end == '\0' && n >= 1 && n <= ORB_SOLVE_MAX_THREADS)
+            return n;
+    }
+    n = sysconf(_SC_NPROCESSORS_ONLN);
+    return n < 1 ? 1 : n > ORB_SOLVE_MAX_THREADS ? ORB_SOLVE_MAX_THREADS : n;
 }
 
 void orb_solve_result_init(orb_solve_result_t res, const orb_polysys_t S)
@@ -50,57 +68,14 @@ void orb_solve_result_clear(orb_solve_result_t res)
     fmpq_mpoly_ctx_clear(res->ctx);
 }
 
-/* A stack of branches; pushing moves the struct (the source is no longer
-   to be cleared). */
-typedef struct
-{
-    orb_branch_struct * b;
-    slong len, alloc;
-}
-stack_struct;
-
-static void stack_push(stack_struct * s, orb_branch_t b)
-{
-    if (s->len == s->alloc)
-    {
-        s->alloc = s->alloc ? 2 * s->alloc : 16;
-        s->b = realloc(s->b, sizeof(orb_branch_struct) * s->alloc);
-    }
-    s->b[s->len++] = *b;
-}
-
 static void result_push(orb_solve_result_t res, orb_branch_t b)
 {
-    stack_struct s;
-    s.b = res->b;
-    s.len = res->len;
-    s.alloc = res->alloc;
-    orb_branch_set_id(b, (const char * const *) res->names, res->ctx);
-    stack_push(&s, b);
-    res->b = s.b;
-    res->len = s.len;
-    res->alloc = s.alloc;
-}
-
-/* The factor split of  f_1 ... f_k = 0 :  f_1 = 0 | f_1 != 0, f_2 = 0 |
-   ... | f_1 ... f_{k-1} != 0, f_k = 0 .  The cases are disjoint and
-   their union is the solution set.  Pushed last case first, so that the
-   first case is worked on first. */
-static void push_factor_split(stack_struct * st, orb_branch_t b,
-                              const orb_solve_pvec_t fac,
-                              const fmpq_mpoly_ctx_t ctx)
-{
-    slong i, j;
-    for (i = fac->len - 1; i >= 0; i--)
+    if (res->len == res->alloc)
     {
-        orb_branch_t c;
-        orb_branch_init(c, b->nvars);
-        orb_branch_set(c, b, ctx);
-        for (j = 0; j < i; j++)
-            orb_branch_add_nonzero(c, fac->p + j, ctx);
-        orb_solve_pvec_push(c->eqs, fac->p + i, ctx);
-        stack_push(st, c);
+        res->alloc = res->alloc ? 2 * res->alloc : 16;
+        res->b = realloc(res->b, sizeof(orb_branch_struct) * res->alloc);
     }
+    res->b[res->len++] = *b;
 }
 
 int orb_solve(orb_solve_result_t res, const orb_polysys_t S,
@@ -108,10 +83,9 @@ int orb_solve(orb_solve_result_t res, const orb_polysys_t S,
 {
     orb_solve_opts_t def;
     const fmpq_mpoly_ctx_struct * ctx = res->ctx;
-    stack_struct st = { NULL, 0, 0 };
-    orb_solve_pvec_t fac;
+    orb_solve_work_struct w;
     orb_branch_t b;
-    slong i, nclosed = 0;
+    slong i;
     int alive = 1;
 
     if (opts == NULL)
@@ -119,7 +93,10 @@ int orb_solve(orb_solve_result_t res, const orb_polysys_t S,
         orb_solve_opts_init(def);
         opts = def;
     }
-    orb_solve_pvec_init(fac);
+    memset(&w, 0, sizeof(w));
+    w.res = res;
+    w.max_steps = opts->max_steps;
+    w.max_branches = opts->max_branches;
     orb_solve_factor_cache_start(ctx);
 
     orb_branch_init(b, S->nvars);
@@ -129,67 +106,33 @@ int orb_solve(orb_solve_result_t res, const orb_polysys_t S,
     for (i = 0; i < S->nnonzero && alive; i++)
         alive = orb_branch_add_nonzero(b, S->nonzero + i, ctx);
     if (alive)
-        stack_push(&st, b);
+        orb_solve_items_push(&w.todo, b);
     else
         orb_branch_clear(b, ctx);
 
-    while (st.len > 0)
-    {
-        int r;
-        if (res->steps >= opts->max_steps
-                || st.len + nclosed > opts->max_branches)
-        {
-            res->status = ORB_SOLVE_INCOMPLETE;
-            break;
-        }
-        res->steps++;
-        *b = st.b[--st.len];
-        r = orb_solve_normalise(b, fac, ctx);
-        if (r == ORB_NORM_DEAD)
-        {
-            orb_branch_clear(b, ctx);
-            continue;
-        }
-        if (r == ORB_NORM_SPLIT)
-        {
-            push_factor_split(&st, b, fac, ctx);
-            orb_solve_pvec_clear(fac, ctx);
-            orb_branch_clear(b, ctx);
-            continue;
-        }
-        if (b->eqs->len == 0)
-        {
-            b->open = 0;
-            result_push(res, b);
-            nclosed++;
-            continue;
-        }
-        {
-            orb_branch_t alt;
-            orb_branch_init(alt, b->nvars);
-            r = orb_solve_step(b, alt, ctx);
-            if (r & ORB_STEP_ALT)
-                stack_push(&st, alt);
-            else
-                orb_branch_clear(alt, ctx);
-            if (r & ORB_STEP_ALIVE)
-                stack_push(&st, b);
-            else
-                orb_branch_clear(b, ctx);
-        }
-    }
+    orb_solve_work_run(&w, opts->threads);
+    res->steps = w.steps;
+    if (w.limit)
+        res->status = ORB_SOLVE_INCOMPLETE;
+
+    /* the closed branches in the order they came; the redundancy removal
+       sorts them into its canonical order */
+    for (i = 0; i < w.closed.len; i++)
+        result_push(res, w.closed.b + i);
+    free(w.closed.b);
 
     res->nredundant = orb_solve_remove_redundant(res, opts->containment);
+    orb_solve_factor_cache_stop();
 
     /* unfinished branches are reported, never dropped */
-    for (i = 0; i < st.len; i++)
+    for (i = 0; i < w.todo.len; i++)
     {
-        st.b[i].open = 1;
-        result_push(res, st.b + i);
+        w.todo.b[i].open = 1;
+        orb_branch_set_id(w.todo.b + i, (const char * const *) res->names,
+                          ctx);
+        result_push(res, w.todo.b + i);
         res->nopen++;
     }
-    free(st.b);
-    orb_solve_pvec_clear(fac, ctx);
-    orb_solve_factor_cache_stop();
+    free(w.todo.b);
     return res->status;
 }

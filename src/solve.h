@@ -209,12 +209,19 @@ typedef struct
     slong max_branches;         /* open plus closed; default 10000 */
     slong max_steps;            /* default 100000 */
     int containment;            /* default ORB_CONTAIN_CLOSURE */
+    slong threads;              /* workers; orb_solve_default_threads() */
 }
 orb_solve_opts_struct;
 typedef orb_solve_opts_struct orb_solve_opts_t[1];
 
+#define ORB_SOLVE_MAX_THREADS 64
+
 /* Sets opts to the defaults. */
 void orb_solve_opts_init(orb_solve_opts_t opts);
+/* The number of workers by default: ORBITAL_THREADS if it is an integer
+   from 1 to ORB_SOLVE_MAX_THREADS, else the number of online processors
+   (at most ORB_SOLVE_MAX_THREADS). */
+slong orb_solve_default_threads(void);
 
 typedef struct
 {
@@ -241,7 +248,9 @@ void orb_solve_result_clear(orb_solve_result_t res);
    opts->containment, which only drops subsets of the closure of the
    union); returns ORB_SOLVE_COMPLETE, or ORB_SOLVE_INCOMPLETE if a limit
    was hit (the unfinished branches are then kept, open, at the end).
-   opts may be NULL for the defaults. */
+   opts may be NULL for the defaults.  With opts->threads workers the
+   branches and their order are those of a single worker, unless a limit
+   is hit (then which branches are left open depends on the timing). */
 int orb_solve(orb_solve_result_t res, const orb_polysys_t S,
               const orb_solve_opts_t opts);
 
@@ -263,8 +272,9 @@ int orb_branch_contained(const orb_branch_t x, const orb_branch_t y,
 int orb_branch_in_closure_by_arc(const orb_branch_t x, const orb_branch_t y,
                                  const fmpq_mpoly_ctx_t ctx);
 /* Removes from the closed branches of res those contained in another one
-   (mode as above), sorts them by dimension (largest first), then id;
-   returns the number removed.  A branch shown in the closure of another
+   (mode as above), sorts them by dimension (largest first), number of
+   conditions, then id, so the result does not depend on the order they
+   came in; returns the number removed.  A branch shown in the closure of another
    by an arc only is kept, with limit_of set to that branch's id (it is
    made of limits of the other's points where a denominator of it
    vanishes, which the other's relations do not describe); res->nlimit

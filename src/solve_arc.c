@@ -615,6 +615,7 @@ static int try_orders(arc_struct * a, const slong * ord,
         opts->max_steps = ARC_MAX_STEPS;
         opts->max_branches = ARC_MAX_BRANCHES;
         opts->containment = ORB_CONTAIN_SET;
+        opts->threads = 1;     /* capped: keep the open set fixed */
         orb_solve_result_init(res, S);
         orb_solve(res, S, opts);
         for (j = 0; j < res->len && !found; j++)

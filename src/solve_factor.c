@@ -8,13 +8,16 @@
     are kept in a direct-mapped table keyed by a hash of the polynomial
     and its context; a hit is confirmed by exact equality (same context,
     fmpq_mpoly_equal), so the factors returned are always those of p.
-    Outside orb_solve nothing is kept.  Before FLINT's factorisation a
+    The solver's worker threads share the table under a lock (the
+    factorisation itself runs outside it); orb_solve starts and stops it
+    outside its workers.  Outside orb_solve nothing is kept.  Before FLINT's factorisation a
     cheap test proves most equations of the solver irreducible: they are
     of degree 1 in some unknown.
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
 #include <stdlib.h>
+#include <pthread.h>
 #include "solve.h"
 
 #define TABLE 4096
@@ -31,6 +34,7 @@ entry_struct;
 
 static entry_struct * table = NULL;
 static const fmpq_mpoly_ctx_struct * table_ctx = NULL;
+static pthread_mutex_t table_lock = PTHREAD_MUTEX_INITIALIZER;
 
 static ulong mix(ulong h, ulong x)
 {
@@ -165,6 +169,7 @@ void orb_solve_factors(orb_solve_pvec_t out, const fmpq_mpoly_t p,
 {
     entry_struct * e;
     ulong h;
+    int hit = 0;
 
     orb_solve_pvec_clear(out, ctx);
     orb_solve_pvec_init(out);
@@ -175,12 +180,17 @@ void orb_solve_factors(orb_solve_pvec_t out, const fmpq_mpoly_t p,
     }
     h = poly_hash(p, ctx);
     e = table + (h % TABLE);
+    pthread_mutex_lock(&table_lock);
     if (e->used && e->hash == h && fmpq_mpoly_equal(e->p, p, ctx))
     {
         orb_solve_pvec_set(out, e->fac, ctx);
-        return;
+        hit = 1;
     }
+    pthread_mutex_unlock(&table_lock);
+    if (hit)
+        return;
     compute(out, p, ctx);
+    pthread_mutex_lock(&table_lock);
     if (e->used)
     {
         fmpq_mpoly_clear(e->p, ctx);
@@ -193,4 +203,5 @@ void orb_solve_factors(orb_solve_pvec_t out, const fmpq_mpoly_t p,
     fmpq_mpoly_set(e->p, p, ctx);
     orb_solve_pvec_init(e->fac);
     orb_solve_pvec_set(e->fac, out, ctx);
+    pthread_mutex_unlock(&table_lock);
 }

@@ -7,7 +7,7 @@
 #include <flint/fmpq_mpoly_factor.h>
 #include "solve.h"
 
-static const fmpq_mpoly_ctx_struct * sort_ctx;
+static __thread const fmpq_mpoly_ctx_struct * sort_ctx;
 
 /* Smaller equations first: fewer terms, lower degree, then FLINT order. */
 static int cmp_eq(const void * a, const void * b)
