@@ -1,6 +1,7 @@
 /* cli.c: helpers shared by the command-line jobs. */
 #include <errno.h>
 #include <stdlib.h>
+#include <unistd.h>
 #include "cli.h"
 
 int cli_long(long * v, const char * opt, const char * text, long lo,
@@ -69,4 +70,13 @@ void cli_json_str(FILE * fp, const char * s)
             fputc(*s, fp);
     }
     fputc('"', fp);
+}
+
+int cli_solve(orb_solve_result_t res, const orb_polysys_t S)
+{
+    orb_solve_opts_t o;
+    orb_solve_opts_init(o);
+    if (isatty(2))
+        o->progress = stderr;
+    return orb_solve(res, S, o);
 }

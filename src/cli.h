@@ -3,6 +3,7 @@
 #define CLI_H
 
 #include "orbital.h"
+#include "solve.h"
 
 /* Parses text as a decimal integer in [lo, hi] into *v; on failure prints
    "orbital: OPTION: reason" and returns 1. */
@@ -14,6 +15,10 @@ int cli_model(orb_model_t m, const char * file, const char * set);
 /* Returns the argument of option argv[*i] (advancing *i), or NULL after
    printing an error when it is missing. */
 const char * cli_arg(int argc, char ** argv, int * i);
+
+/* orb_solve(res, S) with the default options, and a progress line on
+   stderr once a second when stderr is a terminal. */
+int cli_solve(orb_solve_result_t res, const orb_polysys_t S);
 
 /* Writes s to fp as a JSON string (quotes and backslashes escaped,
    control characters as \\uXXXX); NULL as null. */

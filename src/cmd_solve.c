@@ -187,7 +187,7 @@ static int circulating_report(const orb_derived_t d, const orb_model_t m,
     int bad = 0, st, sform = d->circ->nvars > d->sys->nvars;
 
     orb_solve_result_init(res, d->circ);
-    st = orb_solve(res, d->circ, NULL);
+    st = cli_solve(res, d->circ);
     if (sform)
         printf("circulating case (lambda1*2D(U+h) = S^2 on the orbit, motions"
                " round the whole circle):\n");
@@ -344,7 +344,7 @@ int orb_cmd_solve(int argc, char ** argv)
         return 1;
     }
     orb_solve_result_init(res, d->sys);
-    st = orb_solve(res, d->sys, NULL);
+    st = cli_solve(res, d->sys);
     t1 = now_ms();
     D->nvars = -1;
     if (use_direct)

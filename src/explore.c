@@ -68,8 +68,11 @@ static void solve_timed(orb_solve_result_t res, orb_xsys_struct * z,
         fprintf(stderr, "explore: solving the %s system (%ld equations in"
                 " %ld unknowns)...\n", what, (long) S->neqs,
                 (long) S->nvars);
+    orb_solve_opts_t opts;
+    orb_solve_opts_init(opts);
+    opts->progress = tty ? stderr : NULL;
     orb_solve_result_init(res, S);
-    z->status = orb_solve(res, S, NULL);
+    z->status = orb_solve(res, S, opts);
     z->ms = now_ms() - t0;
     z->steps = res->steps;
     z->nbranches = res->len;

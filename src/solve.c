@@ -17,6 +17,7 @@ void orb_solve_opts_init(orb_solve_opts_t opts)
     opts->max_steps = 100000;
     opts->containment = ORB_CONTAIN_CLOSURE;
     opts->threads = orb_solve_default_threads();
+    opts->progress = NULL;
 }
 
 slong orb_solve_default_threads(void)
@@ -97,6 +98,7 @@ int orb_solve(orb_solve_result_t res, const orb_polysys_t S,
     w.res = res;
     w.max_steps = opts->max_steps;
     w.max_branches = opts->max_branches;
+    w.progress = opts->progress;
     orb_solve_factor_cache_start(ctx);
 
     orb_branch_init(b, S->nvars);
@@ -121,7 +123,8 @@ int orb_solve(orb_solve_result_t res, const orb_polysys_t S,
         result_push(res, w.closed.b + i);
     free(w.closed.b);
 
-    res->nredundant = orb_solve_remove_redundant(res, opts->containment);
+    res->nredundant = orb_solve_remove_redundant(res, opts->containment,
+                                                opts->threads);
     orb_solve_factor_cache_stop();
 
     /* unfinished branches are reported, never dropped */

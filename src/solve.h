@@ -60,8 +60,10 @@ void orb_solve_pvec_set(orb_solve_pvec_t v, const orb_solve_pvec_t w,
    ctx, results are remembered and reused (checked by exact equality). */
 void orb_solve_factors(orb_solve_pvec_t out, const fmpq_mpoly_t p,
                        const fmpq_mpoly_ctx_t ctx);
-/* Starts (discarding any previous one) or stops the cache of
-   orb_solve_factors; orb_solve starts one for its run and stops it. */
+/* Starts or stops the cache of orb_solve_factors for ctx; starts nest
+   (an inner start keeps the outer cache, for the outer context only, and
+   the matching stop leaves it), a stop with none started does nothing.
+   orb_solve starts one for its run and stops it. */
 void orb_solve_factor_cache_start(const fmpq_mpoly_ctx_t ctx);
 void orb_solve_factor_cache_stop(void);
 
@@ -210,6 +212,9 @@ typedef struct
     slong max_steps;            /* default 100000 */
     int containment;            /* default ORB_CONTAIN_CLOSURE */
     slong threads;              /* workers; orb_solve_default_threads() */
+    FILE * progress;            /* steps, open and closed branches once a
+                                   second (and at the end of a run of more
+                                   than a second); default NULL */
 }
 orb_solve_opts_struct;
 typedef orb_solve_opts_struct orb_solve_opts_t[1];
@@ -278,8 +283,10 @@ int orb_branch_in_closure_by_arc(const orb_branch_t x, const orb_branch_t y,
    by an arc only is kept, with limit_of set to that branch's id (it is
    made of limits of the other's points where a denominator of it
    vanishes, which the other's relations do not describe); res->nlimit
-   counts them. */
-slong orb_solve_remove_redundant(orb_solve_result_t res, int mode);
+   counts them.  The checks of different branches run on up to threads
+   threads; the result is the same for every number. */
+slong orb_solve_remove_redundant(orb_solve_result_t res, int mode,
+                                 slong threads);
 
 /* Sets b->id from the canonical text of b. */
 void orb_branch_set_id(orb_branch_t b, const char * const * names,

@@ -44,7 +44,9 @@
 */
 #include <stdlib.h>
 #include <string.h>
+#include <pthread.h>
 #include "solve.h"
+#include "solve_work.h"
 
 /* r = f on b: relations substituted, reduced by the triangular set. */
 static void on_branch(fmpq_mpoly_t r, const fmpq_mpoly_t f,
@@ -177,31 +179,72 @@ static int cmp_branch(const void * a, const void * b)
     return strcmp(x->id, y->id);
 }
 
-slong orb_solve_remove_redundant(orb_solve_result_t res, int mode)
+/* The redundancy checks of closed branch j against those before it:
+   each j depends on the branches before it only (never on whether they
+   are redundant themselves), so different j may be checked at once. */
+static void check_one(orb_solve_result_t res, char * dead, slong j, int mode)
 {
-    slong n = res->len - res->nopen, i, j, k, removed = 0;
+    slong i;
+    for (i = 0; i < j && !dead[j]; i++)
+    {
+        /* once a limit, only a plain containment changes anything */
+        int r = contained(res->b + j, res->b + i, mode,
+                          res->b[j].limit_of[0] == '\0', res->ctx);
+        if (r == ORB_CONTAIN_BY_ARC)
+            memcpy(res->b[j].limit_of, res->b[i].id,
+                   sizeof(res->b[j].limit_of));
+        else if (r)
+            dead[j] = 1;
+    }
+}
+
+typedef struct
+{
+    orb_solve_result_struct * res;
     char * dead;
+    slong n, next;
+    int mode;
+    pthread_mutex_t lock;
+}
+checks_struct;
+
+static void * checker(void * arg)
+{
+    checks_struct * c = arg;
+    slong j;
+    for (;;)
+    {
+        pthread_mutex_lock(&c->lock);
+        j = c->next < c->n ? c->next++ : -1;
+        pthread_mutex_unlock(&c->lock);
+        if (j < 0)
+            break;
+        check_one(c->res, c->dead, j, c->mode);
+    }
+    return NULL;
+}
+
+slong orb_solve_remove_redundant(orb_solve_result_t res, int mode,
+                                 slong threads)
+{
+    slong n = res->len - res->nopen, i, k, removed = 0;
+    checks_struct c;
 
     if (n > 1)
         qsort(res->b, n, sizeof(orb_branch_struct), cmp_branch);
     if (mode == ORB_CONTAIN_NONE || n < 2)
         return 0;
-    dead = calloc(n, 1);
-    for (j = 1; j < n; j++)
-        for (i = 0; i < j && !dead[j]; i++)
-        {
-            /* once a limit, only a plain containment changes anything */
-            int r = contained(res->b + j, res->b + i, mode,
-                              res->b[j].limit_of[0] == '\0', res->ctx);
-            if (r == ORB_CONTAIN_BY_ARC)
-                memcpy(res->b[j].limit_of, res->b[i].id,
-                       sizeof(res->b[j].limit_of));
-            else if (r)
-                dead[j] = 1;
-        }
+    c.res = res;
+    c.dead = calloc(n, 1);
+    c.n = n;
+    c.next = 1;
+    c.mode = mode;
+    pthread_mutex_init(&c.lock, NULL);
+    orb_solve_parallel(checker, &c, FLINT_MIN(threads, n - 1));
+    pthread_mutex_destroy(&c.lock);
     for (i = k = 0; i < res->len; i++)
     {
-        if (i < n && dead[i])
+        if (i < n && c.dead[i])
         {
             orb_branch_clear(res->b + i, res->ctx);
             removed++;
@@ -213,6 +256,6 @@ slong orb_solve_remove_redundant(orb_solve_result_t res, int mode)
     res->nlimit = 0;
     for (i = 0; i < res->len; i++)
         res->nlimit += (!res->b[i].open && res->b[i].limit_of[0] != '\0');
-    free(dead);
+    free(c.dead);
     return removed;
 }

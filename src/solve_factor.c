@@ -9,8 +9,11 @@
     and its context; a hit is confirmed by exact equality (same context,
     fmpq_mpoly_equal), so the factors returned are always those of p.
     The solver's worker threads share the table under a lock (the
-    factorisation itself runs outside it); orb_solve starts and stops it
-    outside its workers.  Outside orb_solve nothing is kept.  Before FLINT's factorisation a
+    factorisation itself runs outside it).  Starts nest: a solve inside a
+    solve (the containment test's arcs) keeps the outer table, and calls
+    in its own context compute.  The outermost start and stop run while
+    no other thread factors (orb_solve, outside its workers).  Outside
+    orb_solve nothing is kept.  Before FLINT's factorisation a
     cheap test proves most equations of the solver irreducible: they are
     of degree 1 in some unknown.
 
@@ -34,6 +37,7 @@ entry_struct;
 
 static entry_struct * table = NULL;
 static const fmpq_mpoly_ctx_struct * table_ctx = NULL;
+static slong depth = 0;         /* starts not yet stopped */
 static pthread_mutex_t table_lock = PTHREAD_MUTEX_INITIALIZER;
 
 static ulong mix(ulong h, ulong x)
@@ -62,25 +66,32 @@ static ulong poly_hash(const fmpq_mpoly_t p, const fmpq_mpoly_ctx_t ctx)
 
 void orb_solve_factor_cache_start(const fmpq_mpoly_ctx_t ctx)
 {
-    orb_solve_factor_cache_stop();
-    table = calloc(TABLE, sizeof(entry_struct));
-    table_ctx = ctx;
+    pthread_mutex_lock(&table_lock);
+    if (depth++ == 0)
+    {
+        table = calloc(TABLE, sizeof(entry_struct));
+        table_ctx = ctx;
+    }
+    pthread_mutex_unlock(&table_lock);
 }
 
 void orb_solve_factor_cache_stop(void)
 {
     slong i;
-    if (table == NULL)
-        return;
-    for (i = 0; i < TABLE; i++)
-        if (table[i].used)
-        {
-            fmpq_mpoly_clear(table[i].p, table_ctx);
-            orb_solve_pvec_clear(table[i].fac, table_ctx);
-        }
-    free(table);
-    table = NULL;
-    table_ctx = NULL;
+    pthread_mutex_lock(&table_lock);
+    if (depth > 0 && --depth == 0)
+    {
+        for (i = 0; i < TABLE; i++)
+            if (table[i].used)
+            {
+                fmpq_mpoly_clear(table[i].p, table_ctx);
+                orb_solve_pvec_clear(table[i].fac, table_ctx);
+            }
+        free(table);
+        table = NULL;
+        table_ctx = NULL;
+    }
+    pthread_mutex_unlock(&table_lock);
 }
 
 /* Returns 1 if p is shown irreducible by a cheap test, 0 if not shown.

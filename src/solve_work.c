@@ -14,8 +14,29 @@
 */
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <pthread.h>
 #include "solve_work.h"
+
+static double now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+/* A progress line at most once a second (the lock held). */
+static void report(orb_solve_work_struct * w, int last)
+{
+    double t = now_ms();
+    if (w->progress == NULL || (!last && t - w->last_ms < 1000))
+        return;
+    w->last_ms = t;
+    fprintf(w->progress, "solve: %ld steps, %ld branches open, %ld closed"
+            " (%.1f s)\n", (long) w->steps, (long) (w->todo.len + w->busy),
+            (long) w->closed.len, (t - w->start_ms) * 1e-3);
+    fflush(w->progress);
+}
 
 void orb_solve_items_push(orb_solve_items_struct * s, orb_branch_t b)
 {
@@ -139,6 +160,7 @@ static void * worker(void * arg)
         for (i = 0; i < out.len; i++)
             orb_solve_items_push(&w->todo, out.b + i);
         w->busy--;
+        report(w, 0);
         pthread_cond_broadcast(&w->cond);
     }
     pthread_cond_broadcast(&w->cond);
@@ -148,33 +170,49 @@ static void * worker(void * arg)
     return NULL;
 }
 
-static void * worker_thread(void * arg)
+typedef struct
 {
-    worker(arg);
+    void * (* fn)(void *);
+    void * arg;
+}
+task_struct;
+
+static void * task_thread(void * arg)
+{
+    task_struct * t = arg;
+    t->fn(t->arg);
     flint_cleanup();
     return NULL;
 }
 
-void orb_solve_work_run(orb_solve_work_struct * w, slong nthreads)
+void orb_solve_parallel(void * (* fn)(void *), void * arg, slong nthreads)
 {
+    task_struct t;
     pthread_t * th;
     slong i, started = 0;
+    t.fn = fn;
+    t.arg = arg;
+    th = malloc(sizeof(pthread_t) * (nthreads > 1 ? nthreads - 1 : 1));
+    for (i = 0; i + 1 < nthreads; i++)
+        if (pthread_create(th + started, NULL, task_thread, &t) == 0)
+            started++;
+    fn(arg);
+    for (i = 0; i < started; i++)
+        pthread_join(th[i], NULL);
+    free(th);
+}
 
+void orb_solve_work_run(orb_solve_work_struct * w, slong nthreads)
+{
     pthread_mutex_init(&w->lock, NULL);
     pthread_cond_init(&w->cond, NULL);
     w->busy = 0;
     w->stop = 0;
     w->limit = 0;
-    th = malloc(sizeof(pthread_t) * (nthreads > 1 ? nthreads - 1 : 1));
-    for (i = 0; i + 1 < nthreads; i++)
-        if (pthread_create(th + started, NULL, worker_thread, w) == 0)
-            started++;
-    /* the calling thread is a worker too (the only one if nthreads = 1
-       or no thread could be started) */
-    worker(w);
-    for (i = 0; i < started; i++)
-        pthread_join(th[i], NULL);
-    free(th);
+    w->start_ms = w->last_ms = now_ms();
+    orb_solve_parallel(worker, w, nthreads);
+    if (w->start_ms + 1000 < now_ms())
+        report(w, 1);
     pthread_cond_destroy(&w->cond);
     pthread_mutex_destroy(&w->lock);
 }

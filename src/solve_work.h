@@ -7,6 +7,7 @@
 #ifndef ORB_SOLVE_WORK_H
 #define ORB_SOLVE_WORK_H
 
+#include <stdio.h>
 #include <pthread.h>
 #include "solve.h"
 
@@ -29,6 +30,8 @@ typedef struct
     slong steps, max_steps, max_branches;
     slong busy;                         /* branches being processed */
     int stop, limit;
+    FILE * progress;                    /* or NULL */
+    double start_ms, last_ms;
 }
 orb_solve_work_struct;
 
@@ -41,5 +44,11 @@ void orb_solve_items_push(orb_solve_items_struct * s, orb_branch_t b);
    step is the one of a single worker; closed branches are appended to
    w->closed in no particular order. */
 void orb_solve_work_run(orb_solve_work_struct * w, slong nthreads);
+
+/* Runs fn(arg) on nthreads threads at once, the caller being one of them
+   (the only one if nthreads <= 1 or no thread can be started), and
+   returns when all have returned.  Each started thread frees FLINT's
+   caches of its own before it ends. */
+void orb_solve_parallel(void * (* fn)(void *), void * arg, slong nthreads);
 
 #endif

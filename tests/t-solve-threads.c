@@ -6,7 +6,8 @@
        printed) and the degree-1 ansatz on the heavy gyrostat are solved
        with 1, 2 and 3 workers: the branches (ids, open flags, limit_of),
        their order, the number of steps and of redundant branches must be
-       the same.
+       the same; so must the branches marked as limits of others by an
+       arc, on a system that has them.
     2. With a step limit, several workers still take exactly that many
        steps and report the unfinished branches, open, at the end.
 */
@@ -125,6 +126,35 @@ static void check_derived(void)
     orb_derived_clear(d);
 }
 
+/* Branches in the closure of another by an arc only (a = b = 0 next to
+   x = -b c/a, and the like), checked on several threads. */
+static void check_arcs(void)
+{
+    static const char * names[] = { "a", "b", "c", "d", "x", "y" };
+    static const char * eqs[] = { "a*x + b*c", "c*y + d*b" };
+    orb_polysys_t S;
+    orb_solve_result_t res;
+    fmpq_mpoly_t p;
+    slong i, nlimit = 0;
+    orb_polysys_init(S, 6, names);
+    fmpq_mpoly_init(p, S->ctx);
+    for (i = 0; i < 2; i++)
+    {
+        TEST_ASSERT(fmpq_mpoly_set_str_pretty(p, eqs[i], names, S->ctx) == 0,
+                    "cannot parse %s", eqs[i]);
+        orb_polysys_add_eq(S, p, "arcs");
+    }
+    solve_with(res, S, 2, 0);
+    for (i = 0; i < res->len; i++)
+        nlimit += res->b[i].limit_of[0] != '\0';
+    TEST_ASSERT(nlimit > 0 && nlimit == res->nlimit, "%ld branches marked"
+                " as limits, %ld counted", (long) nlimit, (long) res->nlimit);
+    orb_solve_result_clear(res);
+    check_threads(S, "a*x + b*c, c*y + d*b");
+    fmpq_mpoly_clear(p, S->ctx);
+    orb_polysys_clear(S);
+}
+
 static void check_limit(void)
 {
     orb_derived_t d;
@@ -152,6 +182,7 @@ int main(void)
     flint_randseed(state, seed, seed ^ 0x2545f491UL);
     check_random(state, 40);
     check_derived();
+    check_arcs();
     check_limit();
     flint_randclear(state);
     flint_cleanup();
