@@ -70,58 +70,94 @@ void orb_solve_subst(fmpq_mpoly_t r, const fmpq_mpoly_t f, slong x,
     fmpq_mpoly_clear(s, ctx);
 }
 
+/* Sparse pseudo-division in Z[...]: while deg_x R >= d, R = I R -
+   lc_x(R) x^(m-d) T; returns the number of passes.  R = I^k F - Q T. */
+static slong zprem(fmpz_mpoly_t R, const fmpz_mpoly_t F,
+                   const fmpz_mpoly_t T, const fmpz_mpoly_t I, slong x,
+                   slong d, const fmpz_mpoly_ctx_t zctx)
+{
+    slong m, k = 0, v = x;
+    ulong e;
+    fmpz_mpoly_t c, g, mono;
+
+    fmpz_mpoly_init(c, zctx);
+    fmpz_mpoly_init(g, zctx);
+    fmpz_mpoly_init(mono, zctx);
+    fmpz_mpoly_set(R, F, zctx);
+    while ((m = fmpz_mpoly_degree_si(R, x, zctx)) >= d)
+    {
+        e = (ulong) m;
+        fmpz_mpoly_get_coeff_vars_ui(c, R, &v, &e, 1, zctx);
+        fmpz_mpoly_gen(mono, x, zctx);
+        fmpz_mpoly_pow_ui(mono, mono, m - d, zctx);
+        fmpz_mpoly_mul(g, c, mono, zctx);
+        fmpz_mpoly_mul(g, g, T, zctx);
+        fmpz_mpoly_mul(R, R, I, zctx);
+        fmpz_mpoly_sub(R, R, g, zctx);
+        k++;
+    }
+    fmpz_mpoly_clear(c, zctx);
+    fmpz_mpoly_clear(g, zctx);
+    fmpz_mpoly_clear(mono, zctx);
+    return k;
+}
+
 /* Sparse pseudo-division: while deg_x r >= deg_x t, replace r by
    I r - lc_x(r) x^(m-d) t.  Each pass multiplies r by I (nonzero on the
    branch) and subtracts a multiple of t, so where t = 0 and I != 0 the
-   result vanishes iff f does.  With a numeric I the passes divide the
-   subtracted multiple by I instead (k = 0: the remainder). */
+   result vanishes iff f does.  With a numeric I the result is the
+   remainder f - q t itself (k = 0).  The passes run on the integer
+   parts: with f = cf F, t = ct T and I = ct I_T, the pseudo-remainder R
+   = I_T^k F - Q T of F by T gives r = I^k f - q t = cf ct^k R (q = cf
+   ct^(k-1) Q); with a numeric I_T = i0, r = f - q t = cf R / i0^k. */
 slong orb_solve_prem_count(fmpq_mpoly_t r, const fmpq_mpoly_t f,
                            const fmpq_mpoly_t t, slong x,
                            const fmpq_mpoly_ctx_t ctx)
 {
-    slong d = fmpq_mpoly_degree_si(t, x, ctx), m, k = 0;
-    fmpq_mpoly_t I, c, g;
+    const fmpz_mpoly_ctx_struct * zctx = ctx->zctx;
+    slong d = fmpq_mpoly_degree_si(t, x, ctx), k, v = x;
+    ulong e;
+    fmpz_mpoly_t I, R;
+    fmpq_t scale;
+    fmpz_t i0;
+    int numeric;
 
-    fmpq_mpoly_set(r, f, ctx);
-    if (d <= 0 || fmpq_mpoly_degree_si(r, x, ctx) < d)
+    if (d <= 0 || fmpq_mpoly_degree_si(f, x, ctx) < d)
+    {
+        fmpq_mpoly_set(r, f, ctx);
         return 0;
-    fmpq_mpoly_init(I, ctx);
-    fmpq_mpoly_init(c, ctx);
-    fmpq_mpoly_init(g, ctx);
-    coeff_x(I, t, x, d, ctx);
-    if (fmpq_mpoly_is_fmpq(I, ctx))
-    {
-        /* a numeric initial: the remainder itself, r = f - q t */
-        fmpq_t i0;
-        fmpq_init(i0);
-        fmpq_mpoly_get_fmpq(i0, I, ctx);
-        while ((m = fmpq_mpoly_degree_si(r, x, ctx)) >= d)
-        {
-            coeff_x(c, r, x, m, ctx);
-            fmpq_mpoly_scalar_div_fmpq(c, c, i0, ctx);
-            fmpq_mpoly_gen(g, x, ctx);
-            fmpq_mpoly_pow_ui(g, g, m - d, ctx);
-            fmpq_mpoly_mul(g, g, c, ctx);
-            fmpq_mpoly_mul(g, g, t, ctx);
-            fmpq_mpoly_sub(r, r, g, ctx);
-        }
-        fmpq_clear(i0);
     }
-    else while ((m = fmpq_mpoly_degree_si(r, x, ctx)) >= d)
+    fmpz_mpoly_init(I, zctx);
+    fmpz_mpoly_init(R, zctx);
+    fmpq_init(scale);
+    fmpz_init(i0);
+    e = (ulong) d;
+    fmpz_mpoly_get_coeff_vars_ui(I, t->zpoly, &v, &e, 1, zctx);
+    numeric = fmpz_mpoly_is_fmpz(I, zctx);
+    k = zprem(R, f->zpoly, t->zpoly, I, x, d, zctx);
+    fmpq_set(scale, f->content);
+    if (numeric)
     {
-        coeff_x(c, r, x, m, ctx);
-        fmpq_mpoly_gen(g, x, ctx);
-        fmpq_mpoly_pow_ui(g, g, m - d, ctx);
-        fmpq_mpoly_mul(g, g, c, ctx);
-        fmpq_mpoly_mul(g, g, t, ctx);
-        fmpq_mpoly_mul(r, r, I, ctx);
-        fmpq_mpoly_sub(r, r, g, ctx);
-        k++;
+        fmpz_mpoly_get_fmpz(i0, I, zctx);
+        fmpz_pow_ui(i0, i0, k);
+        fmpq_div_fmpz(scale, scale, i0);
     }
-    fmpq_mpoly_clear(I, ctx);
-    fmpq_mpoly_clear(c, ctx);
-    fmpq_mpoly_clear(g, ctx);
-    return k;
+    else
+    {
+        fmpq_t p;
+        fmpq_init(p);
+        fmpq_pow_si(p, t->content, k);
+        fmpq_mul(scale, scale, p);
+        fmpq_clear(p);
+    }
+    fmpz_mpoly_swap(r->zpoly, R, zctx);
+    fmpq_set(r->content, scale);
+    fmpq_mpoly_reduce(r, ctx);
+    fmpz_mpoly_clear(I, zctx);
+    fmpz_mpoly_clear(R, zctx);
+    fmpq_clear(scale);
+    fmpz_clear(i0);
+    return numeric ? 0 : k;
 }
 
 void orb_solve_prem(fmpq_mpoly_t r, const fmpq_mpoly_t f,
