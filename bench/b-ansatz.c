@@ -7,8 +7,9 @@
       (d1h) the heavy gyrostat, A = 1, B = 1, C = 17/10;
       (d1c) the fluid model, A = 1, B = 5/4, C = 17/10 (target 5 s),
             capped as (d1f);
-      (d1s) the fluid model, all parameters symbolic: derive only (target
-            60 s for the whole run), when ORBITAL_BENCH_LONG is set;
+      (d1s) the fluid model, all parameters symbolic (target 60 s), when
+            ORBITAL_BENCH_LONG is set: the solve stopped at 60 s, with
+            the branches closed and open then;
       (rat) the rational gamma3 = (c0 + c1*gamma1)/(1 + d*gamma1) on the
             heavy gyrostat, A = 1, B = 1, C = 17/10 (no target).
     The solve runs orb_solve_default_threads() workers (ORBITAL_THREADS);
@@ -17,6 +18,7 @@
 */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 #include <sys/resource.h>
 #include "cli.h"
@@ -50,7 +52,8 @@ static long peak_kb(void)
 /* Derives (and, if solve, solves) ansatz on the model file with set and
    prints its rows under tag. */
 static void row_ansatz(const char * tag, const char * file,
-                       const char * set, const char * ansatz, int solve)
+                       const char * set, const char * ansatz, int solve,
+                       double seconds)
 {
     orb_model_t m;
     orb_ansatz_t a;
@@ -90,6 +93,7 @@ static void row_ansatz(const char * tag, const char * file,
         double c0, c1;
         orb_solve_opts_init(o);
         o->max_steps = MAXSTEPS;
+        o->max_seconds = seconds;
         orb_solve_result_init(res, d->sys);
         c0 = cpu_ms();
         st = orb_solve(res, d->sys, o);
@@ -101,7 +105,9 @@ static void row_ansatz(const char * tag, const char * file,
         printf("steps.%-24s %12ld steps\n", tag, (long) res->steps);
         printf("branches.%-21s %12ld %s\n", tag, (long) res->len,
                st == ORB_SOLVE_COMPLETE ? "complete"
-               : "INCOMPLETE (step limit)");
+               : res->limit != NULL && strcmp(res->limit, "time limit") == 0
+               ? "INCOMPLETE (time limit)" : "INCOMPLETE (step limit)");
+        printf("open.%-25s %12ld branches\n", tag, (long) res->nopen);
         orb_solve_result_clear(res);
     }
     printf("peak_memory.%-18s %12ld KB\n", tag, peak_kb());
@@ -112,20 +118,20 @@ static void row_ansatz(const char * tag, const char * file,
 
 /* row_ansatz for the degree-1 ansatz. */
 static void row(const char * tag, const char * file, const char * set,
-                int solve)
+                int solve, double seconds)
 {
-    row_ansatz(tag, file, set, "gamma3 = c0 + c1*gamma1", solve);
+    row_ansatz(tag, file, set, "gamma3 = c0 + c1*gamma1", solve, seconds);
 }
 
 int main(void)
 {
-    row("d1h", "data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10", 1);
+    row("d1h", "data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10", 1, 0);
     row_ansatz("rat", "data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10",
-               "gamma3 = (c0 + c1*gamma1)/(1 + d*gamma1)", 1);
-    row("d1f", NULL, "A=1,B=1,C=17/10", 1);
-    row("d1c", NULL, "A=1,B=5/4,C=17/10", 1);
+               "gamma3 = (c0 + c1*gamma1)/(1 + d*gamma1)", 1, 0);
+    row("d1f", NULL, "A=1,B=1,C=17/10", 1, 0);
+    row("d1c", NULL, "A=1,B=5/4,C=17/10", 1, 0);
     if (getenv("ORBITAL_BENCH_LONG") != NULL)
-        row("d1s", NULL, NULL, 0);
+        row("d1s", NULL, NULL, 1, 60);
     else
         printf("d1s: all symbolic skipped (set ORBITAL_BENCH_LONG=1)\n");
     return 0;

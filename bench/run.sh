@@ -97,6 +97,11 @@ row "  solve, capped at 30000 steps" "$(get solve.d1f)" ""
 row "degree-1 ansatz, fluid, B = 5/4 (d1c): derive" "$(get derive.d1c)" ""
 row "  solve, capped at 30000 steps" "$(get solve.d1c)" ""
 row "  solve, CPU time of all $(get workers.d1c) workers" "$(get solve_cpu.d1c)" ""
+if [ -n "$(get solve.d1s)" ]; then
+    row "degree-1 ansatz, all symbolic (d1s): derive" "$(get derive.d1s)" ""
+    row "  solve, stopped at 60 s ($(get open.d1s) branches open)" \
+        "$(get solve.d1s)" ""
+fi
 row "rational ansatz, heavy (rat): derive+solve" \
     "$(sum "$(get derive.rat)" "$(get solve.rat)")" ""
 echo "(degree-1 targets: 5 s with A, B, C fixed, 60 s all symbolic; steps,"

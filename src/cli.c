@@ -1,6 +1,7 @@
 /* cli.c: helpers shared by the command-line jobs. */
 #include <errno.h>
 #include <stdlib.h>
+#include <string.h>
 #include <unistd.h>
 #include "cli.h"
 
@@ -72,11 +73,24 @@ void cli_json_str(FILE * fp, const char * s)
     fputc('"', fp);
 }
 
-int cli_solve(orb_solve_result_t res, const orb_polysys_t S)
+int cli_solve(orb_solve_result_t res, const orb_polysys_t S,
+              double max_seconds)
 {
     orb_solve_opts_t o;
     orb_solve_opts_init(o);
+    o->max_seconds = max_seconds;
     if (isatty(2))
         o->progress = stderr;
     return orb_solve(res, S, o);
+}
+
+const char * cli_solve_status(const orb_solve_result_t res)
+{
+    if (res->status == ORB_SOLVE_COMPLETE)
+        return "complete";
+    if (res->limit != NULL && strcmp(res->limit, "time limit") == 0)
+        return "INCOMPLETE (time limit)";
+    if (res->limit != NULL && strcmp(res->limit, "branch limit") == 0)
+        return "INCOMPLETE (branch limit)";
+    return "INCOMPLETE (step limit)";
 }

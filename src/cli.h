@@ -16,9 +16,13 @@ int cli_model(orb_model_t m, const char * file, const char * set);
    printing an error when it is missing. */
 const char * cli_arg(int argc, char ** argv, int * i);
 
-/* orb_solve(res, S) with the default options, and a progress line on
-   stderr once a second when stderr is a terminal. */
-int cli_solve(orb_solve_result_t res, const orb_polysys_t S);
+/* orb_solve(res, S) with the default options and a time limit of
+   max_seconds (0: none), and a progress line on stderr once a second when
+   stderr is a terminal. */
+int cli_solve(orb_solve_result_t res, const orb_polysys_t S,
+              double max_seconds);
+/* "complete", or "INCOMPLETE (the limit hit)" for res. */
+const char * cli_solve_status(const orb_solve_result_t res);
 
 /* Writes s to fp as a JSON string (quotes and backslashes escaped,
    control characters as \\uXXXX); NULL as null. */

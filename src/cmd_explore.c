@@ -12,7 +12,7 @@ static void usage(FILE * fp)
 "                       [--set NAME=VALUE,...] [-o REPORT.md]\n"
 "                       [--latex REPORT.tex] [--circulating] [--normalise]\n"
 "                       [--seed S] [--samples N] [--digits D]\n"
-"                       [--known DIR]\n"
+"                       [--known DIR] [--time-limit SECONDS]\n"
 "Derives and solves the coefficient system of the ansatz and reports: its\n"
 "size (equations, unknowns, degrees, terms, times); every branch with its\n"
 "relations, nonzero conditions, classification and free unknowns; which\n"
@@ -23,7 +23,10 @@ static void usage(FILE * fp)
 "written whole or not at all.  --model NAME reads data/models/NAME.model.\n"
 "--circulating adds the perfect-square case, where Lagrange's precession\n"
 "and most of the Bobylev-Steklov family lie; --normalise (A = B given) sets K23 = 0 as\n"
-"orbital solve does.  Progress on stderr when it is a terminal.\n"
+"orbital solve does.  --time-limit stops each solve after that many\n"
+"seconds (between steps): the report then lists the unsolved branches as\n"
+"OPEN and the exit status is 1.  Progress on stderr when it is a\n"
+"terminal.\n"
 "(doc/explore.md)\n");
 }
 
@@ -91,7 +94,8 @@ int orb_cmd_explore(int argc, char ** argv)
         if (strcmp(a, "--ansatz") && strcmp(a, "--model") && strcmp(a, "-o")
             && strcmp(a, "--set") && strcmp(a, "--latex")
             && strcmp(a, "--seed") && strcmp(a, "--samples")
-            && strcmp(a, "--digits") && strcmp(a, "--known"))
+            && strcmp(a, "--digits") && strcmp(a, "--known")
+            && strcmp(a, "--time-limit"))
         {
             fprintf(stderr, "orbital: explore: unknown option '%s'\n", a);
             usage(stderr);
@@ -113,6 +117,7 @@ int orb_cmd_explore(int argc, char ** argv)
                          : 2147483647L))
                 return 2;
             if (strcmp(a, "--seed") == 0) o.seed = (ulong) v;
+            else if (strcmp(a, "--time-limit") == 0) o.time_limit = v;
             else if (strcmp(a, "--samples") == 0) o.samples = v;
             else o.digits = v;
         }
@@ -142,6 +147,9 @@ int orb_cmd_explore(int argc, char ** argv)
         printf("explore: %s on %s: %ld branches in %.0f ms; report %s%s%s\n",
                x->ansatz, x->model, (long) x->nb, x->total_ms, out,
                tex ? ", LaTeX " : "", tex ? tex : "");
+    if (x->sys.status != ORB_SOLVE_COMPLETE
+        || (x->has_circ && x->circ.status != ORB_SOLVE_COMPLETE))
+        st = 1;
     orb_explore_clear(x);
     return st ? 1 : 0;
 }

@@ -72,7 +72,7 @@ static int solve_summary(const orb_model_t m)
         return 1;
     }
     orb_solve_result_init(res, d->sys);
-    st = cli_solve(res, d->sys);
+    st = cli_solve(res, d->sys, 0);
     printf("3. gamma3 = c, all 24 parameters symbolic: %ld equations,"
            " solved %s into %ld branches\n   (%.1f s).  Every branch checked"
            " by exact back-substitution: ", (long) d->sys->neqs,

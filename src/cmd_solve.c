@@ -12,6 +12,7 @@ static void usage(FILE * fp)
 "usage: orbital solve --ansatz 'gamma3 = P(gamma1)' [--model FILE]\n"
 "                     [--set NAME=VALUE,...] [--json] [--samples N]\n"
 "                     [--seed S] [--no-direct] [--normalise]\n"
+"                     [--time-limit SECONDS]\n"
 "                     [--circulating]\n"
 "Derives the coefficient system of the ansatz, splits it into branches\n"
 "(every family of solutions, special ones included), checks each branch\n"
@@ -27,7 +28,12 @@ static void usage(FILE * fp)
 "J13, and of K23, k2, s2, J23).\n"
 "--circulating also solves the perfect-square case of motions that go\n"
 "round the whole orbit (doc/ansatz-circle.md, doc/ansatz.md) and lists its\n"
-"branches other than S = 0 (where U + h vanishes on the orbit).\n");
+"branches other than S = 0 (where U + h vanishes on the orbit).\n"
+"--time-limit stops the solver after that many seconds (checked between\n"
+"its steps, so a long step finishes first): the run is then reported\n"
+"INCOMPLETE, its unfinished branches listed as open, and the exit status\n"
+"is 1.  While it runs, the steps and the open and closed branches are\n"
+"shown on stderr once a second when it is a terminal.\n");
 }
 
 static double now_ms(void)
@@ -42,6 +48,21 @@ static const char * const class_name[] =
     "genuine", "equilibria", "non-physical", "no real motion",
     "drifts", "not sampled", "no arc"
 };
+
+/* Prints the unfinished branch b (a limit was hit) in text or JSON: its
+   equations are not solved, so it is neither checked nor classified. */
+static void print_open(const orb_branch_t b, int json, int last)
+{
+    if (json)
+        printf("  {\"id\": \"%s\", \"open\": true, \"equations_left\":"
+               " %ld, \"relations\": %ld}%s\n", b->id, (long) b->eqs->len,
+               (long) b->nrel, last ? "" : ",");
+    else
+        printf("branch %s: OPEN (the solver stopped before it was solved)\n"
+               "  %ld equations left, %ld relations, %ld triangular"
+               " relations, %ld conditions\n", b->id, (long) b->eqs->len,
+               (long) b->nrel, (long) b->tri->len, (long) b->nz->len);
+}
 
 /* Prints branch b in text or JSON. */
 static void print_branch(const orb_branch_t b, const orb_class_t cl,
@@ -180,14 +201,14 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
    both ways (orb_classify_circ).  Returns 1 if a branch fails back-substitution
    or the solver did not finish. */
 static int circulating_report(const orb_derived_t d, const orb_model_t m,
-                              slong samples, orb_rand_t r)
+                              slong samples, orb_rand_t r, double tlimit)
 {
     orb_solve_result_t res;
     slong i, k, shown = 0;
     int bad = 0, st, sform = d->circ->nvars > d->sys->nvars;
 
     orb_solve_result_init(res, d->circ);
-    st = cli_solve(res, d->circ);
+    st = cli_solve(res, d->circ, tlimit);
     if (sform)
         printf("circulating case (lambda1*2D(U+h) = S^2 on the orbit, motions"
                " round the whole circle):\n");
@@ -196,7 +217,7 @@ static int circulating_report(const orb_derived_t d, const orb_model_t m,
                " square there; motions round the whole orbit):\n");
     printf("  %ld equations in %ld unknowns, %s: %ld branches\n\n",
            (long) d->circ->neqs, (long) d->circ->nvars,
-           st == ORB_SOLVE_COMPLETE ? "complete" : "INCOMPLETE",
+           cli_solve_status(res),
            (long) res->len);
     bad = (st != ORB_SOLVE_COMPLETE);
     for (i = 0; i < res->len; i++)
@@ -204,6 +225,12 @@ static int circulating_report(const orb_derived_t d, const orb_model_t m,
         orb_branch_struct * b = res->b + i;
         orb_class_t cl;
         int szero = sform, exact;
+        if (b->open)
+        {
+            print_open(b, 0, 0);
+            printf("\n");
+            continue;
+        }
         /* S = 0: all of r0..r3, t0..t2 vanish on the branch */
         for (k = d->sys->nvars; k < d->circ->nvars && szero; k++)
         {
@@ -241,7 +268,7 @@ int orb_cmd_solve(int argc, char ** argv)
 {
     const char * file = NULL, * set = NULL, * ansatz = NULL;
     int json = 0, use_direct = 1, normalise = 0, circ = 0, i, bad = 0, st;
-    long samples = 40, seed = 1;
+    long samples = 40, seed = 1, tlimit = 0;
     orb_model_t m;
     orb_ansatz_t a;
     orb_derived_t d;
@@ -269,7 +296,7 @@ int orb_cmd_solve(int argc, char ** argv)
             circ = 1;
         else if (strcmp(a, "--model") == 0 || strcmp(a, "--set") == 0
                  || strcmp(a, "--ansatz") == 0 || strcmp(a, "--samples") == 0
-                 || strcmp(a, "--seed") == 0)
+                 || strcmp(a, "--seed") == 0 || strcmp(a, "--time-limit") == 0)
         {
             if ((x = cli_arg(argc, argv, &i)) == NULL)
                 return 2;
@@ -282,6 +309,11 @@ int orb_cmd_solve(int argc, char ** argv)
             else if (strcmp(a, "--samples") == 0)
             {
                 if (cli_long(&samples, a, x, 1, 100000))
+                    return 2;
+            }
+            else if (strcmp(a, "--time-limit") == 0)
+            {
+                if (cli_long(&tlimit, a, x, 1, 10000000L))
                     return 2;
             }
             else if (cli_long(&seed, a, x, 0, 2147483647L))
@@ -344,7 +376,7 @@ int orb_cmd_solve(int argc, char ** argv)
         return 1;
     }
     orb_solve_result_init(res, d->sys);
-    st = cli_solve(res, d->sys);
+    st = cli_solve(res, d->sys, (double) tlimit);
     t1 = now_ms();
     D->nvars = -1;
     if (use_direct)
@@ -381,7 +413,7 @@ int orb_cmd_solve(int argc, char ** argv)
                " %ld redundant removed)\n"
                "  derive and solve %.0f ms, direct route %.0f ms\n\n",
                ansatz, m->name, (long) d->sys->neqs, (long) d->sys->nvars,
-               st == ORB_SOLVE_COMPLETE ? "complete" : "INCOMPLETE",
+               cli_solve_status(res),
                (long) res->len, (long) res->nlimit, (long) res->steps,
                (long) res->nredundant,
                t1 - t0, t2 - t1);
@@ -397,9 +429,16 @@ int orb_cmd_solve(int argc, char ** argv)
     for (i = 0; i < res->len; i++)
     {
         orb_class_t cl;
-        int exact = orb_branch_check(res->b + i, d->sys->eqs, d->sys->neqs,
-                                     d->sys->ctx);
-        int direct = -1;
+        int exact, direct = -1;
+        if (res->b[i].open)
+        {
+            print_open(res->b + i, json, i + 1 == res->len);
+            if (!json)
+                printf("\n");
+            continue;
+        }
+        exact = orb_branch_check(res->b + i, d->sys->eqs, d->sys->neqs,
+                                 d->sys->ctx);
         if (D->nvars >= 0)
             direct = orb_branch_check(res->b + i, D->eqs, D->neqs, D->ctx);
         bad |= !exact || direct == 0;
@@ -414,7 +453,7 @@ int orb_cmd_solve(int argc, char ** argv)
     if (json)
         printf("]}\n");
     if (circ && !json)
-        bad |= circulating_report(d, m, samples, r);
+        bad |= circulating_report(d, m, samples, r, (double) tlimit);
     if (D->nvars >= 0)
         orb_polysys_clear(D);
     orb_solve_result_clear(res);

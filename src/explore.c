@@ -60,7 +60,8 @@ static void sys_size(orb_xsys_struct * z, const orb_polysys_t S)
 }
 
 static void solve_timed(orb_solve_result_t res, orb_xsys_struct * z,
-                        const orb_polysys_t S, const char * what, int tty)
+                        const orb_polysys_t S, const char * what, int tty,
+                        double time_limit)
 {
     double t0 = now_ms();
     sys_size(z, S);
@@ -71,15 +72,26 @@ static void solve_timed(orb_solve_result_t res, orb_xsys_struct * z,
     orb_solve_opts_t opts;
     orb_solve_opts_init(opts);
     opts->progress = tty ? stderr : NULL;
+    opts->max_seconds = time_limit;
     orb_solve_result_init(res, S);
     z->status = orb_solve(res, S, opts);
     z->ms = now_ms() - t0;
     z->steps = res->steps;
+    z->limit = res->limit;
     z->nbranches = res->len;
     if (tty)
         fprintf(stderr, "explore: %s system: %ld branches closed, %ld open"
                 " (%.0f ms)\n", what, (long) (res->len - res->nopen),
                 (long) res->nopen, z->ms);
+}
+
+/* The reason and certificate text of an unsolved branch b. */
+static void set_open(orb_xbranch_struct * xb, const orb_branch_t b)
+{
+    snprintf(xb->reason, sizeof(xb->reason), "not solved: the solver"
+             " stopped at its limit with %ld equations left",
+             (long) b->eqs->len);
+    snprintf(xb->cert, sizeof(xb->cert), "no certificate: not solved");
 }
 
 /* Tries points of the genuine branch b until statement 4 proves a motion;
@@ -253,10 +265,11 @@ int orb_explore_run(orb_explore_t x, const orb_explore_opts_struct * o,
         return 1;
     }
     x->derive_ms = now_ms() - t0;
-    solve_timed(rs, &x->sys, d->sys, "generic", o->progress);
+    solve_timed(rs, &x->sys, d->sys, "generic", o->progress, o->time_limit);
     x->has_circ = o->circulating;
     if (x->has_circ)
-        solve_timed(rc, &x->circ, d->circ, "circulating", o->progress);
+        solve_timed(rc, &x->circ, d->circ, "circulating", o->progress,
+                    o->time_limit);
     x->nb = rs->len + (x->has_circ ? rc->len : 0);
     x->b = calloc(x->nb > 0 ? x->nb : 1, sizeof(orb_xbranch_struct));
     orb_rand_init(r, o->seed);
@@ -266,6 +279,11 @@ int orb_explore_run(orb_explore_t x, const orb_explore_opts_struct * o,
         orb_xbranch_struct * xb = x->b + i;
         orb_class_t cl;
         _orb_xbranch_set(xb, rs->b + i, d->sys, 0);
+        if (xb->open)
+        {
+            set_open(xb, rs->b + i);
+            continue;
+        }
         orb_class_init(cl, d->sys->nvars);
         orb_classify(cl, rs->b + i, d, m, o->samples, r);
         xb->cls = cl->kind;
@@ -294,6 +312,11 @@ int orb_explore_run(orb_explore_t x, const orb_explore_opts_struct * o,
     {
         orb_xbranch_struct * xb = x->b + rs->len + i;
         _orb_xbranch_set(xb, rc->b + i, d->circ, 1);
+        if (xb->open)
+        {
+            set_open(xb, rc->b + i);
+            continue;
+        }
         {
             orb_class_t cl;
             orb_class_init(cl, d->circ->nvars);

@@ -29,6 +29,7 @@ typedef struct
     slong digits;               /* of the certificates (30) */
     slong cert_tries;           /* points tried per branch (6) */
     int progress;               /* branches opened and closed on stderr */
+    double time_limit;          /* of each solve, seconds; 0: none */
 }
 orb_explore_opts_struct;
 
@@ -49,6 +50,7 @@ typedef struct
     slong dim;
     int exact;                  /* back-substitution into its system */
     int cls;                    /* ORB_CLASS_*, or -1 (not classified) */
+    int open;                   /* not solved (a limit of the solver) */
     char reason[512];
     char * free_names;
     orb_xstrs_struct rel, tri, nz;      /* text */
@@ -66,6 +68,7 @@ typedef struct
     slong neqs, nvars, maxdeg, maxterms, terms;
     double ms;                  /* solve time */
     int status;                 /* ORB_SOLVE_* */
+    const char * limit;         /* the solver's limit hit, or NULL */
     slong steps, nbranches;
 }
 orb_xsys_struct;

@@ -17,6 +17,9 @@ static const char * const circ_word[] =
 
 static const char * cls(const orb_xbranch_struct * b)
 {
+    if (b->open)
+        return b->circ ? "circulating, OPEN (not solved)"
+                       : "OPEN (not solved)";
     if (b->cls < 0 || b->cls > 6)
         return "?";
     return b->circ ? circ_word[b->cls] : class_word[b->cls];
@@ -34,7 +37,9 @@ static void size_row(FILE * fp, const char * what, const orb_xsys_struct * z)
     fprintf(fp, "| %s | %ld | %ld | %ld | %ld | %ld | %.0f ms | %ld | %s |\n",
             what, (long) z->neqs, (long) z->nvars, (long) z->maxdeg,
             (long) z->maxterms, (long) z->terms, z->ms, (long) z->nbranches,
-            z->status == ORB_SOLVE_COMPLETE ? "complete" : "INCOMPLETE");
+            z->status == ORB_SOLVE_COMPLETE ? "complete"
+            : z->limit != NULL && strcmp(z->limit, "time limit") == 0
+            ? "INCOMPLETE (time limit)" : "INCOMPLETE (step limit)");
 }
 
 static void list(FILE * fp, const char * title, const orb_xstrs_struct * v,
@@ -51,7 +56,7 @@ static void list(FILE * fp, const char * title, const orb_xstrs_struct * v,
 
 void orb_explore_fprint_md(FILE * fp, const orb_explore_t x)
 {
-    slong i, j, genuine = 0, matched = 0;
+    slong i, j, genuine = 0, matched = 0, nopen = 0;
     fprintf(fp, "# orbital explore: %s on the model %s\n\n", x->ansatz,
             x->model);
     fprintf(fp, "Ansatz `%s`, model `%s`, values `%s`, seed %lu.  Derive"
@@ -73,37 +78,48 @@ void orb_explore_fprint_md(FILE * fp, const orb_explore_t x)
         const orb_xbranch_struct * b = x->b + i;
         genuine += (!b->circ && b->cls == ORB_CLASS_GENUINE);
         matched += (b->match.n > 0);
-        fprintf(fp, "| %s | %s | %s | %ld | ", b->id, b->circ
-                ? "circulating" : "generic", cls(b), (long) b->dim);
+        nopen += b->open;
+        fprintf(fp, "| %s | %s | %s | %s%ld | ", b->id, b->circ
+                ? "circulating" : "generic", cls(b), b->open ? "<= " : "",
+                (long) b->dim);
         for (j = 0; j < b->match.n; j++)
             fprintf(fp, "%s%s", j ? "; " : "", b->match.s[j]);
-        fprintf(fp, "%s | %s |\n", b->match.n ? "" : "new", cert_word(b));
+        fprintf(fp, "%s | %s |\n", b->match.n ? "" : b->open
+                ? "not compared" : "new", cert_word(b));
     }
     fprintf(fp, "\n%ld branches, %ld genuine, %ld matching a known"
-            " solution, %ld new.\n\n## Known solutions (data/known/)\n\n",
-            (long) x->nb, (long) genuine, (long) matched,
-            (long) (x->nb - matched));
+            " solution, %ld new", (long) x->nb, (long) genuine,
+            (long) matched, (long) (x->nb - matched - nopen));
+    if (nopen > 0)
+        fprintf(fp, ", %ld OPEN (not solved: the run is incomplete, and a"
+                " known solution not found may lie in one of them)",
+                (long) nopen);
+    fprintf(fp, ".\n\n## Known solutions (data/known/)\n\n");
     for (i = 0; i < x->known.n; i++)
         fprintf(fp, "- %s\n", x->known.s[i]);
     for (i = 0; i < x->nb; i++)
     {
         const orb_xbranch_struct * b = x->b + i;
-        fprintf(fp, "\n### Branch %s (%s system): %s, dimension %ld\n\n",
+        fprintf(fp, "\n### Branch %s (%s system): %s, dimension %s%ld\n\n",
                 b->id, b->circ ? "circulating" : "generic", cls(b),
-                (long) b->dim);
-        fprintf(fp, "- classification: %s\n", b->reason);
+                b->open ? "at most " : "", (long) b->dim);
+        if (!b->open)
+            fprintf(fp, "- classification: %s\n", b->reason);
         if (b->limit_of[0] != '\0')
             fprintf(fp, "- in the closure of branch %s: limits of its points"
                     " where a denominator of it vanishes\n", b->limit_of);
-        fprintf(fp, "- back-substitution into its system: %s\n", b->exact
-                ? "every equation vanishes (exact)" : "FAILS");
+        if (b->open)
+            fprintf(fp, "- OPEN: %s\n", b->reason);
+        else
+            fprintf(fp, "- back-substitution into its system: %s\n",
+                    b->exact ? "every equation vanishes (exact)" : "FAILS");
         fprintf(fp, "- free: %s\n", b->free_names[0] ? b->free_names
                 : "(none)");
         fprintf(fp, "- known: ");
         for (j = 0; j < b->match.n; j++)
             fprintf(fp, "%s%s", j ? "; " : "", b->match.s[j]);
-        fprintf(fp, "%s\n", b->match.n ? "" : "new (matches no known"
-                " solution)");
+        fprintf(fp, "%s\n", b->match.n ? "" : b->open ? "not compared (not"
+                " solved)" : "new (matches no known solution)");
         fprintf(fp, "- certificate: %s\n", b->cert);
         list(fp, "Relations", &b->rel, "");
         list(fp, "Triangular relations", &b->tri, "");
@@ -150,7 +166,8 @@ void orb_explore_fprint_latex(FILE * fp, const orb_explore_t x)
             fprintf(fp, "%s", j ? "; " : "");
             tex_esc(fp, b->match.s[j]);
         }
-        fprintf(fp, "%s & %ld & %s \\\\\n", b->match.n ? "" : "new",
+        fprintf(fp, "%s & %s%ld & %s \\\\\n", b->match.n ? "" : b->open
+                ? "not compared" : "new", b->open ? "$\\le$ " : "",
                 (long) b->dim, cert_word(b));
     }
     fprintf(fp, "\\hline\n\\end{tabular}\n\\caption{Branches of the"
@@ -165,7 +182,8 @@ void orb_explore_fprint_latex(FILE * fp, const orb_explore_t x)
         slong n = b->rel_tex.n + b->tri_tex.n;
         fprintf(fp, "\n\\paragraph{Branch \\texttt{%s}} (", b->id);
         tex_esc(fp, cls(b));
-        fprintf(fp, ", dimension %ld; free: ", (long) b->dim);
+        fprintf(fp, ", dimension %s%ld; free: ", b->open ? "at most " : "",
+                (long) b->dim);
         tex_esc(fp, b->free_names[0] ? b->free_names : "none");
         fprintf(fp, ")\n");
         if (n == 0)

@@ -18,6 +18,7 @@ void orb_solve_opts_init(orb_solve_opts_t opts)
     opts->containment = ORB_CONTAIN_CLOSURE;
     opts->threads = orb_solve_default_threads();
     opts->progress = NULL;
+    opts->max_seconds = 0;
 }
 
 slong orb_solve_default_threads(void)
@@ -55,6 +56,7 @@ void orb_solve_result_init(orb_solve_result_t res, const orb_polysys_t S)
     res->steps = 0;
     res->nredundant = 0;
     res->nlimit = 0;
+    res->limit = NULL;
 }
 
 void orb_solve_result_clear(orb_solve_result_t res)
@@ -99,6 +101,7 @@ int orb_solve(orb_solve_result_t res, const orb_polysys_t S,
     w.max_steps = opts->max_steps;
     w.max_branches = opts->max_branches;
     w.progress = opts->progress;
+    w.max_ms = opts->max_seconds > 0 ? opts->max_seconds * 1e3 : 0;
     orb_solve_factor_cache_start(ctx);
 
     orb_branch_init(b, S->nvars);
@@ -115,7 +118,10 @@ int orb_solve(orb_solve_result_t res, const orb_polysys_t S,
     orb_solve_work_run(&w, opts->threads);
     res->steps = w.steps;
     if (w.limit)
+    {
         res->status = ORB_SOLVE_INCOMPLETE;
+        res->limit = w.limit_what;
+    }
 
     /* the closed branches in the order they came; the redundancy removal
        sorts them into its canonical order */

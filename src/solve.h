@@ -212,6 +212,8 @@ typedef struct
     slong max_steps;            /* default 100000 */
     int containment;            /* default ORB_CONTAIN_CLOSURE */
     slong threads;              /* workers; orb_solve_default_threads() */
+    double max_seconds;         /* wall time, checked between steps;
+                                   0 (the default): no limit */
     FILE * progress;            /* steps, open and closed branches once a
                                    second (and at the end of a run of more
                                    than a second); default NULL */
@@ -240,6 +242,8 @@ typedef struct
     slong steps;
     slong nredundant;           /* closed branches removed as redundant */
     slong nlimit;               /* closed branches with limit_of set */
+    const char * limit;         /* the limit hit ("step limit", "branch
+                                   limit", "time limit"), or NULL */
 }
 orb_solve_result_struct;
 typedef orb_solve_result_struct orb_solve_result_t[1];

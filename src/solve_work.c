@@ -139,8 +139,13 @@ static void * worker(void * arg)
             pthread_cond_wait(&w->cond, &w->lock);
             continue;
         }
-        if (w->steps >= w->max_steps
-                || w->todo.len + w->busy + w->closed.len > w->max_branches)
+        if (w->steps >= w->max_steps)
+            w->limit_what = "step limit";
+        else if (w->todo.len + w->busy + w->closed.len > w->max_branches)
+            w->limit_what = "branch limit";
+        else if (w->max_ms > 0 && now_ms() - w->start_ms >= w->max_ms)
+            w->limit_what = "time limit";
+        if (w->limit_what != NULL)
         {
             w->limit = 1;
             w->stop = 1;
@@ -209,6 +214,7 @@ void orb_solve_work_run(orb_solve_work_struct * w, slong nthreads)
     w->busy = 0;
     w->stop = 0;
     w->limit = 0;
+    w->limit_what = NULL;
     w->start_ms = w->last_ms = now_ms();
     orb_solve_parallel(worker, w, nthreads);
     if (w->start_ms + 1000 < now_ms())

@@ -30,6 +30,8 @@ typedef struct
     slong steps, max_steps, max_branches;
     slong busy;                         /* branches being processed */
     int stop, limit;
+    const char * limit_what;            /* the limit hit */
+    double max_ms;                      /* wall time; 0: none */
     FILE * progress;                    /* or NULL */
     double start_ms, last_ms;
 }
@@ -39,8 +41,10 @@ orb_solve_work_struct;
 void orb_solve_items_push(orb_solve_items_struct * s, orb_branch_t b);
 
 /* Runs nthreads workers (the caller being one) on w->todo until it is
-   empty, or until w->max_steps steps or w->max_branches branches (w->limit
-   is then set, and every unfinished branch is back on w->todo).  Each
+   empty, or until w->max_steps steps, w->max_branches branches or
+   w->max_ms milliseconds (checked before each step; w->limit and
+   w->limit_what are then set, and every unfinished branch is back on
+   w->todo).  Each
    step is the one of a single worker; closed branches are appended to
    w->closed in no particular order. */
 void orb_solve_work_run(orb_solve_work_struct * w, slong nthreads);

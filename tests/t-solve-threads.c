@@ -9,7 +9,8 @@
        the same; so must the branches marked as limits of others by an
        arc, on a system that has them.
     2. With a step limit, several workers still take exactly that many
-       steps and report the unfinished branches, open, at the end.
+       steps and report the unfinished branches, open, at the end; a time
+       limit stops a run too, and each names the limit hit.
 */
 #include <string.h>
 #include "polysys.h"
@@ -165,10 +166,32 @@ static void check_limit(void)
     TEST_ASSERT(solve_with(res, d->sys, 2, 40) == ORB_SOLVE_INCOMPLETE,
                 "limit not reported");
     TEST_ASSERT(res->steps == 40, "%ld steps, not 40", (long) res->steps);
+    TEST_ASSERT(res->limit != NULL && strcmp(res->limit, "step limit") == 0,
+                "the limit is not named");
     TEST_ASSERT(res->nopen > 0, "no open branch kept");
     for (i = 0; i < res->len; i++)
         TEST_ASSERT(res->b[i].open == (i >= res->len - res->nopen),
                     "open branch %ld not at the end", (long) i);
+    orb_solve_result_clear(res);
+    orb_derived_clear(d);
+    ncompared++;
+}
+
+/* A time limit far below the run's time stops it between steps. */
+static void check_time_limit(void)
+{
+    orb_derived_t d;
+    orb_solve_result_t res;
+    orb_solve_opts_t o;
+    test_derive(d, NULL, NULL, "A=1,B=1,C=17/10", "gamma3 = c0 + c1*gamma1");
+    orb_solve_opts_init(o);
+    o->threads = 2;
+    o->max_seconds = 1e-3;
+    orb_solve_result_init(res, d->sys);
+    TEST_ASSERT(orb_solve(res, d->sys, o) == ORB_SOLVE_INCOMPLETE
+                && res->limit != NULL
+                && strcmp(res->limit, "time limit") == 0 && res->nopen > 0,
+                "the time limit was not hit (%ld steps)", (long) res->steps);
     orb_solve_result_clear(res);
     orb_derived_clear(d);
     ncompared++;
@@ -184,6 +207,7 @@ int main(void)
     check_derived();
     check_arcs();
     check_limit();
+    check_time_limit();
     flint_randclear(state);
     flint_cleanup();
     printf("t-solve-threads: %ld comparisons pass\n", (long) ncompared);
