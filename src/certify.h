@@ -40,6 +40,9 @@ extern "C" {
 
 extern const char * const orb_cert_status_names[3];
 extern const char * const orb_cert_titles[ORB_CERT_NSTMT];
+/* The titles of statements 4 to 6 on an orbit other than the circle
+   (certify_curve.c). */
+extern const char * const orb_cert_curve_titles[3];
 
 /* A named ball, with the exact rational value when one is known. */
 typedef struct

@@ -19,7 +19,7 @@
 #include "certify.h"
 #include "direct.h"
 
-static const char * const curve_titles[3] =
+const char * const orb_cert_curve_titles[3] =
 {
     "a real motion exists on the orbit of the ansatz",
     "the period of gamma1(t) for that motion",
@@ -261,7 +261,7 @@ void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
 {
     int k;
     for (k = 0; k < 3; k++)
-        c->title[3 + k] = curve_titles[k];
+        c->title[3 + k] = orb_cert_curve_titles[k];
     /* the motion keeps to the orbit only on the branch */
     if (!c->point_ok)
         snprintf(c->st[3].reason, sizeof(c->st[3].reason), "not proven:"

@@ -59,19 +59,19 @@ static int read_cert(orb_cert_t c, const char ** hash,
         if (st == NULL || st->type != VFY_JSON_STRING)
             return problem(path, e->line, "a statement without a status", 2);
         if (ti != NULL && ti->type == VFY_JSON_STRING
-            && strcmp(ti->str, orb_cert_titles[k]) != 0)
+            && strcmp(ti->str, orb_cert_titles[k]) != 0
+            && strcmp(ti->str, orb_cert_curve_titles[k - 3]) != 0)
         {
-            snprintf(msg, sizeof(msg), "refused: the closed-form time"
-                     " solution is for the circle gamma3 = c; this"
-                     " certificate is of %.300s (statement %d: %.200s)",
-                     c->in.ansatz ? c->in.ansatz : "another orbit", k + 1,
-                     ti->str);
+            snprintf(msg, sizeof(msg), "statement %d has the title"
+                     " '%.200s', of neither the circle nor another orbit",
+                     k + 1, ti->str);
             return problem(path, ti->line, msg, 2);
         }
         if (strcmp(st->str, "proven") != 0)
         {
             snprintf(msg, sizeof(msg), "refused: statement %d (%s) is %s in"
-                     " the certificate: %.400s", k + 1, c->title[k],
+                     " the certificate: %.400s", k + 1, ti != NULL
+                     && ti->type == VFY_JSON_STRING ? ti->str : c->title[k],
                      st->str, re && re->str ? re->str : "");
             return problem(path, st->line, msg, 1);
         }
@@ -101,17 +101,6 @@ int orb_emit_load(orb_timesol_t ts, orb_emit_info_t info, const char * path,
     if (orb_branch_find(m, d, res, &b, c->in.model, c->in.fix, c->in.ansatz,
                         c->in.branch, "emit") != 0)
     {
-        bad = 2;
-        goto out;
-    }
-    if (!orb_derived_is_circle(d))
-    {
-        fprintf(stderr, "orbital: emit: %s: the closed-form time solution"
-                " is for the circle gamma3 = c; this certificate is of %s\n",
-                path, c->in.ansatz ? c->in.ansatz : "gamma3 = c");
-        orb_solve_result_clear(res);
-        orb_derived_clear(d);
-        orb_model_clear(m);
         bad = 2;
         goto out;
     }

@@ -63,7 +63,17 @@ void orb_emit_jac_init(orb_emit_jac_t J, const arb_t m, slong prec)
     arb_zero(acb_realref(J->tau));
     arb_div(acb_imagref(J->tau), J->Kp, J->K, prec);
     acb_zero(z);
-    acb_modular_theta(t1, J->t2, J->t3, J->t4, z, J->tau, prec);
+    if (arb_is_zero(m))
+    {
+        /* m = 0: sn = sin, cn = cos, dn = 1; q = 0, no theta functions
+           (tau is infinite; t2 = 2 q^(1/4) + ... = 0, t3 = t4 = 1) */
+        acb_indeterminate(J->tau);
+        acb_zero(J->t2);
+        acb_one(J->t3);
+        acb_one(J->t4);
+    }
+    else
+        acb_modular_theta(t1, J->t2, J->t3, J->t4, z, J->tau, prec);
     acb_clear(z);
     acb_clear(t1);
     arb_clear(s);
@@ -85,6 +95,12 @@ void orb_emit_jac_eval(arb_t s, arb_t c, arb_t d, const arb_t u,
                        const orb_emit_jac_t J, slong prec)
 {
     acb_t z, a1, a2, a3, a4, x;
+    if (arb_is_zero(J->m))
+    {
+        arb_sin_cos(s, c, u, prec);
+        arb_one(d);
+        return;
+    }
     acb_init(z);
     acb_init(a1);
     acb_init(a2);
@@ -119,30 +135,114 @@ void orb_emit_jac_eval(arb_t s, arb_t c, arb_t d, const arb_t u,
 void orb_emit_consts_init(orb_emit_consts_t k)
 {
     arb_init(k->g0); arb_init(k->E); arb_init(k->D0); arb_init(k->b1);
-    arb_init(k->kap); arb_init(k->rho); arb_init(k->c);
+    arb_init(k->kap); arb_init(k->rho); arb_init(k->c); arb_init(k->c1);
     arb_init(k->n0); arb_init(k->n1); arb_init(k->n2); arb_init(k->n11);
-    arb_init(k->n12); arb_init(k->nw); arb_init(k->d0); arb_init(k->d11);
+    arb_init(k->n12); arb_init(k->nw); arb_init(k->nw1); arb_init(k->d0);
+    arb_init(k->d1); arb_init(k->d11);
 }
 
 void orb_emit_consts_clear(orb_emit_consts_t k)
 {
     arb_clear(k->g0); arb_clear(k->E); arb_clear(k->D0); arb_clear(k->b1);
-    arb_clear(k->kap); arb_clear(k->rho); arb_clear(k->c);
+    arb_clear(k->kap); arb_clear(k->rho); arb_clear(k->c); arb_clear(k->c1);
     arb_clear(k->n0); arb_clear(k->n1); arb_clear(k->n2); arb_clear(k->n11);
-    arb_clear(k->n12); arb_clear(k->nw); arb_clear(k->d0); arb_clear(k->d11);
+    arb_clear(k->n12); arb_clear(k->nw); arb_clear(k->nw1); arb_clear(k->d0);
+    arb_clear(k->d1); arb_clear(k->d11);
+}
+
+/* r += w (a0 + a1 x + a2 y)(b0 + b1 x + b2 y) in the basis 1, x, x^2,
+   y, x y (x = gamma1, y = gamma2), with y^2 = y2[0] + y2[1] x + y2[2]
+   x^2 on the orbit. */
+static void quad_addmul(fmpq * r, const fmpq * w, const fmpq * a,
+                        const fmpq * b, const fmpq * y2)
+{
+    /* the slot of (1, x, y)_i (1, x, y)_j; -1: y^2 */
+    static const int slot[3][3] = { { 0, 1, 3 }, { 1, 2, 4 }, { 3, 4, -1 } };
+    fmpq_t p;
+    int i, j, k;
+    fmpq_init(p);
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++)
+        {
+            fmpq_mul(p, a + i, b + j);
+            fmpq_mul(p, p, w);
+            if (slot[i][j] >= 0)
+                fmpq_add(r + slot[i][j], r + slot[i][j], p);
+            else
+                for (k = 0; k < 3; k++)
+                    fmpq_addmul(r + k, p, y2 + k);
+        }
+    fmpq_clear(p);
+}
+
+/* The coefficients of N and D of orb_emit_consts_t (exact, then balls):
+   l.gamma = k.gamma + gamma.L gamma and D = A g1^2 + B g2^2 + C g3^2
+   with g3 = c0 + c1 g1 and g2^2 = 1 - g1^2 - g3^2, f the cyclic
+   constant. */
+static void quad_curve(orb_emit_consts_t k, const vfy_system_struct * S,
+                       const fmpq * c0, const fmpq * c1, const fmpq * f,
+                       slong prec)
+{
+    fmpq * g = _fmpq_vec_init(9), * y2 = _fmpq_vec_init(3),
+         * lg = _fmpq_vec_init(5), * D = _fmpq_vec_init(5);
+    fmpq_t q;
+    int i, j;
+    fmpq_init(q);
+    /* g_i = g[3 i] + g[3 i + 1] x + g[3 i + 2] y */
+    fmpq_one(g + 1);
+    fmpq_one(g + 5);
+    fmpq_set(g + 6, c0);
+    fmpq_set(g + 7, c1);
+    c0 = g + 6;                 /* the copies, from here on */
+    c1 = g + 7;
+    fmpq_mul(y2 + 0, c0, c0);
+    fmpq_sub_si(y2 + 0, y2 + 0, 1);
+    fmpq_neg(y2 + 0, y2 + 0);
+    fmpq_mul(y2 + 1, c0, c1);
+    fmpq_mul_si(y2 + 1, y2 + 1, -2);
+    fmpq_mul(y2 + 2, c1, c1);
+    fmpq_add_si(y2 + 2, y2 + 2, 1);
+    fmpq_neg(y2 + 2, y2 + 2);
+    for (i = 0; i < 3; i++)
+    {
+        for (j = 0; j < 3; j++)
+            fmpq_addmul(lg + (j < 2 ? j : 3), S->k + i, g + 3 * i + j);
+        for (j = 0; j < 3; j++)
+            quad_addmul(lg, &S->L[i][j], g + 3 * i, g + 3 * j, y2);
+        quad_addmul(D, S->I + i, g + 3 * i, g + 3 * i, y2);
+    }
+    fmpq_sub(q, f, lg + 0);
+    arb_set_fmpq(k->n0, q, prec);
+    fmpq_neg(q, lg + 1);
+    arb_set_fmpq(k->n1, q, prec);
+    fmpq_neg(q, lg + 2);
+    arb_set_fmpq(k->n11, q, prec);
+    fmpq_neg(q, lg + 3);
+    arb_set_fmpq(k->n2, q, prec);
+    fmpq_neg(q, lg + 4);
+    arb_set_fmpq(k->n12, q, prec);
+    /* v/gamma2 times -(C g3 - A c1 g1) */
+    fmpq_mul(q, S->I + 2, c0);
+    fmpq_neg(q, q);
+    arb_set_fmpq(k->nw, q, prec);
+    fmpq_sub(q, S->I + 0, S->I + 2);
+    fmpq_mul(q, q, c1);
+    arb_set_fmpq(k->nw1, q, prec);
+    arb_set_fmpq(k->d0, D + 0, prec);
+    arb_set_fmpq(k->d1, D + 1, prec);
+    arb_set_fmpq(k->d11, D + 2, prec);
+    _fmpq_vec_clear(g, 9);
+    _fmpq_vec_clear(y2, 3);
+    _fmpq_vec_clear(lg, 5);
+    _fmpq_vec_clear(D, 5);
+    fmpq_clear(q);
 }
 
 void orb_emit_consts_set(orb_emit_consts_t k, const orb_timesol_t ts,
                          slong prec)
 {
-    const vfy_system_struct * S = ts->sys;
-    const fmpq * cv = ts->c, * fv = ts->f;
-    fmpq_t q, s2, t;
     arb_t x;
     int cn = ts->kind == ORB_TS_CN;
-    fmpq_init(q);
-    fmpq_init(s2);
-    fmpq_init(t);
     arb_init(x);
     /* gamma1 - g0 = (a1 b0 - a0 b1)(Z - Z0) / ((b0 + b1 Z0) den) */
     arb_set(k->D0, ts->b0);
@@ -159,46 +259,11 @@ void orb_emit_consts_set(orb_emit_consts_t k, const orb_timesol_t ts,
     arb_set(k->b1, ts->b1);
     arb_set(k->kap, ts->kap);
     arb_set(k->rho, ts->rho);
-    arb_set_fmpq(k->c, cv, prec);
-    /* N = f - l.gamma - C c v/gamma2, l.gamma with gamma3 = c and
-       gamma2^2 = s2 - gamma1^2, s2 = 1 - c^2 */
-    fmpq_mul(s2, cv, cv);
-    fmpq_neg(s2, s2);
-    fmpq_add_si(s2, s2, 1);
-    fmpq_mul(q, S->k + 2, cv);
-    fmpq_sub(q, fv, q);
-    fmpq_mul(t, &S->L[2][2], cv);
-    fmpq_submul(q, t, cv);
-    fmpq_submul(q, &S->L[1][1], s2);
-    arb_set_fmpq(k->n0, q, prec);
-    fmpq_add(q, &S->L[0][2], &S->L[2][0]);
-    fmpq_mul(q, q, cv);
-    fmpq_add(q, q, S->k + 0);
-    fmpq_neg(q, q);
-    arb_set_fmpq(k->n1, q, prec);
-    fmpq_add(q, &S->L[1][2], &S->L[2][1]);
-    fmpq_mul(q, q, cv);
-    fmpq_add(q, q, S->k + 1);
-    fmpq_neg(q, q);
-    arb_set_fmpq(k->n2, q, prec);
-    fmpq_sub(q, &S->L[1][1], &S->L[0][0]);
-    arb_set_fmpq(k->n11, q, prec);
-    fmpq_add(q, &S->L[0][1], &S->L[1][0]);
-    fmpq_neg(q, q);
-    arb_set_fmpq(k->n12, q, prec);
-    fmpq_mul(q, S->I + 2, cv);
-    fmpq_neg(q, q);
-    arb_set_fmpq(k->nw, q, prec);
-    /* D = A g1^2 + B g2^2 + C c^2 = B s2 + C c^2 + (A - B) g1^2 */
-    fmpq_mul(q, S->I + 1, s2);
-    fmpq_mul(t, S->I + 2, cv);
-    fmpq_addmul(q, t, cv);
-    arb_set_fmpq(k->d0, q, prec);
-    fmpq_sub(q, S->I + 0, S->I + 1);
-    arb_set_fmpq(k->d11, q, prec);
-    fmpq_clear(q);
-    fmpq_clear(s2);
-    fmpq_clear(t);
+    arb_set_fmpq(k->c, ts->c, prec);
+    arb_set_fmpq(k->c1, ts->c1, prec);
+    /* N = f - l.gamma - (C g3 - A c1 g1) v/gamma2 and D, each as the
+       coefficients of 1, g1, g1^2, g2, g1 g2 (the basis of quad_curve) */
+    quad_curve(k, ts->sys, ts->c, ts->c1, ts->f, prec);
     arb_clear(x);
 }
 
@@ -252,8 +317,9 @@ void orb_emit_header(FILE * fp, const orb_timesol_t ts,
     int i, j;
     char nm[8];
     fprintf(fp, "/*\n    The closed-form time solution of a certified motion"
-            " on the circle\n    gamma3 = c, written by orbital " ORB_VERSION
-            " emit (%s).\n\n", kind);
+            " on the %s\n    gamma3 = c%s, written by orbital " ORB_VERSION
+            " emit (%s).\n\n", ts->curve ? "curve" : "circle",
+            ts->curve ? " + c1 gamma1" : "", kind);
     fputs("    certificate:  ", fp);
     comment_str(fp, info->path);
     fputs("\n    branch:       ", fp);
@@ -275,6 +341,8 @@ void orb_emit_header(FILE * fp, const orb_timesol_t ts,
     comment_fmpq(fp, "B", S->I + 1);
     comment_fmpq(fp, "C", S->I + 2);
     comment_fmpq(fp, "c", ts->c);
+    if (ts->curve)
+        comment_fmpq(fp, "c1", ts->c1);
     comment_fmpq(fp, "f", ts->f);
     comment_fmpq(fp, "h", ts->h);
     fputs("\n      l = k + L gamma:", fp);
@@ -295,15 +363,23 @@ void orb_emit_header(FILE * fp, const orb_timesol_t ts,
     fprintf(fp, "\n\n    The closed form (src/timesol.h): u = w t, Z = %s,\n"
             "      gamma1 = (a0 + a1 Z)/(b0 + b1 Z),\n"
             "      gamma2 = kap sn^%d cn^%d dn^%d / (b0 + b1 Z),"
-            " gamma3 = c,\n"
+            " gamma3 = c%s,\n"
             "      v/gamma2 = rho sn^%d cn^%d dn^%d / (b0 + b1 Z)"
-            " (v = gamma1dot),\n"
-            "      psidot = (f - l.gamma - C c v/gamma2) / (A gamma1^2 +"
-            " B gamma2^2 + C c^2),\n"
-            "      (p, q, r) = psidot gamma + (0, 0, v/gamma2),  with\n",
+            " (v = gamma1dot),\n",
             ts->kind == ORB_TS_CN ? "cn(u|m)" : "sn(u|m)^2",
-            ts->e2[0], ts->e2[1], ts->e2[2], ts->e3[0], ts->e3[1],
-            ts->e3[2]);
+            ts->e2[0], ts->e2[1], ts->e2[2], ts->curve ? " + c1 gamma1" : "",
+            ts->e3[0], ts->e3[1], ts->e3[2]);
+    if (ts->curve)
+        fputs("      psidot = (f - l.gamma - (C gamma3 - A c1 gamma1)"
+              " v/gamma2) / D,\n"
+              "      D = A gamma1^2 + B gamma2^2 + C gamma3^2,\n"
+              "      (p, q, r) = psidot gamma + (-c1, 0, 1) v/gamma2,"
+              "  with\n", fp);
+    else
+        fputs("      psidot = (f - l.gamma - C c v/gamma2) / (A gamma1^2 +"
+              " B gamma2^2 + C c^2),\n"
+              "      (p, q, r) = psidot gamma + (0, 0, v/gamma2),  with\n",
+              fp);
     comment_arb(fp, "m", ts->m);
     comment_arb(fp, "K(m)", ts->K);
     comment_arb(fp, "T", ts->T);

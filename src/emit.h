@@ -77,7 +77,8 @@ int orb_cmd_emit(int argc, char ** argv);
 /* Shared by the emitters (emit.c).                                     */
 
 /* Jacobi sn, cn, dn(u|m) in Arb through theta functions with nome q =
-   exp(-pi K'/K), independent of timesol's evaluator. */
+   exp(-pi K'/K), independent of timesol's evaluator (for m exactly 0:
+   sin, cos, 1, with q = 0 and tau indeterminate). */
 typedef struct
 {
     arb_t m, K, Kp, kp;     /* m, K(m), K(1 - m), sqrt(1 - m) */
@@ -96,13 +97,14 @@ void orb_emit_jac_eval(arb_t s, arb_t c, arb_t d, const arb_t u,
 
 /* The constants of the state after the Jacobi functions, as balls:
    gamma1 = g0 + E (Z - Z0)/den, den = D0 + b1 (Z - Z0) (Z0 = 0 for sn^2,
-   1 for cn), and psidot = N/D with N = n0 + g1 (n1 + n11 g1 + n12 g2) +
-   n2 g2 + nw v/gamma2, D = d0 + d11 g1^2 (gamma2^2 replaced by 1 - c^2 -
-   gamma1^2; exact rationals from ts->sys). */
+   1 for cn), gamma3 = c + c1 g1, and psidot = N/D with N = n0 + g1 (n1 +
+   n11 g1 + n12 g2) + n2 g2 + (nw + nw1 g1) v/gamma2, D = d0 + d1 g1 +
+   d11 g1^2 (gamma3 and gamma2^2 = 1 - gamma1^2 - gamma3^2 substituted;
+   exact rationals from ts->sys; c1 = nw1 = d1 = 0 on the circle). */
 typedef struct
 {
-    arb_t g0, E, D0, b1, kap, rho, c;
-    arb_t n0, n1, n2, n11, n12, nw, d0, d11;
+    arb_t g0, E, D0, b1, kap, rho, c, c1;
+    arb_t n0, n1, n2, n11, n12, nw, nw1, d0, d1, d11;
 }
 orb_emit_consts_struct;
 typedef orb_emit_consts_struct orb_emit_consts_t[1];

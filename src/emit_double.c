@@ -141,7 +141,7 @@ int orb_emit_double(FILE * fp, const orb_timesol_t ts,
     orb_emit_jac_t J;
     orb_emit_consts_t K;
     arb_ptr co;
-    arb_t u, x, tail, bound, ab[6];
+    arb_t u, x, tail, bound, ab[7];
     arb_srcptr need[6];
     double * tab;
     char acc[400];
@@ -169,7 +169,7 @@ int orb_emit_double(FILE * fp, const orb_timesol_t ts,
     arb_init(x);
     arb_init(tail);
     arb_init(bound);
-    for (i = 0; i < 6; i++)
+    for (i = 0; i < 7; i++)
         arb_init(ab[i]);
     /* centres 0, 1/16, ..., covering [0, K/2] with radius 1/32 */
     arb_mul_2exp_si(x, ts->K, -1);
@@ -259,12 +259,17 @@ int orb_emit_double(FILE * fp, const orb_timesol_t ts,
     arb_mul(ab[2], K->n12, K->g0, prec);              /* B2 */
     arb_add(ab[2], ab[2], K->n2, prec);
     arb_mul(ab[2], ab[2], K->kap, prec);
-    arb_mul(ab[3], K->nw, K->rho, prec);              /* B3 */
+    arb_set(ab[3], K->nw);                            /* B3 */
+    if (ts->curve)
+        arb_addmul(ab[3], K->nw1, K->g0, prec);
+    arb_mul(ab[3], ab[3], K->rho, prec);
     arb_mul(ab[4], K->E, K->E, prec);                 /* Czz */
     arb_mul(ab[4], ab[4], K->n11, prec);
     arb_mul(ab[5], K->E, K->kap, prec);               /* Cz2 */
     arb_mul(ab[5], ab[5], K->n12, prec);
-    pform = arb_is_zero(ab[4]) && arb_is_zero(ab[5]);
+    arb_mul(ab[6], K->E, K->rho, prec);               /* Cz3 */
+    arb_mul(ab[6], ab[6], K->nw1, prec);
+    pform = arb_is_zero(ab[4]) && arb_is_zero(ab[5]) && arb_is_zero(ab[6]);
     if (pform)
     {
         /* no id^2 terms: N = (A0 (d0 + b z) + Bz z + B2 M2 + B3 M3) id,
@@ -278,7 +283,13 @@ int orb_emit_double(FILE * fp, const orb_timesol_t ts,
     put_dd(fp, "sol_b", K->b1, "b");
     put_dd(fp, "sol_kap", K->kap, "gamma2 = kap M2 id");
     put_dd(fp, "sol_rho", K->rho, "v/gamma2 = rho M3 id");
-    put_d(fp, "sol_c", K->c, "gamma3 = c");
+    if (ts->curve)
+    {
+        put_dd(fp, "sol_c", K->c, "gamma3 = c + c1 gamma1");
+        put_dd(fp, "sol_c1", K->c1, "c1");
+    }
+    else
+        put_d(fp, "sol_c", K->c, "gamma3 = c");
     put_dd(fp, "sol_a0", ab[0], pform ? "N = (A0 + Bz z + B2 M2 + B3 M3) id"
            : "N = A0 + id (Bz z + B2 M2 + B3 M3 + id (...))");
     put_nz(fp, "sol_bz", ab[1], "N: z");
@@ -286,14 +297,19 @@ int orb_emit_double(FILE * fp, const orb_timesol_t ts,
     put_nz(fp, "sol_b3", ab[3], "N: M3");
     put_nz(fp, "sol_czz", ab[4], "N: id^2 z^2");
     put_nz(fp, "sol_cz2", ab[5], "N: id^2 z M2");
-    if (arb_is_zero(K->d11))
+    if (ts->curve)
+        put_nz(fp, "sol_cz3", ab[6], "N: id^2 z M3");
+    if (arb_is_zero(K->d11) && arb_is_zero(K->d1))
     {
         arb_inv(x, K->d0, prec);
         put_d(fp, "sol_iq0", x, "1/D, constant (A = B)");
     }
     else
     {
-        put_d(fp, "sol_q0", K->d0, "D = q0 + q11 gamma1^2");
+        put_d(fp, "sol_q0", K->d0, ts->curve ? "D = q0 + q1 gamma1 + q11"
+              " gamma1^2" : "D = q0 + q11 gamma1^2");
+        if (ts->curve)
+            put_d(fp, "sol_q1", K->d1, "D: gamma1");
         put_d(fp, "sol_q11", K->d11, "D: gamma1^2");
     }
     fprintf(fp, "\n/* sol_tab[0][j][k][f]: sn, cn, dn (f) about v_j = j/%d;"
@@ -351,8 +367,11 @@ int orb_emit_double(FILE * fp, const orb_timesol_t ts,
             "    g1.l += sol_g0[1] + (sol_e[0] * z2.l + sol_e[1] * z2.h);\n"
             "    y[0] = g1.h + g1.l;\n"
             );
-    if (arb_is_zero(K->d11))
+    if (arb_is_zero(K->d11) && arb_is_zero(K->d1))
         fprintf(fp, "    iD = sol_iq0;\n");
+    else if (ts->curve)
+        fprintf(fp, "    iD = 1.0 / (sol_q0 + (sol_q1 + sol_q11 * y[0])"
+                " * y[0]);\n");
     else
         fprintf(fp, "    iD = 1.0 / (sol_q0 + sol_q11 * y[0] * y[0]);\n");
     put_monomial(fp, "m2", ts->e2, 1);
@@ -371,6 +390,7 @@ int orb_emit_double(FILE * fp, const orb_timesol_t ts,
         fprintf(fp, "    sol_dd s2;\n");
         put_term(fp, ab[4], "s2", "sol_czz", "sol_mul(z, z)", &n2);
         put_term(fp, ab[5], "s2", "sol_cz2", "sol_mul(z, m2)", &n2);
+        put_term(fp, ab[6], "s2", "sol_cz3", "sol_mul(z, m3)", &n2);
         fprintf(fp, "    s1 = sol_mul(s2, id);\n");
         n1 = 1;
         put_term(fp, ab[1], "s1", "sol_bz", "z", &n1);
@@ -388,12 +408,21 @@ int orb_emit_double(FILE * fp, const orb_timesol_t ts,
             "                                + sol_kap[1] * z2.h);\n"
             "    z2 = sol_mul(m3, id);\n"
             "    v = sol_rho[0] * z2.h + (sol_rho[0] * z2.l\n"
-            "                             + sol_rho[1] * z2.h);\n"
-            "    y[2] = sol_c;\n"
-            "    y[3] = ps * y[0];\n"
-            "    y[4] = ps * y[1];\n"
-            "    y[5] = ps * sol_c + v;\n"
-            "    return 0;\n}\n\n");
+            "                             + sol_rho[1] * z2.h);\n");
+    if (ts->curve)
+        fprintf(fp, "    /* gamma3 = c + c1 gamma1, omega = psidot gamma +"
+                " (-c1, 0, 1) v/gamma2 */\n"
+                "    g1 = sol_add(sol_c2(sol_c), sol_mulc(sol_c1, g1));\n"
+                "    y[2] = g1.h + g1.l;\n"
+                "    y[3] = ps * y[0] - sol_c1[0] * v;\n"
+                "    y[4] = ps * y[1];\n"
+                "    y[5] = ps * y[2] + v;\n");
+    else
+        fprintf(fp, "    y[2] = sol_c;\n"
+                "    y[3] = ps * y[0];\n"
+                "    y[4] = ps * y[1];\n"
+                "    y[5] = ps * sol_c + v;\n");
+    fprintf(fp, "    return 0;\n}\n\n");
     fprintf(fp, orb_emit_double_main, (long) ts->state_period);
 done:
     free(tab);
@@ -402,7 +431,7 @@ done:
     arb_clear(x);
     arb_clear(tail);
     arb_clear(bound);
-    for (i = 0; i < 6; i++)
+    for (i = 0; i < 7; i++)
         arb_clear(ab[i]);
     orb_emit_jac_clear(J);
     orb_emit_consts_clear(K);

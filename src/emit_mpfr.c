@@ -14,12 +14,13 @@
 #include <stdlib.h>
 #include "emit.h"
 
-#define NCONST 26
+#define NCONST 29          /* 26 on the circle: no C_C1, C_NW1, C_Q1 */
 
 static const char * const cname[NCONST] = {
     "C_W", "C_4K", "C_2K", "C_K", "C_K2", "C_KP", "C_PI2K", "C_T", "C_SN",
     "C_CN", "C_DN", "C_G0", "C_E", "C_D0", "C_B1", "C_KAP", "C_RHO", "C_C",
-    "C_N0", "C_N1", "C_N2", "C_N11", "C_N12", "C_NW", "C_Q0", "C_Q11" };
+    "C_N0", "C_N1", "C_N2", "C_N11", "C_N12", "C_NW", "C_Q0", "C_Q11",
+    "C_C1", "C_NW1", "C_Q1" };
 
 static void put_str(FILE * fp, const arb_t x, slong digits, int last)
 {
@@ -191,6 +192,7 @@ int orb_emit_mpfr(FILE * fp, const orb_timesol_t ts,
                   const orb_emit_info_t info, char * why, size_t len)
 {
     slong P = info->prec, wprec, cprec, digits, nth, n, i, loss;
+    slong ncon = ts->curve ? NCONST : NCONST - 3;
     int cn = ts->kind == ORB_TS_CN;
     orb_emit_jac_t J;
     orb_emit_consts_t K;
@@ -216,19 +218,24 @@ int orb_emit_mpfr(FILE * fp, const orb_timesol_t ts,
     wprec = P + 48 + loss;
     cprec = wprec + 64;
     digits = (slong) (cprec * 0.30103) + 10;
-    /* q = exp(-pi K'/K), q4 = q^(1/4) */
-    arb_const_pi(x, jp);
-    arb_mul(x, x, acb_imagref(J->tau), jp);
-    arb_neg(x, x);
-    arb_exp(q, x, jp);
-    arb_mul_2exp_si(x, x, -2);
-    arb_exp(q4, x, jp);
-    /* terms while q^(n^2) >= 2^-(wprec + 8) */
-    arb_log_ui(x, 2, jp);
-    arb_mul_si(x, x, -(wprec + 8), jp);
-    arb_log(y, q, jp);
-    arb_div(x, x, y, jp);
-    nth = (slong) ceil(sqrt(arf_get_d(arb_midref(x), ARF_RND_UP))) + 2;
+    if (arb_is_zero(ts->m))
+        nth = 1;                /* q = 0: sin, cos, 1 */
+    else
+    {
+        /* q = exp(-pi K'/K), q4 = q^(1/4) */
+        arb_const_pi(x, jp);
+        arb_mul(x, x, acb_imagref(J->tau), jp);
+        arb_neg(x, x);
+        arb_exp(q, x, jp);
+        arb_mul_2exp_si(x, x, -2);
+        arb_exp(q4, x, jp);
+        /* terms while q^(n^2) >= 2^-(wprec + 8) */
+        arb_log_ui(x, 2, jp);
+        arb_mul_si(x, x, -(wprec + 8), jp);
+        arb_log(y, q, jp);
+        arb_div(x, x, y, jp);
+        nth = (slong) ceil(sqrt(arf_get_d(arb_midref(x), ARF_RND_UP))) + 2;
+    }
     arb_set(c + 0, ts->w);
     arb_mul_2exp_si(c + 1, ts->K, 2);
     arb_mul_2exp_si(c + 2, ts->K, 1);
@@ -240,11 +247,20 @@ int orb_emit_mpfr(FILE * fp, const orb_timesol_t ts,
     arb_set(c + 7, ts->T);
     /* Csn = 2 q^(1/4) theta3/theta2, Ccn = 2 q^(1/4) theta4/theta2,
        Cdn = theta4/theta3, at 0 */
-    arb_mul_2exp_si(x, q4, 1);
-    arb_div(y, x, acb_realref(J->t2), jp);
-    arb_mul(c + 8, y, acb_realref(J->t3), jp);
-    arb_mul(c + 9, y, acb_realref(J->t4), jp);
-    arb_div(c + 10, acb_realref(J->t4), acb_realref(J->t3), jp);
+    if (arb_is_zero(ts->m))
+    {
+        arb_one(c + 8);         /* the limits at q = 0 */
+        arb_one(c + 9);
+        arb_one(c + 10);
+    }
+    else
+    {
+        arb_mul_2exp_si(x, q4, 1);
+        arb_div(y, x, acb_realref(J->t2), jp);
+        arb_mul(c + 8, y, acb_realref(J->t3), jp);
+        arb_mul(c + 9, y, acb_realref(J->t4), jp);
+        arb_div(c + 10, acb_realref(J->t4), acb_realref(J->t3), jp);
+    }
     arb_set(c + 11, K->g0);
     arb_set(c + 12, K->E);
     arb_set(c + 13, K->D0);
@@ -260,7 +276,10 @@ int orb_emit_mpfr(FILE * fp, const orb_timesol_t ts,
     arb_set(c + 23, K->nw);
     arb_set(c + 24, K->d0);
     arb_set(c + 25, K->d11);
-    for (i = 0; i < NCONST; i++)
+    arb_set(c + 26, K->c1);
+    arb_set(c + 27, K->nw1);
+    arb_set(c + 28, K->d1);
+    for (i = 0; i < ncon; i++)
         if (!arb_is_zero(c + i) && orb_emit_rel_bits(c + i) < cprec)
         {
             snprintf(why, len, "the constant %s is known to %ld bits, the"
@@ -285,15 +304,17 @@ int orb_emit_mpfr(FILE * fp, const orb_timesol_t ts,
             "#define SOL_NTH %ld       /* theta terms */\n\nenum\n{\n",
             (long) P, (long) info->digits, (long) wprec, (long) cprec,
             (long) nth);
-    for (i = 0; i < NCONST; i++)
+    for (i = 0; i < ncon; i++)
         fprintf(fp, "    %s,\n", cname[i]);
     fprintf(fp, "    C_NCONST\n};\n\n/* w, 4K, 2K, K, K/2, k', pi/(2K), T,"
             " Csn, Ccn, Cdn; gamma1 = g0 + e (Z -\n   Z0)/den, den = d0 + b1"
             " (Z - Z0), kap, rho, c; psidot = N/D, N = n0 + g1 (n1\n   +"
             " n11 g1 + n12 g2) + n2 g2 + nw v/gamma2, D = q0 + q11 g1^2"
-            " */\nstatic const char * const sol_cstr[C_NCONST] = {\n");
-    for (i = 0; i < NCONST; i++)
-        put_str(fp, c + i, digits, i + 1 == NCONST);
+            " */\n%sstatic const char * const sol_cstr[C_NCONST] = {\n",
+            ts->curve ? "/* on the curve: gamma3 = c + c1 g1, N has nw1 g1"
+            " v/gamma2 too, D = q0 + q1\n   g1 + q11 g1^2 */\n" : "");
+    for (i = 0; i < ncon; i++)
+        put_str(fp, c + i, digits, i + 1 == ncon);
     fprintf(fp, "};\n\n/* q^(n (n + 1)), n = 0, 1, ... */\n"
             "static const char * const sol_astr[SOL_NTH] = {\n");
     for (n = 0; n < nth; n++)
@@ -340,17 +361,34 @@ int orb_emit_mpfr(FILE * fp, const orb_timesol_t ts,
 "    mpfr_mul(N, N, g1, MPFR_RNDN);\n"
 "    mpfr_fmma(a, sol_c[C_N2], g2, sol_c[C_NW], v, MPFR_RNDN);\n"
 "    mpfr_add(N, N, a, MPFR_RNDN);\n"
-"    mpfr_add(N, N, sol_c[C_N0], MPFR_RNDN);\n"
+"    mpfr_add(N, N, sol_c[C_N0], MPFR_RNDN);\n");
+    if (ts->curve)
+        fprintf(fp, "    mpfr_mul(a, sol_c[C_NW1], g1, MPFR_RNDN);\n"
+                "    mpfr_fma(N, a, v, N, MPFR_RNDN);\n");
+    fprintf(fp,
 "    mpfr_sqr(D, g1, MPFR_RNDN);\n"
-"    mpfr_mul(D, D, sol_c[C_Q11], MPFR_RNDN);\n"
+"    mpfr_mul(D, D, sol_c[C_Q11], MPFR_RNDN);\n");
+    if (ts->curve)
+        fprintf(fp, "    mpfr_fma(D, sol_c[C_Q1], g1, D, MPFR_RNDN);\n");
+    fprintf(fp,
 "    mpfr_add(D, D, sol_c[C_Q0], MPFR_RNDN);\n"
 "    mpfr_div(N, N, D, MPFR_RNDN);              /* psidot */\n"
 "    mpfr_set(y[0], g1, MPFR_RNDN);\n"
-"    mpfr_set(y[1], g2, MPFR_RNDN);\n"
-"    mpfr_set(y[2], sol_c[C_C], MPFR_RNDN);\n"
-"    mpfr_mul(y[3], N, g1, MPFR_RNDN);\n"
-"    mpfr_mul(y[4], N, g2, MPFR_RNDN);\n"
-"    mpfr_fma(y[5], N, sol_c[C_C], v, MPFR_RNDN);\n"
+"    mpfr_set(y[1], g2, MPFR_RNDN);\n");
+    if (ts->curve)
+        fprintf(fp, "    /* gamma3 = c + c1 g1, omega = psidot gamma + (-c1,"
+                " 0, 1) v/gamma2 */\n"
+                "    mpfr_fma(a, sol_c[C_C1], g1, sol_c[C_C], MPFR_RNDN);\n"
+                "    mpfr_set(y[2], a, MPFR_RNDN);\n"
+                "    mpfr_fmms(y[3], N, g1, sol_c[C_C1], v, MPFR_RNDN);\n"
+                "    mpfr_mul(y[4], N, g2, MPFR_RNDN);\n"
+                "    mpfr_fma(y[5], N, a, v, MPFR_RNDN);\n");
+    else
+        fprintf(fp, "    mpfr_set(y[2], sol_c[C_C], MPFR_RNDN);\n"
+                "    mpfr_mul(y[3], N, g1, MPFR_RNDN);\n"
+                "    mpfr_mul(y[4], N, g2, MPFR_RNDN);\n"
+                "    mpfr_fma(y[5], N, sol_c[C_C], v, MPFR_RNDN);\n");
+    fprintf(fp,
 "    mpfr_clears(u, r, x, sn, cn, dn, a, id, g1, g2, v, N, D,\n"
 "                (mpfr_ptr) 0);\n"
 "    return 0;\n"

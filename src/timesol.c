@@ -28,9 +28,15 @@
     m = ((2s)^2 - (A - B)^2)/(4 A B), w^2 = |a/L0| A B; gamma2 = sqrt(A B)
     2s sn / den, v/gamma2 = 2 w sqrt(A B) dn / den.
 
+    The same two forms serve the curves of timesol_curve.c, with general
+    roots, gamma2^2 = -lr (x - r_a)(x - r_b) for two of them, and for a
+    cubic the root r1' or r4' at infinity, for a quadratic both (m = 0:
+    sn = sin, cn = cos, dn = 1) (homogeneous roots: the differences rj' -
+    ri' become [ij] = p_j q_i - p_i q_j, q = 0 there).
+
     The construction checks itself: at sample times, in balls, gamma1dot^2
-    = G(gamma1), gamma2^2 = 1 - c^2 - gamma1^2 and gamma2 (v/gamma2) =
-    gamma1dot.
+    = G(gamma1), |gamma|^2 = 1, gamma3 = c + c1 gamma1 and d gamma/dt =
+    gamma x omega.
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
@@ -56,6 +62,7 @@ void orb_timesol_init(orb_timesol_t ts)
     arb_init(ts->g_lo);
     arb_init(ts->g_hi);
     fmpq_init(ts->c);
+    fmpq_init(ts->c1);
     fmpq_init(ts->f);
     fmpq_init(ts->h);
     vfy_system_init(ts->sys);
@@ -76,17 +83,19 @@ void orb_timesol_clear(orb_timesol_t ts)
     arb_clear(ts->g_lo);
     arb_clear(ts->g_hi);
     fmpq_clear(ts->c);
+    fmpq_clear(ts->c1);
     fmpq_clear(ts->f);
     fmpq_clear(ts->h);
     vfy_system_clear(ts->sys);
 }
 
-/* Returns the index j < n of the only ball of r overlapping x, or -1. */
-static slong which_root(arb_srcptr r, slong n, const arb_t x)
+/* Returns the index j < n of the only finite root r[j] (q[j] != 0, q
+   NULL: all finite) overlapping x, or -1. */
+static slong which_root(arb_srcptr r, const int * q, slong n, const arb_t x)
 {
     slong j, k = -1;
     for (j = 0; j < n; j++)
-        if (arb_overlaps(r + j, x))
+        if ((q == NULL || q[j]) && arb_overlaps(r + j, x))
         {
             if (k >= 0)
                 return -1;
@@ -95,11 +104,27 @@ static slong which_root(arb_srcptr r, slong n, const arb_t x)
     return k;
 }
 
-/* The four-real-root case; p[] are the roots in primed order. */
-static int set_sn2(orb_timesol_t ts, arb_srcptr p, const arb_t lead,
-                   const arb_t s, slong prec, char * why, size_t len)
+/* r = [ij] = p_j q_i - p_i q_j (homogeneous coordinates of the roots:
+   (p[j], 1), or (1, 0) where q[j] = 0, at infinity; q NULL: all finite) */
+static void bracket(arb_t r, arb_srcptr p, const int * q, slong i, slong j,
+                    slong prec)
 {
-    arb_t d21, d20, d10, d31, t, Cj[4], ms;
+    int qi = q == NULL || q[i], qj = q == NULL || q[j];
+    if (!qi && !qj)
+        arb_zero(r);
+    else if (!qi)
+        arb_set_si(r, -1);
+    else if (!qj)
+        arb_one(r);
+    else
+        arb_sub(r, p + j, p + i, prec);
+}
+
+int orb_timesol_set_sn2(orb_timesol_t ts, arb_srcptr p, const int * q,
+                        const arb_t lead, arb_srcptr rr, const arb_t lr,
+                        slong prec, char * why, size_t len)
+{
+    arb_t d21, d20, d10, d31, t, Cj[4];
     static const int jexp[4][3] = { {0,0,0}, {1,0,0}, {0,1,0}, {0,0,1} };
     slong ja, jb, i;
     int ok = 1;
@@ -109,20 +134,27 @@ static int set_sn2(orb_timesol_t ts, arb_srcptr p, const arb_t lead,
     arb_init(d10);
     arb_init(d31);
     arb_init(t);
-    arb_init(ms);
     for (i = 0; i < 4; i++)
         arb_init(Cj[i]);
-    arb_sub(d21, p + 2, p + 1, prec);
-    arb_sub(d20, p + 2, p + 0, prec);
-    arb_sub(d10, p + 1, p + 0, prec);
-    arb_sub(d31, p + 3, p + 1, prec);
+    bracket(d21, p, q, 1, 2, prec);
+    bracket(d20, p, q, 0, 2, prec);
+    bracket(d10, p, q, 0, 1, prec);
+    bracket(d31, p, q, 1, 3, prec);
     ts->kind = ORB_TS_SN2;
+    /* a0 = p2' [13], a1 = -p1' [23], b0 = q2' [13], b1 = -q1' [23] */
     arb_mul(ts->a0, p + 1, d20, prec);
-    arb_mul(ts->a1, p + 0, d21, prec);
+    if (q != NULL && !q[0])
+        arb_one(ts->a1);
+    else
+        arb_set(ts->a1, p + 0);
+    arb_mul(ts->a1, ts->a1, d21, prec);
     arb_neg(ts->a1, ts->a1);
     arb_set(ts->b0, d20);
-    arb_neg(ts->b1, d21);
-    arb_sub(t, p + 3, p + 0, prec);
+    if (q != NULL && !q[0])
+        arb_zero(ts->b1);
+    else
+        arb_neg(ts->b1, d21);
+    bracket(t, p, q, 0, 3, prec);
     arb_mul(ts->m, d21, t, prec);
     arb_mul(t, d20, d31, prec);
     arb_div(ts->m, ts->m, t, prec);
@@ -130,27 +162,29 @@ static int set_sn2(orb_timesol_t ts, arb_srcptr p, const arb_t lead,
     arb_abs(t, t);
     arb_sqrt(ts->w, t, prec);
     arb_mul_2exp_si(ts->w, ts->w, -1);
+    /* q_j x - p_j = Cj[j] (1, S, cn^2, dn^2)[j] / den */
     arb_mul(Cj[0], d10, d20, prec);
     arb_mul(Cj[1], d21, d10, prec);
     arb_mul(Cj[2], d21, d20, prec);
     arb_neg(Cj[2], Cj[2]);
     arb_mul(Cj[3], d31, d20, prec);
     arb_neg(Cj[3], Cj[3]);
-    arb_neg(ms, s);
-    ja = which_root(p, 4, s);
-    jb = which_root(p, 4, ms);
+    ja = which_root(p, q, 4, rr + 0);
+    jb = which_root(p, q, 4, rr + 1);
     if (ja < 0 || jb < 0 || ja == jb)
     {
-        snprintf(why, len, "the roots +-sqrt(1 - c^2) of G are not told"
-                 " apart from the others at %ld bits", (long) prec);
+        snprintf(why, len, "the roots of gamma2^2 are not told apart from"
+                 " the other roots of G at %ld bits", (long) prec);
         ok = 0;
         goto done;
     }
     arb_mul(t, Cj[ja], Cj[jb], prec);
     arb_neg(t, t);
+    if (lr != NULL)
+        arb_mul(t, t, lr, prec);
     if (!arb_is_positive(t))
     {
-        snprintf(why, len, "gamma2^2 = -(x - s)(x + s) is not shown"
+        snprintf(why, len, "gamma2^2 = -lr (x - r_a)(x - r_b) is not shown"
                  " positive in the closed form");
         ok = 0;
         goto done;
@@ -189,15 +223,13 @@ done:
     arb_clear(d10);
     arb_clear(d31);
     arb_clear(t);
-    arb_clear(ms);
     for (i = 0; i < 4; i++)
         arb_clear(Cj[i]);
     return ok;
 }
 
-/* The two-real-root case: r[0] = -s, r[1] = s, r[2] = b1 + i a1. */
-static int set_cn(orb_timesol_t ts, acb_srcptr r, const arb_t lead,
-                  slong prec)
+void orb_timesol_set_cn(orb_timesol_t ts, acb_srcptr r, const arb_t lead,
+                        const arb_t lr, slong prec)
 {
     arb_t A, B, t, u, r21;
     const arb_struct * r1 = acb_realref(r + 0), * r2 = acb_realref(r + 1),
@@ -240,6 +272,13 @@ static int set_cn(orb_timesol_t ts, acb_srcptr r, const arb_t lead,
     arb_mul(ts->kap, u, r21, prec);
     arb_mul(ts->rho, u, ts->w, prec);
     arb_mul_2exp_si(ts->rho, ts->rho, 1);
+    if (lr != NULL)
+    {
+        /* gamma2^2 = lr (r1 - x)(x - r2): kap sqrt(lr), rho / sqrt(lr) */
+        arb_sqrt(t, lr, prec);
+        arb_mul(ts->kap, ts->kap, t, prec);
+        arb_div(ts->rho, ts->rho, t, prec);
+    }
     ts->e2[0] = 1;
     ts->e2[1] = ts->e2[2] = 0;
     ts->e3[0] = ts->e3[1] = 0;
@@ -256,11 +295,11 @@ static int set_cn(orb_timesol_t ts, acb_srcptr r, const arb_t lead,
     arb_clear(t);
     arb_clear(u);
     arb_clear(r21);
-    return 1;
 }
 
-/* Checks the closed form against G at a few times; returns 1 if every
-   check holds in balls. */
+/* Checks the closed form against G, the sphere, the curve and the
+   Poisson equations at a few times; returns 1 if every check holds in
+   balls. */
 static int self_check(const orb_timesol_t ts, const fmpq_poly_t Gnum,
                       const fmpq_poly_t Gden, slong prec, char * why,
                       size_t len)
@@ -269,7 +308,7 @@ static int self_check(const orb_timesol_t ts, const fmpq_poly_t Gnum,
     arb_ptr y = _arb_vec_init(12);
     arb_t t, G, x, e;
     arb_poly_t gn, gd;
-    int k, ok = 1;
+    int k, i, ok = 1;
     arb_init(t);
     arb_init(G);
     arb_init(x);
@@ -290,13 +329,28 @@ static int self_check(const orb_timesol_t ts, const fmpq_poly_t Gnum,
         arb_sqr(e, y + 1, prec);
         arb_sub(e, e, G, prec);
         ok = arb_contains_zero(e);
-        /* gamma1^2 + gamma2^2 + c^2 - 1 */
+        /* gamma1^2 + gamma2^2 + gamma3^2 - 1 */
         arb_sqr(e, y + 0, prec);
         arb_addmul(e, y + 2, y + 2, prec);
-        arb_set_fmpq(x, ts->c, prec);
-        arb_addmul(e, x, x, prec);
+        arb_addmul(e, y + 4, y + 4, prec);
         arb_sub_ui(e, e, 1, prec);
         ok = ok && arb_contains_zero(e);
+        /* gamma3 - (c + c1 gamma1) */
+        arb_set_fmpq(x, ts->c1, prec);
+        arb_mul(x, x, y + 0, prec);
+        arb_set_fmpq(e, ts->c, prec);
+        arb_add(x, x, e, prec);
+        arb_sub(e, y + 4, x, prec);
+        ok = ok && arb_contains_zero(e);
+        /* d gamma/dt = gamma x omega */
+        for (i = 0; i < 3 && ok; i++)
+        {
+            int p = (i + 1) % 3, q = (i + 2) % 3;
+            arb_mul(e, y + 2 * p, y + 2 * (3 + q), prec);
+            arb_submul(e, y + 2 * q, y + 2 * (3 + p), prec);
+            arb_sub(e, e, y + 2 * i + 1, prec);
+            ok = arb_contains_zero(e);
+        }
         if (!ok)
             snprintf(why, len, "internal: the closed form fails its own"
                      " check at t = %d T/13", num[k]);
@@ -311,19 +365,63 @@ static int self_check(const orb_timesol_t ts, const fmpq_poly_t Gnum,
     return ok;
 }
 
+int orb_timesol_finish(orb_timesol_t ts, const fmpq_poly_t Gnum,
+                       const fmpq_poly_t Gden, slong prec, char * why,
+                       size_t len)
+{
+    arb_t s;
+    int ok;
+    arb_init(s);
+    arb_sub_ui(s, ts->m, 1, prec);
+    ok = arb_is_nonnegative(ts->m) && arb_is_negative(s)
+         && arb_is_finite(ts->T);
+    arb_clear(s);
+    if (!ok)
+    {
+        snprintf(why, len, "the modulus or the period is not decided at"
+                 " %ld bits", (long) prec);
+        return 0;
+    }
+    ts->state_period = (ts->cross_lo + ts->cross_hi == 1) ? 2 : 1;
+    return self_check(ts, Gnum, Gden, prec, why, len);
+}
+
+void orb_timesol_primed(arb_ptr p, acb_srcptr r, slong ia)
+{
+    static const int perm[3][4] = { {3,0,1,2}, {0,1,2,3}, {1,2,3,0} };
+    slong i;
+    for (i = 0; i < 4; i++)
+        arb_set(p + i, acb_realref(r + perm[ia][i]));
+}
+
+int orb_timesol_set_system(orb_timesol_t ts, const orb_cert_t c,
+                           const orb_model_t m, const orb_derived_t d,
+                           char * why, size_t len)
+{
+    orb_model_t m2;
+    orb_err_t err;
+    int bad;
+    orb_model_init(m2);
+    orb_model_set_point(m2, m, d, c->point);
+    bad = orb_model_get_system(ts->sys, m2, err);
+    if (bad)
+        snprintf(why, len, "%s", err->msg);
+    fmpq_set(ts->f, m2->value + ORB_P_F);
+    fmpq_set(ts->h, m2->value + ORB_P_H);
+    orb_model_clear(m2);
+    return bad;
+}
+
 int orb_timesol_set_cert(orb_timesol_t ts, const orb_cert_t c,
                          const orb_model_t m, const orb_derived_t d,
                          slong prec, char * why, size_t len)
 {
-    static const int perm[3][4] = { {3,0,1,2}, {0,1,2,3}, {1,2,3,0} };
-    orb_model_t m2;
-    orb_err_t err;
     fmpz_poly_t z;
     fmpq_t q;
     acb_ptr r;
     arb_ptr p;
     arb_t lead, s;
-    slong n, i;
+    slong n;
     int ok = 0;
 
     if (!c->motion || c->st[3].status != ORB_CERT_PROVEN
@@ -333,23 +431,16 @@ int orb_timesol_set_cert(orb_timesol_t ts, const orb_cert_t c,
                  " both proven");
         return 1;
     }
+    if (!orb_derived_is_circle(d))
+        return orb_timesol_set_curve(ts, c, m, d, prec, why, len);
     if (fmpq_poly_degree(c->Gnum) != 4 || fmpq_poly_degree(c->Gden) != 0)
     {
         snprintf(why, len, "gamma1dot^2 is not a quartic over a constant;"
                  " not implemented");
         return 1;
     }
-    orb_model_init(m2);
-    orb_model_set_point(m2, m, d, c->point);
-    if (orb_model_get_system(ts->sys, m2, err))
-    {
-        snprintf(why, len, "%s", err->msg);
-        orb_model_clear(m2);
+    if (orb_timesol_set_system(ts, c, m, d, why, len))
         return 1;
-    }
-    fmpq_set(ts->f, m2->value + ORB_P_F);
-    fmpq_set(ts->h, m2->value + ORB_P_H);
-    orb_model_clear(m2);
     fmpq_set(ts->c, c->cval);
     ts->prec = prec;
 
@@ -376,9 +467,13 @@ int orb_timesol_set_cert(orb_timesol_t ts, const orb_cert_t c,
     arb_sqrt(s, s, prec);
     if (c->nreal == 4 && c->ia >= 0 && c->ia <= 2)
     {
-        for (i = 0; i < 4; i++)
-            arb_set(p + i, acb_realref(r + perm[c->ia][i]));
-        ok = set_sn2(ts, p, lead, s, prec, why, len);
+        arb_ptr rr = _arb_vec_init(2);
+        orb_timesol_primed(p, r, c->ia);
+        arb_set(rr + 0, s);
+        arb_neg(rr + 1, s);
+        ok = orb_timesol_set_sn2(ts, p, NULL, lead, rr, NULL, prec, why,
+                                 len);
+        _arb_vec_clear(rr, 2);
     }
     else if (c->nreal == 2 && c->ia == 0)
     {
@@ -390,24 +485,18 @@ int orb_timesol_set_cert(orb_timesol_t ts, const orb_cert_t c,
             snprintf(why, len, "the two real roots of G are not shown to be"
                      " +-sqrt(1 - c^2)");
         else
-            ok = set_cn(ts, r, lead, prec);
+        {
+            orb_timesol_set_cn(ts, r, lead, NULL, prec);
+            ok = 1;
+        }
         arb_clear(ms);
     }
     else
         snprintf(why, len, "root configuration (%ld real, motion after"
                  " root %ld) not implemented", (long) c->nreal,
                  (long) c->ia + 1);
-    arb_sub_ui(s, ts->m, 1, prec);
-    if (ok && !(arb_is_positive(ts->m) && arb_is_negative(s)
-                && arb_is_finite(ts->T)))
-    {
-        snprintf(why, len, "the modulus or the period is not decided at"
-                 " %ld bits", (long) prec);
-        ok = 0;
-    }
-    ts->state_period = (ts->cross_lo + ts->cross_hi == 1) ? 2 : 1;
     if (ok)
-        ok = self_check(ts, c->Gnum, c->Gden, prec, why, len);
+        ok = orb_timesol_finish(ts, c->Gnum, c->Gden, prec, why, len);
     _acb_vec_clear(r, n);
     _arb_vec_clear(p, 4);
     fmpz_poly_clear(z);

@@ -1,7 +1,8 @@
 /*
     timesol.h: the closed-form time solution of a motion on the circle
-    gamma3 = c, in Jacobi elliptic functions, with Arb balls for every
-    constant (doc/time-solution.md).
+    gamma3 = c, or on the curve gamma3 = c + c1 gamma1 (timesol_curve.c),
+    in Jacobi elliptic functions, with Arb balls for every constant
+    (doc/time-solution.md).
 
     From a certified point (statements 4 and 5 proven, gamma1dot^2 =
     G(gamma1) = a (x - r1)(x - r2)(x - r3)(x - r4) / L0, L0 constant):
@@ -16,6 +17,17 @@
                  (v = gamma1dot; analytic where gamma2 passes through 0),
       psidot = (f - l.gamma - C c v/gamma2) / D,  D = A g1^2 + B g2^2 + C c^2,
       omega = psidot gamma + (0, 0, v/gamma2)      (9).
+
+    On the curve gamma3 = c + c1 gamma1 (a certificate of another orbit,
+    ts->curve = 1; G of degree 2 to 4 over a constant, the roots of
+    gamma2^2 = 1 - gamma1^2 - gamma3^2 roots of G) the same forms hold
+    with general roots (a cubic: one root at infinity; a quadratic: two,
+    and m = 0), gamma3 = c + c1 gamma1, and
+
+      psidot = (f - l.gamma - (C gamma3 - A c1 gamma1) v/gamma2) / D,
+      omega = psidot gamma + (-c1, 0, 1) v/gamma2,
+
+    D = A g1^2 + B g2^2 + C g3^2; for c1 = 0 these are the circle's.
 
     Time origin and direction: t = 0 at the lower turning point gamma1 =
     g_lo, gamma1 increasing for small t > 0, gamma2 > 0 for small t > 0
@@ -50,6 +62,8 @@ typedef struct
     arb_t g_lo, g_hi;       /* the turning points */
     int cross_lo, cross_hi; /* 1 if gamma2 passes through 0 there */
     fmpq_t c, f, h;         /* exact */
+    int curve;              /* 1: from a certificate of another orbit */
+    fmpq_t c1;              /* gamma3 = c + c1 gamma1 (0 on the circle) */
     vfy_system_t sys;       /* the numeric system (1) at the point, exact */
     slong state_period;     /* 1 or 2: the state's period in units of T */
 }
@@ -60,7 +74,8 @@ void orb_timesol_init(orb_timesol_t ts);
 void orb_timesol_clear(orb_timesol_t ts);
 
 /* Sets ts from the certified point c of the derived system d of model m
-   (statements 4 and 5 of c proven), computing every constant at prec bits.
+   (statements 4 and 5 of c proven), computing every constant at prec bits
+   (on an orbit other than the circle through orb_timesol_set_curve).
    A return value of 0 guarantees the constants are balls containing the
    exact values of the formulas above; as a consistency check (evidence,
    not a proof of the identity), gamma1dot^2 - G(gamma1) and |gamma|^2 - 1
@@ -70,6 +85,48 @@ void orb_timesol_clear(orb_timesol_t ts);
 int orb_timesol_set_cert(orb_timesol_t ts, const orb_cert_t c,
                          const orb_model_t m, const orb_derived_t d,
                          slong prec, char * why, size_t len);
+
+/* orb_timesol_set_cert for a certificate on an orbit gamma3 = g(gamma1)
+   other than the circle (timesol_curve.c; statements 4 and 5 of c
+   proven, as orb_timesol_set_cert checks), with the same guarantee; 1
+   with the reason in why when the motion is not of a handled form
+   (gamma3^2 = P, g of degree > 1 or a quotient with a non-constant
+   denominator at the point, gamma1dot^2 not of degree 2 to 4 over a
+   constant after exact cancellation, a multiple root, the roots of
+   gamma2^2 not roots of gamma1dot^2). */
+int orb_timesol_set_curve(orb_timesol_t ts, const orb_cert_t c,
+                          const orb_model_t m, const orb_derived_t d,
+                          slong prec, char * why, size_t len);
+
+/* Shared by timesol.c and timesol_curve.c.  The sn^2 form from the four
+   roots p[] in primed order, q[j] = 0 where p[j] stands for a root at
+   infinity (r1' or r4': of a cubic one, of a quadratic both; q NULL for
+   a quartic), lead the factor of G = lead prod (q_j x - p_j) (p_j = 1
+   where q_j = 0), rr[0..1] the roots of gamma2^2 = -lr (x - rr[0])(x -
+   rr[1]) (lr NULL: 1); returns 1, or 0 with the reason in why.  The
+   constants are balls containing the exact ones. */
+int orb_timesol_set_sn2(orb_timesol_t ts, arb_srcptr p, const int * q,
+                        const arb_t lead, arb_srcptr rr, const arb_t lr,
+                        slong prec, char * why, size_t len);
+/* The cn form from r[0] < r[1] real and r[2] = b1 + i a1, with lead and
+   lr as orb_timesol_set_sn2 (gamma2^2 = -lr (x - r[0])(x - r[1])). */
+void orb_timesol_set_cn(orb_timesol_t ts, acb_srcptr r, const arb_t lead,
+                        const arb_t lr, slong prec);
+/* Sets p[0..3] to the real parts of the four real roots r[0..3]
+   (ascending) in the primed order of the motion after root ia (0, 1 or
+   2): r1', r2', r3', r4' with the motion [r2', r3']. */
+void orb_timesol_primed(arb_ptr p, acb_srcptr r, slong ia);
+/* Sets ts->sys, ts->f, ts->h to the system (1) at the point of c
+   (exact); returns 0, or 1 with the reason in why. */
+int orb_timesol_set_system(orb_timesol_t ts, const orb_cert_t c,
+                           const orb_model_t m, const orb_derived_t d,
+                           char * why, size_t len);
+/* Returns 1 if m is in [0, 1), T finite and the closed form passes its
+   self-check at 5 times against G = Gnum/Gden (balls); else 0 with the
+   reason in why.  Sets ts->state_period. */
+int orb_timesol_finish(orb_timesol_t ts, const fmpq_poly_t Gnum,
+                       const fmpq_poly_t Gden, slong prec, char * why,
+                       size_t len);
 
 /* Sets y[0..5] = (gamma1, gamma2, gamma3, p, q, r) at time t to balls
    containing the exact state of the closed form, at prec bits. */

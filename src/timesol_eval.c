@@ -100,8 +100,10 @@ void orb_timesol_state_jet(arb_ptr y, const orb_timesol_t ts, const arb_t t,
     sdiv(g[0], g[0], den, &S);
     mono(g[1], ts->kap, ts->e2, f, den, &S);
     mono(w3, ts->rho, ts->e3, f, den, &S);
-    _arb_vec_zero(g[2], len);
-    arb_set_fmpq(g[2], ts->c, prec);
+    /* gamma3 = c + c1 gamma1 */
+    smul_q(g[2], g[0], ts->c1, &S);
+    arb_set_fmpq(u, ts->c, prec);
+    arb_add(g[2], g[2], u, prec);
     /* D = A g1^2 + B g2^2 + C c^2 */
     _arb_vec_zero(D, len);
     for (i = 0; i < 3; i++)
@@ -124,17 +126,23 @@ void orb_timesol_state_jet(arb_ptr y, const orb_timesol_t ts, const arb_t t,
         smul(tt, li, g[i], &S);
         _arb_vec_add(lg, lg, tt, len, prec);
     }
-    /* psidot = (f - lg - C c w3)/D */
-    smul_q(tt, w3, ts->sys->I + 2, &S);
-    smul_q(tt, tt, ts->c, &S);
+    /* psidot = (f - lg - (C gamma3 - A c1 gamma1) w3)/D */
+    smul_q(tt, g[0], ts->c1, &S);
+    smul_q(tt, tt, ts->sys->I + 0, &S);
+    smul_q(li, g[2], ts->sys->I + 2, &S);
+    _arb_vec_sub(tt, li, tt, len, prec);
+    smul(tt, tt, w3, &S);
     _arb_vec_add(psid, lg, tt, len, prec);
     _arb_vec_neg(psid, psid, len);
     arb_set_fmpq(u, ts->f, prec);
     arb_add(psid, psid, u, prec);
     sdiv(psid, psid, D, &S);
+    /* omega = psidot gamma + (-c1, 0, 1) w3 */
     for (i = 0; i < 3; i++)
         smul(y + (3 + i) * len, psid, g[i], &S);
     _arb_vec_add(y + 5 * len, y + 5 * len, w3, len, prec);
+    smul_q(tt, w3, ts->c1, &S);
+    _arb_vec_sub(y + 3 * len, y + 3 * len, tt, len, prec);
     _arb_vec_clear(v, 12 * len);
     _arb_vec_clear(S.tmp, len);
     arb_clear(u);
@@ -172,16 +180,20 @@ static void pr_mono(FILE * fp, const char * k, const int e[3])
 void orb_timesol_fprint(FILE * fp, const orb_timesol_t ts, slong digits)
 {
     const char * Z = ts->kind == ORB_TS_SN2 ? "sn(u|m)^2" : "cn(u|m)";
-    fprintf(fp, "closed form on gamma3 = c (u = w t, sn, cn, dn of (u|m)):\n"
-            "  gamma1 = (a0 + a1 Z)/(b0 + b1 Z), Z = %s\n  gamma2 = ", Z);
+    fprintf(fp, "closed form on gamma3 = %s (u = w t, sn, cn, dn of"
+            " (u|m)):\n  gamma1 = (a0 + a1 Z)/(b0 + b1 Z), Z = %s\n"
+            "  gamma2 = ", ts->curve ? "c + c1 gamma1" : "c", Z);
     pr_mono(fp, "kap", ts->e2);
     fprintf(fp, " / (b0 + b1 Z)\n  gamma1dot/gamma2 = ");
     pr_mono(fp, "rho", ts->e3);
     fprintf(fp, " / (b0 + b1 Z)\n"
-            "  omega = psidot gamma + (0, 0, gamma1dot/gamma2), psidot ="
-            " (f - l.gamma - C c gamma1dot/gamma2)/D\n"
+            "  %s\n"
             "  t = 0 at gamma1 = g_lo, gamma1 increasing, gamma2 > 0 just"
-            " after; gamma2 %s; the state has period %s\n",
+            " after; gamma2 %s; the state has period %s\n", ts->curve
+            ? "omega = psidot gamma + (-c1, 0, 1) gamma1dot/gamma2, psidot"
+              " = (f - l.gamma - (C gamma3 - A c1 gamma1) gamma1dot/gamma2)"
+              "/D" : "omega = psidot gamma + (0, 0, gamma1dot/gamma2), psidot"
+              " = (f - l.gamma - C c gamma1dot/gamma2)/D",
             ts->cross_lo || ts->cross_hi ? "changes sign through 0"
                                          : "keeps its sign",
             ts->state_period == 2 ? "2T" : "T");
@@ -197,6 +209,14 @@ void orb_timesol_fprint(FILE * fp, const orb_timesol_t ts, slong digits)
     pr(fp, "rho", ts->rho, digits);
     pr(fp, "g_lo", ts->g_lo, digits);
     pr(fp, "g_hi", ts->g_hi, digits);
+    if (ts->curve)
+    {
+        char * s = fmpq_get_str(NULL, 10, ts->c);
+        char * s1 = fmpq_get_str(NULL, 10, ts->c1);
+        fprintf(fp, "  c      = %s\n  c1     = %s\n", s, s1);
+        flint_free(s);
+        flint_free(s1);
+    }
     {
         static const char * const nm[6] = { "gamma1", "gamma2", "gamma3",
                                              "p", "q", "r" };

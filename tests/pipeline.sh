@@ -354,10 +354,56 @@ expect_status 1 "recheck fails a plane certificate with one digit of T changed" 
 expect_text "statement 5, 'T'" "the plane's changed digit is named"
 expect_text "does not contain the period 4 K(m)/sqrt(S)" \
     "the plane's changed digit fails the independent period"
-expect_status 2 "emit refuses a certificate of a plane" \
+# emit on the plane (gamma1dot^2 quadratic: m = 0, sin and cos)
+expect_status 0 "emit the plane's closed form as C (m = 0)" \
     "$tool" emit "$tmp/plane.json" -o "$tmp/plane.c"
-expect_text "is for the circle gamma3 = c" "emit: the circle only, said so"
-expect_no_file "$tmp/plane.c" "emit refusal leaves no file"
+expect_text "(double, m = 0, branch 8754135cb9cd5298)" \
+    "emit: the plane, m = 0"
+expect_status 0 "the emitted plane file compiles clean (C99, pedantic)" \
+    ${CC:-cc} -std=c99 -Wall -Wextra -Werror -pedantic -O2 -DSOLUTION_MAIN \
+    "$tmp/plane.c" -o "$tmp/plane" -lm
+expect_status 0 "the emitted plane program runs" "$tmp/plane" 0 1 1
+# gamma3 = 1/4 + gamma1/5 at t = 0 (the lower turning point)
+if awk 'NR == 1 { d = $4 - (0.25 + $2 / 5); if (d < 0) d = -d }
+        END { exit !(NR == 2 && d < 1e-15) }' "$tmp/out"; then
+    pass "the emitted plane state keeps gamma3 = 1/4 + gamma1/5"
+else fail "the emitted plane state"
+    head -n 2 "$tmp/out" | sed 's/^/    /'; fi
+# a refusal: gamma3^2 = P (statement 5 not proven there)
+"$tool" certify --model data/models/heavy-gyrostat.model \
+    --fix A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0 \
+    --ansatz 'gamma3^2 = a0 + a1*gamma1' --branch c09f51a529d7fb2b \
+    --set s1=1,a1=-1/2 --digits 30 -o "$tmp/sq.json" >/dev/null 2>&1
+expect_status 1 "emit refuses a certificate on gamma3^2 = P" \
+    "$tool" emit "$tmp/sq.json" -o "$tmp/sq.c"
+expect_text "not for gamma3^2 = P" "emit: the refusal says why"
+expect_no_file "$tmp/sq.c" "emit refusal leaves no file"
+if ls "$tmp"/sq.c.tmp.* > /dev/null 2>&1; then
+    fail "the refused emit left its temporary file"
+else pass "the refused emit leaves no temporary file"; fi
+# the great circle as a plane (gamma1dot^2 cubic): emitted, compiled, run
+expect_status 0 "certify the great circle as the plane gamma3 = c0 + c1*g1" \
+    "$tool" certify --model data/models/heavy-gyrostat.model \
+    --fix A=1,B=1,C=17/10 --ansatz 'gamma3 = c0 + c1*gamma1' \
+    --branch fb1a962589a1d3a7 --set s1=1/3,s2=0,k3=1/7,h=2 \
+    --digits 30 -o "$tmp/gc.json"
+expect_status 0 "emit the plane's closed form as C" \
+    "$tool" emit "$tmp/gc.json" -o "$tmp/gc.c"
+if grep -q "motion on the curve" "$tmp/gc.c"; then
+    pass "the emitted file says it is on a curve"
+else fail "the emitted plane file does not name the curve"; fi
+expect_status 0 "the emitted plane file compiles clean (C99, pedantic)" \
+    ${CC:-cc} -std=c99 -Wall -Wextra -Werror -pedantic -O2 -DSOLUTION_MAIN \
+    "$tmp/gc.c" -o "$tmp/gc" -lm
+expect_status 0 "the emitted plane program runs over a period" \
+    "$tmp/gc" 0 4.1178001245632108 4
+# t = 0 at gamma1 = -1 (gamma2 = 0), gamma1 = 1 at T/2
+if awk 'NR == 1 && $2 + 0 == -1 && $3 + 0 == 0 { a = 1 }
+        NR == 3 && $2 + 0 > 1 - 1e-15 && $3 + 0 < 1e-15 && $3 + 0 > -1e-15 {
+            b = 1 } END { exit !(a && b) }' "$tmp/out"; then
+    pass "the plane's state: gamma1 = -1 at t = 0, 1 at T/2, gamma2 = 0 there"
+else fail "the emitted plane program's output"
+    head -n 3 "$tmp/out" | sed 's/^/    /'; fi
 expect_status 1 "certify refuses a plane point with an ansatz constant moved" \
     "$tool" certify --model data/models/heavy-gyrostat.model \
     --fix A=1,B=1,C=1 --ansatz 'gamma3 = c0 + c1*gamma1' \

@@ -43,41 +43,18 @@
 #include "recheck.h"
 #include "testutil.h"
 #include "testorbit.h"
+#include "testcertrun.h"
 
 static const char * heavy = "data/models/heavy-gyrostat.model";
 static const char * fluid_fix = "A=1,B=1,C=17/10,K11=1/2,K13=1/3,K23=0,"
                                 "K33=1/5,J11=1/7,J13=0,J23=0,J33=1/3";
 
-/* A certificate with what it was made from. */
-typedef struct
-{
-    orb_model_t m;
-    orb_derived_t d;
-    orb_solve_result_t res;
-    orb_cert_t c;
-}
-cert_run_struct;
-
-/* Certifies branch id of (model, fix, ansatz) at set (perturbed when
-   perturb is not NULL) at 30 digits into r. */
+/* Certifies as test_certify_run, printing the status of statement 5. */
 static void certify(cert_run_struct * r, const char * model,
                     const char * fix, const char * ansatz, const char * id,
                     const char * set, const char * perturb)
 {
-    const orb_branch_struct * b;
-    TEST_ASSERT(orb_branch_find(r->m, r->d, r->res, &b, model, fix, ansatz,
-                                id, "t") == 0, "branch %s", id);
-    orb_cert_init(r->c);
-    r->c->in.branch = id;
-    r->c->in.fix = fix;
-    r->c->in.ansatz = ansatz;
-    r->c->in.model = model;
-    r->c->in.set = set;
-    r->c->in.perturb = perturb;
-    r->c->in.digits = 30;
-    TEST_ASSERT(orb_cert_point_from_inputs(r->c, b, r->d, "t") == 0,
-                "point %s", set);
-    orb_certify(r->c, r->m, r->d, b);
+    test_certify_run(r, model, fix, ansatz, id, set, perturb);
     printf("t-certify-curve-period: %s, branch %s at %s: statement 5 %s\n",
            ansatz, id, set, orb_cert_status_names[r->c->st[4].status]);
 }
@@ -251,14 +228,6 @@ static void synthetic(const char * lc, const char * den0, int nr,
     arb_clear(T);
 }
 
-static void release(cert_run_struct * r)
-{
-    orb_cert_clear(r->c);
-    orb_solve_result_clear(r->res);
-    orb_derived_clear(r->d);
-    orb_model_clear(r->m);
-}
-
 /* The time (1) takes, from statement 4's state of r (gamma1 = q, gamma2
    > 0, gamma1dot > 0), for gamma1 to come back to q moving upwards. */
 static double return_time(const cert_run_struct * r, double T)
@@ -326,7 +295,7 @@ static void refused(const char * model, const char * fix,
                 " %s (expected not proven: ...%s...)",
                 r.c->st[4].reason, why);
     printf("t-certify-curve-period:   %s\n", r.c->st[4].reason);
-    release(&r);
+    test_cert_release(&r);
 }
 
 int main(void)
@@ -342,14 +311,14 @@ int main(void)
     against_ode(&r, path);
     TEST_ASSERT(independent(&r) == 3, "the great circle: G not cubic");
     moved_T_fails(&r, path);
-    release(&r);
+    test_cert_release(&r);
 
     /* the plane of the heavy gyrostat, G quadratic */
     certify(&r, heavy, "A=1,B=1,C=1", "gamma3 = c0 + c1*gamma1",
             "8754135cb9cd5298", "s3=-1/2,k3=1/3,c0=1/4,c1=1/5", NULL);
     TEST_ASSERT(independent(&r) == 2, "the plane: G not quadratic");
     moved_T_fails(&r, path);
-    release(&r);
+    test_cert_release(&r);
 
     /* G quartic: the quadrature against the elliptic period (the
        certificate keeps a pointer to its inputs: fix outlives it) */
@@ -374,8 +343,8 @@ int main(void)
     }
     TEST_ASSERT(independent(&r) == 4, "the fluid plane: G not quartic");
     moved_T_fails(&r, path);
-    release(&r);
-    release(&o);
+    test_cert_release(&r);
+    test_cert_release(&o);
 
     /* every case of the independent period on known polynomials */
     {

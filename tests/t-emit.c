@@ -7,7 +7,16 @@
    -pedantic and run on 2000 random times over 1000 periods (seed
    printed), the turning points, times near 1000 T and near 2^30 T, and
    every component must lie within 8 ulp of the largest magnitude it
-   reaches; the MPFR file within 10^-digits of it. */
+   reaches; the MPFR file within 10^-digits of it.  The same for the
+   certificates on planes gamma3 = c0 + c1*gamma1 of t-timesol-curve
+   (the great circle of the heavy gyrostat, G cubic, the root at infinity
+   before and after the motion; the fluid model's circle point, G
+   quartic; the plane 1/4 + gamma1/5 of the heavy gyrostat with A = B =
+   C = 1, G quadratic, m = 0), and for a closed form put together by hand
+   on gamma3 = 1/10 + gamma1/5 with gamma1dot^2 = -(1 - gamma1^2 -
+   gamma3^2)(gamma1 - 2)(gamma1 + 3) (four real roots, c1 != 0) and the
+   system of the great circle (not a motion of (1): the emitted formulas
+   against the reference's, with gamma2^2 = 1 - gamma1^2 - gamma3^2). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,7 +24,7 @@
 #include "branch_find.h"
 #include "emit.h"
 #include "jacobi.h"
-#include "testutil.h"
+#include "testcertrun.h"
 
 #define NRAND 2000
 #define NT (NRAND + 64)
@@ -207,6 +216,86 @@ static void jacobi_ts(orb_timesol_t ts, orb_emit_info_t info, const char * m)
     ts->state_period = 1;
 }
 
+/* Replaces the closed form of ts (its system kept) by the sn^2 form on
+   gamma3 = 1/10 + gamma1/5 with G = -r (x - 2)(x + 3), r = 1 - x^2 -
+   gamma3^2 = (99 - 4 x - 104 x^2)/100, the motion between the roots of
+   r; checked by orb_timesol_finish (G, the sphere, Poisson). */
+static void c1_by_hand(orb_timesol_t ts)
+{
+    slong prec = ts->prec;
+    arb_ptr p = _arb_vec_init(4), rr = p + 1;
+    arb_t lead, s;
+    fmpq_poly_t G, den, f;
+    char why[256];
+    fmpq_set_si(ts->c, 1, 10);
+    fmpq_set_si(ts->c1, 1, 5);
+    arb_init(lead);
+    arb_init(s);
+    fmpq_poly_init(G);
+    fmpq_poly_init(den);
+    fmpq_poly_init(f);
+    /* the roots of 104 x^2 + 4 x - 99: (-4 -+ sqrt(16 + 416 99))/208 */
+    arb_set_ui(s, 16 + 416 * 99);
+    arb_sqrt(s, s, prec);
+    arb_set_si(p + 1, -4);
+    arb_sub(p + 1, p + 1, s, prec);
+    arb_div_ui(p + 1, p + 1, 208, prec);
+    arb_set_si(p + 2, -4);
+    arb_add(p + 2, p + 2, s, prec);
+    arb_div_ui(p + 2, p + 2, 208, prec);
+    arb_set_si(p + 0, -3);
+    arb_set_si(p + 3, 2);
+    arb_set_si(lead, 104);
+    arb_div_ui(lead, lead, 100, prec);
+    TEST_ASSERT(orb_timesol_set_sn2(ts, p, NULL, lead, rr, lead, prec, why,
+                                    sizeof(why)), "by hand: %s", why);
+    fmpq_poly_set_str(G, "3  99/100 -1/25 -26/25");
+    fmpq_poly_set_str(f, "3  -6 1 1");
+    fmpq_poly_mul(G, G, f);
+    fmpq_poly_neg(G, G);
+    fmpq_poly_set_si(den, 1);
+    TEST_ASSERT(orb_timesol_finish(ts, G, den, prec, why, sizeof(why)),
+                "by hand: %s", why);
+    _arb_vec_clear(p, 4);
+    arb_clear(lead);
+    arb_clear(s);
+    fmpq_poly_clear(G);
+    fmpq_poly_clear(den);
+    fmpq_poly_clear(f);
+}
+
+/* Loads the certificate cert for the double and the MPFR file, with
+   the expected kind and curve (curve 2: on a curve, with c1_by_hand put
+   in), and checks and reports both under what; returns 2. */
+static int check_cert(const char * cert, const char * what, int kind_want,
+                      int curve)
+{
+    orb_timesol_t ts;
+    orb_emit_info_t info;
+    char tag[64];
+    double w[6];
+    int kind;
+    for (kind = ORB_EMIT_DOUBLE; kind <= ORB_EMIT_MPFR; kind++)
+    {
+        orb_timesol_init(ts);
+        orb_emit_info_init(info);
+        TEST_ASSERT(orb_emit_load(ts, info, cert, kind) == 0, "load %s",
+                    cert);
+        if (curve == 2)
+            c1_by_hand(ts);
+        TEST_ASSERT(ts->kind == kind_want && ts->curve == (curve > 0),
+                    "%s: kind %d, curve %d", what, ts->kind, ts->curve);
+        snprintf(tag, sizeof(tag), "%s %s m=%.3g", what,
+                 ts->kind == ORB_TS_CN ? "CN" : "SN2",
+                 arf_get_d(arb_midref(ts->m), ARF_RND_NEAR));
+        check(w, ts, info, kind ? "mpfr" : "double", kind);
+        report(tag, kind ? "mpfr" : "double", w);
+        orb_emit_info_clear(info);
+        orb_timesol_clear(ts);
+    }
+    return 2;
+}
+
 int main(void)
 {
     static const char * const hs[3] = { "2", "1/4", "1/2" };
@@ -232,27 +321,42 @@ int main(void)
            " max_t |y_i| (mpfr)\n");
     for (i = 0; i < 3; i++)
     {
-        int kind;
         snprintf(tag, sizeof(tag), "cert%d", i);
         path_of(cert, sizeof(cert), tag, ".json");
         certify(cert, hs[i], 30, m, d, b);
-        for (kind = ORB_EMIT_DOUBLE; kind <= ORB_EMIT_MPFR; kind++)
-        {
-            orb_timesol_init(ts);
-            orb_emit_info_init(info);
-            TEST_ASSERT(orb_emit_load(ts, info, cert, kind) == 0,
-                        "load %s", cert);
-            TEST_ASSERT(ts->kind == kinds[i], "h = %s: kind %d", hs[i],
-                        ts->kind);
-            snprintf(tag, sizeof(tag), "h=%s %s m=%.3g", hs[i],
-                     ts->kind == ORB_TS_CN ? "CN" : "SN2",
-                     arf_get_d(arb_midref(ts->m), ARF_RND_NEAR));
-            check(w, ts, info, kind ? "mpfr" : "double", kind);
-            report(tag, kind ? "mpfr" : "double", w);
-            checks++;
-            orb_emit_info_clear(info);
-            orb_timesol_clear(ts);
-        }
+        snprintf(tag, sizeof(tag), "h=%s", hs[i]);
+        checks += check_cert(cert, tag, kinds[i], 0);
+        remove(cert);
+    }
+    /* certificates on planes */
+    for (i = 0; i < 5; i++)
+    {
+        static const char * const pset[4] = {
+            "s1=1/3,s2=0,k3=1/7,h=2", "s1=-1/3,s2=0,k3=1/7,h=0",
+            "s1=458528797/2642581422,h=2", "s3=-1/2,k3=1/3,c0=1/4,c1=1/5" };
+        static const char * const fluid = "A=1,B=1,C=17/10,K11=1/2,K13=1/3,"
+            "K23=0,K33=1/5,J11=1/7,J13=0,J23=0,J33=1/3,k1=4030/21429";
+        cert_run_struct r;
+        int j = i < 4 ? i : 0;
+        if (j < 2)
+            test_certify_run(&r, "data/models/heavy-gyrostat.model",
+                             "A=1,B=1,C=17/10", "gamma3 = c0 + c1*gamma1",
+                             "fb1a962589a1d3a7", pset[j], NULL);
+        else if (j == 2)
+            test_certify_run(&r, NULL, fluid, "gamma3 = c0 + c1*gamma1",
+                             "419b61e3a6a6a648", pset[j], NULL);
+        else
+            test_certify_run(&r, "data/models/heavy-gyrostat.model",
+                             "A=1,B=1,C=1", "gamma3 = c0 + c1*gamma1",
+                             "8754135cb9cd5298", pset[j], NULL);
+        snprintf(tag, sizeof(tag), "plane%d", i);
+        path_of(cert, sizeof(cert), tag, ".json");
+        TEST_ASSERT(orb_cert_write(r.c, cert) == 0, "write %s", cert);
+        test_cert_release(&r);
+        checks += check_cert(cert, i == 4 ? "c1=1/5 by hand" : j < 2
+                             ? "plane, cubic" : j == 2 ? "plane, quartic"
+                             : "plane, quadratic", j == 2 ? ORB_TS_CN
+                             : ORB_TS_SN2, 1 + (i == 4));
         remove(cert);
     }
     /* 300 digits, MPFR */
