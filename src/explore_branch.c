@@ -80,7 +80,9 @@ void _orb_xbranch_set(orb_xbranch_struct * x, const orb_branch_t b,
     strcpy(x->id, b->id);
     strcpy(x->limit_of, b->limit_of);
     x->dim = orb_branch_dim(b);
-    x->exact = orb_branch_check(b, S->eqs, S->neqs, S->ctx);
+    /* an unsolved branch is not checked: its equations are not solved,
+       and substituting its relations into the system may swell */
+    x->exact = !b->open && orb_branch_check(b, S->eqs, S->neqs, S->ctx);
     x->free_names = calloc(1, 1);
     for (i = 0; i < S->nvars; i++)
         if (!orb_branch_is_dependent(b, i))

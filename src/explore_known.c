@@ -129,7 +129,7 @@ int _orb_explore_known(orb_explore_t x, const orb_explore_opts_struct * o,
                 n = snprintf(line, sizeof(line), "%s (%s, %s%s):", k->name,
                              files[i], k->title ? k->title : "", fr);
                 for (j = 0; j < res->len && n < sizeof(line); j++)
-                    if (mr->kind[j] != ORB_MATCH_NONE && !res->b[j].open)
+                    if (mr->kind[j] != ORB_MATCH_NONE)
                     {
                         snprintf(buf, sizeof(buf), "%s: %s", k->name,
                                  orb_known_match_word(mr->kind[j]));

@@ -240,7 +240,8 @@ slong orb_solve_remove_redundant(orb_solve_result_t res, int mode,
     c.next = 1;
     c.mode = mode;
     pthread_mutex_init(&c.lock, NULL);
-    orb_solve_parallel(checker, &c, FLINT_MIN(threads, n - 1));
+    /* a few branches are checked faster than threads start */
+    orb_solve_parallel(checker, &c, n < 8 ? 1 : FLINT_MIN(threads, n - 1));
     pthread_mutex_destroy(&c.lock);
     for (i = k = 0; i < res->len; i++)
     {

@@ -111,6 +111,29 @@ static int process(orb_solve_items_struct * out, orb_branch_t b,
     return 0;
 }
 
+#define SPAWN_MS 20
+
+static void * worker(void * arg);
+
+static void * worker_thread(void * arg)
+{
+    worker(arg);
+    flint_cleanup();
+    return NULL;
+}
+
+/* Starts the other workers (the lock held): only once the list holds two
+   branches and the run has lasted SPAWN_MS, so that a small system is
+   solved without them (waking them costs more than they save there). */
+static void spawn(orb_solve_work_struct * w)
+{
+    while (w->started + 1 < w->nthreads
+           && pthread_create(w->th + w->started, NULL, worker_thread, w)
+              == 0)
+        w->started++;
+    w->nthreads = w->started + 1;     /* no second try if one failed */
+}
+
 /* The worker loop: pop a branch, process it without the lock, push what
    it leads to.  Ends when the list is empty and no worker holds a branch
    (everything is done), or when a limit is hit (then the branches left
@@ -165,6 +188,9 @@ static void * worker(void * arg)
         for (i = 0; i < out.len; i++)
             orb_solve_items_push(&w->todo, out.b + i);
         w->busy--;
+        if (w->started + 1 < w->nthreads && w->todo.len >= 2
+            && now_ms() - w->start_ms >= SPAWN_MS)
+            spawn(w);
         report(w, 0);
         pthread_cond_broadcast(&w->cond);
     }
@@ -209,6 +235,7 @@ void orb_solve_parallel(void * (* fn)(void *), void * arg, slong nthreads)
 
 void orb_solve_work_run(orb_solve_work_struct * w, slong nthreads)
 {
+    slong i;
     pthread_mutex_init(&w->lock, NULL);
     pthread_cond_init(&w->cond, NULL);
     w->busy = 0;
@@ -216,7 +243,13 @@ void orb_solve_work_run(orb_solve_work_struct * w, slong nthreads)
     w->limit = 0;
     w->limit_what = NULL;
     w->start_ms = w->last_ms = now_ms();
-    orb_solve_parallel(worker, w, nthreads);
+    w->nthreads = nthreads > 1 ? nthreads : 1;
+    w->started = 0;
+    w->th = malloc(sizeof(pthread_t) * w->nthreads);
+    worker(w);
+    for (i = 0; i < w->started; i++)
+        pthread_join(w->th[i], NULL);
+    free(w->th);
     if (w->start_ms + 1000 < now_ms())
         report(w, 1);
     pthread_cond_destroy(&w->cond);

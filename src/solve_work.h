@@ -33,6 +33,8 @@ typedef struct
     const char * limit_what;            /* the limit hit */
     double max_ms;                      /* wall time; 0: none */
     FILE * progress;                    /* or NULL */
+    slong nthreads, started;            /* workers wanted, others started */
+    pthread_t * th;
     double start_ms, last_ms;
 }
 orb_solve_work_struct;
@@ -44,8 +46,9 @@ void orb_solve_items_push(orb_solve_items_struct * s, orb_branch_t b);
    empty, or until w->max_steps steps, w->max_branches branches or
    w->max_ms milliseconds (checked before each step; w->limit and
    w->limit_what are then set, and every unfinished branch is back on
-   w->todo).  Each
-   step is the one of a single worker; closed branches are appended to
+   w->todo).  The other workers start once the list holds two branches
+   and the run has lasted 20 ms.
+   Each step is the one of a single worker; closed branches are appended to
    w->closed in no particular order. */
 void orb_solve_work_run(orb_solve_work_struct * w, slong nthreads);
 
