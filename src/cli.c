@@ -27,6 +27,22 @@ int cli_long(long * v, const char * opt, const char * text, long lo,
     return 0;
 }
 
+int cli_seconds(double * v, const char * opt, const char * text)
+{
+    char * end;
+    double x;
+    errno = 0;
+    x = strtod(text, &end);
+    if (errno != 0 || end == text || *end != '\0' || !(x > 0 && x <= 1e7))
+    {
+        fprintf(stderr, "orbital: %s: '%s' is not a number of seconds in"
+                " (0, 10^7]\n", opt, text);
+        return 1;
+    }
+    *v = x;
+    return 0;
+}
+
 int cli_model(orb_model_t m, const char * file, const char * set)
 {
     orb_err_t err;

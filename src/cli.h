@@ -9,6 +9,9 @@
    "orbital: OPTION: reason" and returns 1. */
 int cli_long(long * v, const char * opt, const char * text, long lo,
              long hi);
+/* Parses text as a number of seconds, decimal, > 0 and at most 10^7,
+   into *v; on failure prints "orbital: OPTION: reason" and returns 1. */
+int cli_seconds(double * v, const char * opt, const char * text);
 /* Applies --model FILE and --set LIST (either may be NULL) to m, in that
    order; on failure prints the error and returns 1. */
 int cli_model(orb_model_t m, const char * file, const char * set);

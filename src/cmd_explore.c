@@ -109,6 +109,11 @@ int orb_cmd_explore(int argc, char ** argv)
         else if (strcmp(a, "-o") == 0) out = y;
         else if (strcmp(a, "--latex") == 0) tex = y;
         else if (strcmp(a, "--known") == 0) o.known_dir = y;
+        else if (strcmp(a, "--time-limit") == 0)
+        {
+            if (cli_seconds(&o.time_limit, a, y))
+                return 2;
+        }
         else
         {
             long lo = strcmp(a, "--digits") == 0 ? 5 : strcmp(a, "--seed")
@@ -117,7 +122,6 @@ int orb_cmd_explore(int argc, char ** argv)
                          : 2147483647L))
                 return 2;
             if (strcmp(a, "--seed") == 0) o.seed = (ulong) v;
-            else if (strcmp(a, "--time-limit") == 0) o.time_limit = v;
             else if (strcmp(a, "--samples") == 0) o.samples = v;
             else o.digits = v;
         }

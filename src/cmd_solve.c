@@ -268,7 +268,8 @@ int orb_cmd_solve(int argc, char ** argv)
 {
     const char * file = NULL, * set = NULL, * ansatz = NULL;
     int json = 0, use_direct = 1, normalise = 0, circ = 0, i, bad = 0, st;
-    long samples = 40, seed = 1, tlimit = 0;
+    long samples = 40, seed = 1;
+    double tlimit = 0;
     orb_model_t m;
     orb_ansatz_t a;
     orb_derived_t d;
@@ -313,7 +314,7 @@ int orb_cmd_solve(int argc, char ** argv)
             }
             else if (strcmp(a, "--time-limit") == 0)
             {
-                if (cli_long(&tlimit, a, x, 1, 10000000L))
+                if (cli_seconds(&tlimit, a, x))
                     return 2;
             }
             else if (cli_long(&seed, a, x, 0, 2147483647L))
@@ -376,7 +377,7 @@ int orb_cmd_solve(int argc, char ** argv)
         return 1;
     }
     orb_solve_result_init(res, d->sys);
-    st = cli_solve(res, d->sys, (double) tlimit);
+    st = cli_solve(res, d->sys, tlimit);
     t1 = now_ms();
     D->nvars = -1;
     if (use_direct)
@@ -453,7 +454,7 @@ int orb_cmd_solve(int argc, char ** argv)
     if (json)
         printf("]}\n");
     if (circ && !json)
-        bad |= circulating_report(d, m, samples, r, (double) tlimit);
+        bad |= circulating_report(d, m, samples, r, tlimit);
     if (D->nvars >= 0)
         orb_polysys_clear(D);
     orb_solve_result_clear(res);

@@ -695,9 +695,9 @@ else pass "a refused explore leaves no file"; fi
 # itself INCOMPLETE with its unsolved branches OPEN (neither checked nor
 # classified), and exits 1
 tset="A=1,B=5/4,C=17/10"
-expect_status 1 "solve --time-limit 1: incomplete, exit 1" \
+expect_status 1 "solve --time-limit 0.3: incomplete, exit 1" \
     "$tool" solve --ansatz 'gamma3 = c0 + c1*gamma1' --set "$tset" \
-    --time-limit 1 --no-direct --samples 1
+    --time-limit 0.3 --no-direct --samples 1
 expect_text "INCOMPLETE (time limit)" "solve --time-limit names the limit"
 expect_text "OPEN (the solver stopped before it was solved)" \
     "solve --time-limit lists the unsolved branches"
@@ -707,11 +707,12 @@ then pass "solve --time-limit: no open branch classified"
 else fail "solve --time-limit: an open branch was classified"; fi
 expect_status 2 "solve --time-limit 0 is refused" \
     "$tool" solve --ansatz 'gamma3 = c' --time-limit 0
-expect_text "--time-limit: 0 is outside" "solve --time-limit 0: the reason"
+expect_text "--time-limit: '0' is not a number of seconds" \
+    "solve --time-limit 0: the reason"
 rm -f "$tmp/tl.md"
-expect_status 1 "explore --time-limit 1: incomplete, exit 1" \
+expect_status 1 "explore --time-limit 0.3: incomplete, exit 1" \
     "$tool" explore --ansatz 'gamma3 = c0 + c1*gamma1' --set "$tset" \
-    --time-limit 1 --samples 1 -o "$tmp/tl.md"
+    --time-limit 0.3 --samples 1 -o "$tmp/tl.md"
 if grep -qF "INCOMPLETE (time limit)" "$tmp/tl.md" \
    && grep -qF "OPEN (not solved)" "$tmp/tl.md" \
    && grep -qF "OPEN (not solved: the run is incomplete" "$tmp/tl.md"
