@@ -259,7 +259,10 @@ void orb_solve_result_clear(orb_solve_result_t res);
    was hit (the unfinished branches are then kept, open, at the end).
    opts may be NULL for the defaults.  With opts->threads workers the
    branches and their order are those of a single worker, unless a limit
-   is hit (then which branches are left open depends on the timing). */
+   is hit (then which branches are left open depends on the timing).
+   Runs of orb_solve from two threads at once are not supported (they
+   share the factor cache of orb_solve_factors); a solve inside a solve
+   is. */
 int orb_solve(orb_solve_result_t res, const orb_polysys_t S,
               const orb_solve_opts_t opts);
 
