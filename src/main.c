@@ -1,8 +1,11 @@
 /* main.c: the orbital command-line tool. */
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "orbital.h"
 #include "emit.h"
 #include "explore.h"
+#include "solve.h"
 
 static void usage(FILE * fp)
 {
@@ -25,6 +28,20 @@ static void usage(FILE * fp)
 "  version         print the version\n");
 }
 
+/* Returns 1 after a message if ORBITAL_THREADS is set but not an integer
+   from 1 to ORB_SOLVE_MAX_THREADS (the solver would ignore it). */
+static int bad_threads(void)
+{
+    const char * e = getenv("ORBITAL_THREADS");
+    slong n;
+    if (e == NULL || orb_solve_threads_parse(&n, e))
+        return 0;
+    fprintf(stderr, "orbital: ORBITAL_THREADS: '%s' is not an integer from 1"
+            " to %d (the number of the solver's worker threads)\n", e,
+            ORB_SOLVE_MAX_THREADS);
+    return 1;
+}
+
 int main(int argc, char ** argv)
 {
     if (argc < 2)
@@ -32,6 +49,8 @@ int main(int argc, char ** argv)
         usage(stderr);
         return 2;
     }
+    if (bad_threads())
+        return 2;
     if (strcmp(argv[1], "run") == 0)
         return orb_cmd_run(argc - 1, argv + 1);
     if (strcmp(argv[1], "check-reduced") == 0)

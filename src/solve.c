@@ -21,17 +21,25 @@ void orb_solve_opts_init(orb_solve_opts_t opts)
     opts->max_seconds = 0;
 }
 
+int orb_solve_threads_parse(slong * n, const char * text)
+{
+    char * end;
+    long v;
+    if (text == NULL || *text == '\0')
+        return 0;
+    v = strtol(text, &end, 10);
+    if (*end != '\0' || v < 1 || v > ORB_SOLVE_MAX_THREADS)
+        return 0;
+    *n = v;
+    return 1;
+}
+
 slong orb_solve_default_threads(void)
 {
-    const char * e = getenv("ORBITAL_THREADS");
+    slong t;
     long n;
-    if (e != NULL && *e != '\0')
-    {
-        char * end;
-        n = strtol(e, &end, 10);
-        if (*end == '\0' && n >= 1 && n <= ORB_SOLVE_MAX_THREADS)
-            return n;
-    }
+    if (orb_solve_threads_parse(&t, getenv("ORBITAL_THREADS")))
+        return t;
     n = sysconf(_SC_NPROCESSORS_ONLN);
     return n < 1 ? 1 : n > ORB_SOLVE_MAX_THREADS ? ORB_SOLVE_MAX_THREADS : n;
 }

@@ -229,6 +229,9 @@ void orb_solve_opts_init(orb_solve_opts_t opts);
    from 1 to ORB_SOLVE_MAX_THREADS, else the number of online processors
    (at most ORB_SOLVE_MAX_THREADS). */
 slong orb_solve_default_threads(void);
+/* Sets *n and returns 1 if text is an integer from 1 to
+   ORB_SOLVE_MAX_THREADS, else returns 0 (text may be NULL). */
+int orb_solve_threads_parse(slong * n, const char * text);
 
 typedef struct
 {

@@ -709,6 +709,15 @@ expect_status 2 "solve --time-limit 0 is refused" \
     "$tool" solve --ansatz 'gamma3 = c' --time-limit 0
 expect_text "--time-limit: '0' is not a number of seconds" \
     "solve --time-limit 0: the reason"
+for bad in 0 65 two ''; do
+    expect_status 2 "ORBITAL_THREADS='$bad' is refused" \
+        env ORBITAL_THREADS="$bad" "$tool" solve --ansatz 'gamma3 = c'
+    expect_text "ORBITAL_THREADS: '$bad' is not an integer from 1 to 64" \
+        "ORBITAL_THREADS='$bad': the reason"
+done
+expect_status 0 "ORBITAL_THREADS=1: one worker" \
+    env ORBITAL_THREADS=1 "$tool" solve --ansatz 'gamma3 = 1/3' \
+    --set A=1,B=1,C=17/10
 rm -f "$tmp/tl.md"
 expect_status 1 "explore --time-limit 0.3: incomplete, exit 1" \
     "$tool" explore --ansatz 'gamma3 = c0 + c1*gamma1' --set "$tset" \
