@@ -104,9 +104,7 @@ static void row_ansatz(const char * tag, const char * file,
         printf("workers.%-22s %12ld threads\n", tag, (long) o->threads);
         printf("steps.%-24s %12ld steps\n", tag, (long) res->steps);
         printf("branches.%-21s %12ld %s\n", tag, (long) res->len,
-               st == ORB_SOLVE_COMPLETE ? "complete"
-               : res->limit != NULL && strcmp(res->limit, "time limit") == 0
-               ? "INCOMPLETE (time limit)" : "INCOMPLETE (step limit)");
+               orb_solve_status_word(st, res->limit));
         printf("open.%-25s %12ld branches\n", tag, (long) res->nopen);
         orb_solve_result_clear(res);
     }

@@ -100,13 +100,3 @@ int cli_solve(orb_solve_result_t res, const orb_polysys_t S,
     return orb_solve(res, S, o);
 }
 
-const char * cli_solve_status(const orb_solve_result_t res)
-{
-    if (res->status == ORB_SOLVE_COMPLETE)
-        return "complete";
-    if (res->limit != NULL && strcmp(res->limit, "time limit") == 0)
-        return "INCOMPLETE (time limit)";
-    if (res->limit != NULL && strcmp(res->limit, "branch limit") == 0)
-        return "INCOMPLETE (branch limit)";
-    return "INCOMPLETE (step limit)";
-}

@@ -24,8 +24,6 @@ const char * cli_arg(int argc, char ** argv, int * i);
    stderr is a terminal. */
 int cli_solve(orb_solve_result_t res, const orb_polysys_t S,
               double max_seconds);
-/* "complete", or "INCOMPLETE (the limit hit)" for res. */
-const char * cli_solve_status(const orb_solve_result_t res);
 
 /* Writes s to fp as a JSON string (quotes and backslashes escaped,
    control characters as \\uXXXX); NULL as null. */

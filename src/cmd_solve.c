@@ -217,7 +217,7 @@ static int circulating_report(const orb_derived_t d, const orb_model_t m,
                " square there; motions round the whole orbit):\n");
     printf("  %ld equations in %ld unknowns, %s: %ld branches\n\n",
            (long) d->circ->neqs, (long) d->circ->nvars,
-           cli_solve_status(res),
+           orb_solve_status_word(res->status, res->limit),
            (long) res->len);
     bad = (st != ORB_SOLVE_COMPLETE);
     for (i = 0; i < res->len; i++)
@@ -414,7 +414,7 @@ int orb_cmd_solve(int argc, char ** argv)
                " %ld redundant removed)\n"
                "  derive and solve %.0f ms, direct route %.0f ms\n\n",
                ansatz, m->name, (long) d->sys->neqs, (long) d->sys->nvars,
-               cli_solve_status(res),
+               orb_solve_status_word(res->status, res->limit),
                (long) res->len, (long) res->nlimit, (long) res->steps,
                (long) res->nredundant,
                t1 - t0, t2 - t1);

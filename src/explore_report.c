@@ -37,9 +37,7 @@ static void size_row(FILE * fp, const char * what, const orb_xsys_struct * z)
     fprintf(fp, "| %s | %ld | %ld | %ld | %ld | %ld | %.0f ms | %ld | %s |\n",
             what, (long) z->neqs, (long) z->nvars, (long) z->maxdeg,
             (long) z->maxterms, (long) z->terms, z->ms, (long) z->nbranches,
-            z->status == ORB_SOLVE_COMPLETE ? "complete"
-            : z->limit != NULL && strcmp(z->limit, "time limit") == 0
-            ? "INCOMPLETE (time limit)" : "INCOMPLETE (step limit)");
+            orb_solve_status_word(z->status, z->limit));
 }
 
 static void list(FILE * fp, const char * title, const orb_xstrs_struct * v,

@@ -125,7 +125,7 @@ int orb_solve(orb_solve_result_t res, const orb_polysys_t S,
 
     orb_solve_work_run(&w, opts->threads);
     res->steps = w.steps;
-    if (w.limit)
+    if (w.limit_what != NULL)
     {
         res->status = ORB_SOLVE_INCOMPLETE;
         res->limit = w.limit_what;

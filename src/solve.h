@@ -269,6 +269,10 @@ void orb_solve_result_clear(orb_solve_result_t res);
 int orb_solve(orb_solve_result_t res, const orb_polysys_t S,
               const orb_solve_opts_t opts);
 
+/* "complete", or "INCOMPLETE (step limit)", "(branch limit)" or "(time
+   limit)" for a result's status and limit (a static string). */
+const char * orb_solve_status_word(int status, const char * limit);
+
 /* Returns 1 if every p[i] vanishes identically on b after substituting its
    relations and pseudo-reducing by its triangular relations, else 0. */
 int orb_branch_check(const orb_branch_t b, const fmpq_mpoly_struct * p,

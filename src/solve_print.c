@@ -180,13 +180,23 @@ void orb_branch_fprint(FILE * fp, const orb_branch_t b,
     print_list(fp, "open: ", b->eqs, " = 0", names, ctx);
 }
 
+const char * orb_solve_status_word(int status, const char * limit)
+{
+    if (status == ORB_SOLVE_COMPLETE)
+        return "complete";
+    if (limit != NULL && strcmp(limit, "time limit") == 0)
+        return "INCOMPLETE (time limit)";
+    if (limit != NULL && strcmp(limit, "branch limit") == 0)
+        return "INCOMPLETE (branch limit)";
+    return "INCOMPLETE (step limit)";
+}
+
 void orb_solve_result_fprint(FILE * fp, const orb_solve_result_t res)
 {
     slong i;
     fprintf(fp, "%s: %ld branches (%ld open, %ld in the closure of "
             "another), %ld steps, %ld redundant removed\n",
-            res->status == ORB_SOLVE_COMPLETE ? "complete"
-            : "INCOMPLETE (limit reached)", (long) res->len,
+            orb_solve_status_word(res->status, res->limit), (long) res->len,
             (long) res->nopen, (long) res->nlimit, (long) res->steps,
             (long) res->nredundant);
     for (i = 0; i < res->len; i++)

@@ -170,7 +170,6 @@ static void * worker(void * arg)
             w->limit_what = "time limit";
         if (w->limit_what != NULL)
         {
-            w->limit = 1;
             w->stop = 1;
             break;
         }
@@ -240,7 +239,6 @@ void orb_solve_work_run(orb_solve_work_struct * w, slong nthreads)
     pthread_cond_init(&w->cond, NULL);
     w->busy = 0;
     w->stop = 0;
-    w->limit = 0;
     w->limit_what = NULL;
     w->start_ms = w->last_ms = now_ms();
     w->nthreads = nthreads > 1 ? nthreads : 1;

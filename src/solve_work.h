@@ -29,8 +29,8 @@ typedef struct
     orb_solve_result_struct * res;      /* names and context only */
     slong steps, max_steps, max_branches;
     slong busy;                         /* branches being processed */
-    int stop, limit;
-    const char * limit_what;            /* the limit hit */
+    int stop;
+    const char * limit_what;            /* the limit hit, or NULL */
     double max_ms;                      /* wall time; 0: none */
     FILE * progress;                    /* or NULL */
     slong nthreads, started;            /* workers wanted, others started */
@@ -44,8 +44,8 @@ void orb_solve_items_push(orb_solve_items_struct * s, orb_branch_t b);
 
 /* Runs nthreads workers (the caller being one) on w->todo until it is
    empty, or until w->max_steps steps, w->max_branches branches or
-   w->max_ms milliseconds (checked before each step; w->limit and
-   w->limit_what are then set, and every unfinished branch is back on
+   w->max_ms milliseconds (checked before each step; w->limit_what
+   is then set, and every unfinished branch is back on
    w->todo).  The other workers start once the list holds two branches
    and the run has lasted 20 ms.
    Each step is the one of a single worker; closed branches are appended to
