@@ -211,14 +211,15 @@ void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
    circle (certify_curve_period.c): a status "proven" guarantees that the
    ball "T" contains the period of gamma1(t) for the motion through
    statement 4's state (gamma1 = c->curve_q), turning at the simple roots
-   "a" < c->curve_q < "b" (balls) of the numerator of gamma1dot^2.  Not
-   proven for gamma3^2 = P, and whenever a step cannot be shown. */
+   "a" < c->curve_q < "b" (balls) of the numerator of gamma1dot^2 (on
+   gamma3^2 = P also P dividing it exactly).  Not proven whenever a step
+   cannot be shown. */
 void orb_cert_curve_period(orb_cert_t c, const orb_derived_t d);
 /* Sets num, den with gamma1dot^2 = num/den exactly on the orbit gamma3 =
-   g(gamma1) at the point of c (no common factor cancelled; den > 0 at
-   c->curve_q once statement 4 has set it); returns NULL, or the name of
-   a part whose gamma2-odd part does not vanish (then num/den is not
-   gamma1dot^2). */
+   g(gamma1) or gamma3^2 = g(gamma1) at the point of c (no common factor
+   cancelled; den > 0 at c->curve_q once statement 4 has set it); returns
+   NULL, or the name of a part whose part odd in gamma2 (or gamma3) does
+   not vanish (then num/den is not gamma1dot^2). */
 const char * orb_cert_curve_speed(fmpq_poly_t num, fmpq_poly_t den,
                                   const orb_cert_t c, const orb_derived_t d);
 

@@ -7,8 +7,7 @@
       orbit has a point with gamma2 != 0 (exact rational comparisons), and
       there gamma1dot^2 = 2D(U + h) gamma2^2/rho > 0 with rho > 0 for one
       choice of the signs of gamma2 (and gamma3), by Arb balls;
-    5 the period of gamma1(t) for that motion (certify_curve_period.c;
-      not proven for gamma3^2 = P);
+    5 the period of gamma1(t) for that motion (certify_curve_period.c);
     6 the direct route from (1) (verify/direct_circle.c), which does not
       use (5), vanishes exactly at the point (gamma3 = g(gamma1) only).
 

@@ -1,13 +1,15 @@
 /*
     certify_curve_period.c: statement 5 of a certificate on an orbit
     gamma3 = g(gamma1), g a polynomial or a quotient N/M other than a
-    constant: the period of gamma1(t) (doc/certificate.md, "Curves").
+    constant, or gamma3^2 = g(gamma1): the period of gamma1(t)
+    (doc/certificate.md, "Curves").
 
     At the point every parameter is rational, and on the orbit (x =
     gamma1, gamma2^2 = R/M^2, R = M^2 (1 - x^2) - N^2; M = 1 for a
     polynomial) gamma1dot^2 = 2D(U + h) gamma2^2/rho is a rational
     function G = num/den of x alone when the gamma2-odd parts vanish,
-    built exactly.  The motion through statement 4's gamma1 = q (G(q) > 0)
+    built exactly (on gamma3^2 = g: gamma2^2 = 1 - x^2 - g, and the parts
+    odd in gamma2 or gamma3 must vanish; g must divide num).  The motion through statement 4's gamma1 = q (G(q) > 0)
     turns at the real roots a < q < b of num nearest q when both are
     simple and den has no root on [a, b]; its period is
 
@@ -111,6 +113,70 @@ static int on_orbit(fmpq_poly_t n, slong * J, const fmpq_mpoly_t p,
     return even;
 }
 
+/* Sets n to p on the orbit gamma3^2 = g at the point of c; returns 1 if
+   the parts odd in gamma2 or gamma3 vanish there (exact), 0 if not. */
+static int on_orbit_sq(fmpq_poly_t n, const fmpq_mpoly_t p,
+                       const orb_cert_t c, const orb_derived_t d)
+{
+    fmpq_mpoly_struct q[4];
+    fmpq_poly_t t;
+    int k, even = 1;
+    fmpq_poly_init(t);
+    for (k = 0; k < 4; k++)
+        fmpq_mpoly_init(q + k, d->full_ctx);
+    orb_reduce_orbit_sq(q, p, d->g, d->full_ctx);
+    orb_cert_univ(n, q + 0, c, d);
+    for (k = 1; k < 4; k++)
+    {
+        orb_cert_univ(t, q + k, c, d);
+        even = even && fmpq_poly_is_zero(t);
+    }
+    for (k = 0; k < 4; k++)
+        fmpq_mpoly_clear(q + k, d->full_ctx);
+    fmpq_poly_clear(t);
+    return even;
+}
+
+/* orb_cert_curve_speed on gamma3^2 = g: gamma2^2 = r = 1 - x^2 - g and
+   G = (W/W_den) r rho_scale rho_den/lambda1, each part even in gamma2
+   and gamma3 (rho_den = gamma3^2 becomes g). */
+static const char * speed_sq(fmpq_poly_t num, fmpq_poly_t den,
+                             const orb_cert_t c, const orb_derived_t d)
+{
+    const fmpq_mpoly_struct * part[4] = { d->W, d->W_den, d->lambda1,
+                                          d->rho_den };
+    const char * what[4] = { "2D(U + h)", "the denominator of 2D(U + h)",
+                             "rho", "the denominator of rho" };
+    fmpq_poly_t r, u[4];
+    const char * bad = NULL;
+    slong k;
+    fmpq_poly_init(r);
+    orb_cert_univ(r, d->g, c, d);
+    fmpq_poly_neg(r, r);
+    {
+        fmpq_poly_t one;
+        fmpq_poly_init(one);
+        fmpq_poly_set_si(one, 1);
+        fmpq_poly_set_coeff_si(one, 2, -1);
+        fmpq_poly_add(r, r, one);           /* r = 1 - x^2 - g */
+        fmpq_poly_clear(one);
+    }
+    for (k = 0; k < 4; k++)
+    {
+        fmpq_poly_init(u[k]);
+        if (!on_orbit_sq(u[k], part[k], c, d) && bad == NULL)
+            bad = what[k];
+    }
+    fmpq_poly_mul(num, u[0], r);
+    fmpq_poly_mul(num, num, u[3]);
+    fmpq_poly_scalar_mul_fmpq(num, num, d->rho_scale);
+    fmpq_poly_mul(den, u[1], u[2]);
+    for (k = 0; k < 4; k++)
+        fmpq_poly_clear(u[k]);
+    fmpq_poly_clear(r);
+    return bad;
+}
+
 /* Sets num, den with gamma1dot^2 = num/den on the orbit at the point
    (certify.h). */
 const char * orb_cert_curve_speed(fmpq_poly_t num, fmpq_poly_t den,
@@ -124,6 +190,19 @@ const char * orb_cert_curve_speed(fmpq_poly_t num, fmpq_poly_t den,
     slong J[4], k;
     const char * bad = NULL;
     fmpq_t v;
+    if (d->square)
+    {
+        bad = speed_sq(num, den, c, d);
+        fmpq_init(v);
+        fmpq_poly_evaluate_fmpq(v, den, c->curve_q);
+        if (fmpq_sgn(v) < 0)
+        {
+            fmpq_poly_neg(num, num);
+            fmpq_poly_neg(den, den);
+        }
+        fmpq_clear(v);
+        return bad;
+    }
     fmpq_poly_init(N);
     fmpq_poly_init(M);
     fmpq_poly_init(R);
@@ -293,6 +372,31 @@ static void proven_reason(orb_cert_stmt_struct * st, const fmpq_poly_t num,
              (int) prec, (int) arb_rel_accuracy_bits(T));
 }
 
+/* Returns 1 if P = gamma3^2 divides num exactly at the point: then num
+   != 0 on (a, b) keeps P > 0 there (P > 0 at statement 4's gamma1), and
+   the motion passes from gamma3 > 0 to gamma3 < 0 only at a turning
+   point of gamma1. */
+static int sheet_turns(const fmpq_poly_t num, const orb_cert_t c,
+                       const orb_derived_t d)
+{
+    fmpq_poly_t P, q, r;
+    int ok;
+    fmpq_poly_init(P);
+    fmpq_poly_init(q);
+    fmpq_poly_init(r);
+    orb_cert_univ(P, d->g, c, d);
+    ok = !fmpq_poly_is_zero(P);
+    if (ok)
+    {
+        fmpq_poly_divrem(q, r, num, P);
+        ok = fmpq_poly_is_zero(r);
+    }
+    fmpq_poly_clear(P);
+    fmpq_poly_clear(q);
+    fmpq_poly_clear(r);
+    return ok;
+}
+
 /* Statement 5 on a curve: "proven" only with the ball T containing the
    period of gamma1(t) (certify.h). */
 void orb_cert_curve_period(orb_cert_t c, const orb_derived_t d)
@@ -307,14 +411,6 @@ void orb_cert_curve_period(orb_cert_t c, const orb_derived_t d)
     int r = 1, ok;
 
     st->status = ORB_CERT_NOTPROVEN;
-    if (d->square)
-    {
-        snprintf(st->reason, sizeof(st->reason), "not proven: the period"
-                 " is computed for gamma3 = g(gamma1) (a polynomial or a"
-                 " quotient), not for gamma3^2 = P, where gamma3 = +-sqrt(P)"
-                 " and a motion may pass from one sheet to the other");
-        return;
-    }
     if (!c->motion)
     {
         snprintf(st->reason, sizeof(st->reason), "not proven: no real"
@@ -330,8 +426,16 @@ void orb_cert_curve_period(orb_cert_t c, const orb_derived_t d)
     if (odd != NULL)
     {
         snprintf(st->reason, sizeof(st->reason), "not proven:"
-                 " gamma1dot^2 depends on the sign of gamma2 (the odd part of"
-                 " %s does not vanish at the point)", odd);
+                 " gamma1dot^2 depends on the sign of gamma2%s (the odd part"
+                 " of %s does not vanish at the point)", d->square
+                 ? " or gamma3" : "", odd);
+        goto done;
+    }
+    if (d->square && !sheet_turns(num, c, d))
+    {
+        snprintf(st->reason, sizeof(st->reason), "not proven: gamma3^2 ="
+                 " P does not divide the numerator of gamma1dot^2 exactly,"
+                 " so P might vanish between its roots");
         goto done;
     }
     {

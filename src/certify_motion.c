@@ -14,10 +14,10 @@
 void orb_cert_univ(fmpq_poly_t r, const fmpq_mpoly_t p, const orb_cert_t c,
                    const orb_derived_t d)
 {
-    slong nu = c->nvars, i;
-    fmpq_poly_struct * v = malloc(sizeof(fmpq_poly_struct) * (nu + 2));
-    fmpq_poly_struct ** pv = malloc(sizeof(fmpq_poly_struct *) * (nu + 2));
-    for (i = 0; i < nu + 2; i++)
+    slong nu = c->nvars, nf = fmpq_mpoly_ctx_nvars(d->full_ctx), i;
+    fmpq_poly_struct * v = malloc(sizeof(fmpq_poly_struct) * nf);
+    fmpq_poly_struct ** pv = malloc(sizeof(fmpq_poly_struct *) * nf);
+    for (i = 0; i < nf; i++)
     {
         fmpq_poly_init(v + i);
         pv[i] = v + i;
@@ -26,7 +26,7 @@ void orb_cert_univ(fmpq_poly_t r, const fmpq_mpoly_t p, const orb_cert_t c,
     }
     fmpq_poly_set_coeff_si(v + nu, 1, 1);
     fmpq_mpoly_compose_fmpq_poly(r, p, pv, d->full_ctx);
-    for (i = 0; i < nu + 2; i++)
+    for (i = 0; i < nf; i++)
         fmpq_poly_clear(v + i);
     free(v);
     free(pv);

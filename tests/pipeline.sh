@@ -369,14 +369,15 @@ if awk 'NR == 1 { d = $4 - (0.25 + $2 / 5); if (d < 0) d = -d }
     pass "the emitted plane state keeps gamma3 = 1/4 + gamma1/5"
 else fail "the emitted plane state"
     head -n 2 "$tmp/out" | sed 's/^/    /'; fi
-# a refusal: gamma3^2 = P (statement 5 not proven there)
+# a refusal: gamma3^2 = P (statement 5 proven there, no closed form)
 "$tool" certify --model data/models/heavy-gyrostat.model \
     --fix A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0 \
     --ansatz 'gamma3^2 = a0 + a1*gamma1' --branch c09f51a529d7fb2b \
     --set s1=1,a1=-1/2 --digits 30 -o "$tmp/sq.json" >/dev/null 2>&1
 expect_status 1 "emit refuses a certificate on gamma3^2 = P" \
     "$tool" emit "$tmp/sq.json" -o "$tmp/sq.c"
-expect_text "not for gamma3^2 = P" "emit: the refusal says why"
+expect_text "gamma3 = +-sqrt(P) is not a polynomial in gamma1" \
+    "emit: the refusal says why"
 expect_no_file "$tmp/sq.c" "emit refusal leaves no file"
 if ls "$tmp"/sq.c.tmp.* > /dev/null 2>&1; then
     fail "the refused emit left its temporary file"

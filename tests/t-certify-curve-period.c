@@ -28,7 +28,12 @@
       against a trapezoidal rule in double (within 1e-11); and the cases
       it leaves to the quadrature (a denominator with a root, degree 6, a
       repeated root: 0) or refuses (G(q) < 0: -1).
-    - Refusals, with their reasons: gamma3^2 = P; gamma1dot^2 odd in
+    - The Bobylev-Steklov orbit gamma3^2 = a1*gamma1 (heavy body, A = 2,
+      B = 3/2, C = 1, s1 = 1, a1 = -1/2): T against the return time in (1)
+      from statement 4's state with gamma3 > 0, whose motion turns at
+      gamma2 = 0 below and at gamma3 = 0 above, where it passes to
+      gamma3 < 0 (b = 0 checked); the certificate goes through recheck.
+    - Refusals, with their reasons: gamma1dot^2 odd in
       gamma2 (s2 != 0); no motion (a free value moved off the branch).
 */
 #include <math.h>
@@ -246,6 +251,7 @@ static double return_time(const cert_run_struct * r, double T)
     TEST_ASSERT(orb_orbit_coeffs_at(gc, gq, &cv, r->d, r->c->point) == 0,
                 "g at the point");
     t = test_orbit_return_time(sys, &cv, fmpq_get_d(r->c->curve_q),
+                               r->d->square,
                                fmpq_get_d(m2->value + ORB_P_F),
                                fmpq_get_d(m2->value + ORB_P_H), T);
     TEST_ASSERT(t > 0, "gamma1 does not come back");
@@ -311,6 +317,21 @@ int main(void)
     against_ode(&r, path);
     TEST_ASSERT(independent(&r) == 3, "the great circle: G not cubic");
     moved_T_fails(&r, path);
+    test_cert_release(&r);
+
+    /* the Bobylev-Steklov orbit gamma3^2 = a1 gamma1 (a0 = 0): one
+       turning point is gamma3 = 0, where the motion passes from gamma3 >
+       0 to gamma3 < 0, the other gamma2 = 0 */
+    certify(&r, heavy, "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0",
+            "gamma3^2 = a0 + a1*gamma1", "c09f51a529d7fb2b", "s1=1,a1=-1/2",
+            NULL);
+    against_ode(&r, path);
+    TEST_ASSERT(arb_contains_zero(orb_cert_find_ball(r.c, 4, "b, the turning"
+                                                  " point above statement"
+                                                  " 4's gamma1")),
+                "Bobylev-Steklov: the upper turning point is not gamma3 = 0"
+                " (gamma1 = 0)");
+    TEST_ASSERT(independent(&r) == 3, "Bobylev-Steklov: G not cubic");
     test_cert_release(&r);
 
     /* the plane of the heavy gyrostat, G quadratic */
@@ -398,9 +419,6 @@ int main(void)
     }
 
     /* refusals */
-    refused(heavy, "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0",
-            "gamma3^2 = a0 + a1*gamma1", "c09f51a529d7fb2b", "s1=1,a1=-1/2",
-            NULL, "not for gamma3^2 = P");
     refused(heavy, "A=1,B=1,C=17/10", "gamma3 = c0 + c1*gamma1",
             "fb1a962589a1d3a7", "s1=1/3,s2=1/5,k3=1/7,h=2", NULL,
             "depends on the sign of gamma2");

@@ -14,9 +14,11 @@
       statement 4 is not proven (the orbit need not be invariant there).
     - The rational gamma3 = c0/(1 + d*gamma1) (branch with d = 0) and the
       square gamma3^2 = a0 + a1*gamma1 (Bobylev-Steklov, a0 = 0): a
-      motion proven; statements 5 (T against (1) as for the plane) and 6
-      proven for the quotient and not proven for the square (the period
-      and the direct route are for gamma3 = g(gamma1)).
+      motion proven; statement 5 proven for both (T against (1) for the
+      quotient as for the plane; for the square in
+      t-certify-curve-period), statement 6 proven for the quotient and
+      not proven for the square (the direct route is for gamma3 =
+      g(gamma1)).
 */
 #include <math.h>
 #include <stdio.h>
@@ -152,7 +154,7 @@ static void run(char * st, const char * fix, const char * ansatz,
             double T, t;
             TEST_ASSERT(Tb != NULL, "statement 5 proven without T");
             T = arf_get_d(arb_midref(Tb), ARF_RND_NEAR);
-            t = test_orbit_return_time(sys, &cv, g1, f, h, T);
+            t = test_orbit_return_time(sys, &cv, g1, 0, f, h, T);
             printf("t-certify-curve: T = %.16f (radius %.1e), return time"
                    " of gamma1 to %g in (1) %.16f, difference %.1e\n", T,
                    mag_get_d(arb_radref(Tb)), g1, t, fabs(t - T));
@@ -202,7 +204,7 @@ int main(void)
 
     run(st, "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0",
         "gamma3^2 = a0 + a1*gamma1", "s1=1,a1=-1/2", NULL, NULL, NULL, NULL);
-    TEST_ASSERT(strcmp(st, "000022") == 0, "square: statuses %s", st);
+    TEST_ASSERT(strcmp(st, "000002") == 0, "square: statuses %s", st);
     printf("t-certify-curve: all checks pass\n");
     return 0;
 }

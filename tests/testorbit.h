@@ -44,21 +44,22 @@ static inline double test_orbit_drift(const vfy_system_t sys,
 }
 
 /* The time (1) takes from the state on the orbit c at gamma1 = q (gamma2
-   > 0, gamma1dot > 0, constants f and h) for gamma1 to come back to q
-   moving upwards: sampled on 4000 steps over [0, 1.5 T] (T an estimate
-   of the period), then three Newton steps on gamma1(t) = q.  Returns -1
-   if there is no state, the integration fails or gamma1 does not come
-   back. */
+   > 0, gamma1dot > 0, constants f and h; gamma3 = +sqrt(g) when sq, the
+   orbit gamma3^2 = g) for gamma1 to come back to q moving upwards:
+   sampled on 4000 steps over [0, 1.5 T] (T an estimate of the period),
+   then three Newton steps on gamma1(t) = q.  Returns -1 if there is no
+   state, the integration fails or gamma1 does not come back. */
 static inline double test_orbit_return_time(const vfy_system_t sys,
                                             const orb_curve_struct * c,
-                                            double q, double f, double h,
-                                            double T)
+                                            double q, int sq, double f,
+                                            double h, double T)
 {
     enum { NS = 4000 };
     double y0[6], y[6], dy[6], t = -1.0, prev, g, * ts, * ys;
     vfy_stats_t stats;
     int i, it;
-    if (orb_orbit_state(y0, sys, c, q, 1, 1, f, h))
+    if (sq ? orb_orbit_state_sq(y0, sys, c, q, 1, 1, 1, f, h)
+           : orb_orbit_state(y0, sys, c, q, 1, 1, f, h))
         return -1.0;
     ts = malloc(sizeof(double) * NS);
     ys = malloc(sizeof(double) * 6 * NS);
