@@ -9,7 +9,7 @@
       choice of the signs of gamma2 (and gamma3), by Arb balls;
     5 the period of gamma1(t) for that motion (certify_curve_period.c);
     6 the direct route from (1) (verify/direct_circle.c), which does not
-      use (5), vanishes exactly at the point (gamma3 = g(gamma1) only).
+      use (5), vanishes exactly at the point.
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
@@ -191,13 +191,6 @@ static void curve_direct(orb_cert_t c, const orb_model_t m,
     fmpq_t v;
 
     st->status = ORB_CERT_NOTPROVEN;
-    if (d->square)
-    {
-        snprintf(st->reason, sizeof(st->reason), "not proven: the direct"
-                 " route from (1) is implemented for gamma3 = g(gamma1),"
-                 " not for gamma3^2 = P");
-        return;
-    }
     orb_ansatz_init(a);
     orb_model_init(tmp);
     if (orb_ansatz_parse_poly(a, c->in.ansatz ? c->in.ansatz : "gamma3 = c",
@@ -213,7 +206,8 @@ static void curve_direct(orb_cert_t c, const orb_model_t m,
     kn = malloc(sizeof(char *) * (ORB_NPARAMS_MAX + a->nconst + 1));
     kv = malloc(sizeof(fmpq) * (ORB_NPARAMS_MAX + a->nconst + 1));
     nk = orb_ansatz_known_list(kn, kv, m, a);
-    if (vfy_direct_orbit(D, d->sys->nvars,
+    if ((d->square ? vfy_direct_orbit_sq : vfy_direct_orbit)(D,
+                         d->sys->nvars,
                          (const char * const *) d->sys->names, m->V,
                          (const char * const *) m->l, a->rhs, nk, kn, kv,
                          msg, sizeof(msg)))

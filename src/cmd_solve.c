@@ -345,9 +345,6 @@ int orb_cmd_solve(int argc, char ** argv)
         orb_model_clear(m);
         return 2;
     }
-    /* the direct route from (1) is derived for gamma3 = g(gamma1) */
-    if (a->square)
-        use_direct = 0;
     if (normalise)
     {
         if (!m->known[ORB_P_A] || !m->known[ORB_P_B]
@@ -388,7 +385,8 @@ int orb_cmd_solve(int argc, char ** argv)
         slong nk = orb_ansatz_known_list(kn, kv, m, a);
         char msg[256];
         int fail;
-        fail = vfy_direct_orbit(D, d->sys->nvars,
+        fail = (a->square ? vfy_direct_orbit_sq : vfy_direct_orbit)(D,
+                                d->sys->nvars,
                                 (const char * const *) d->sys->names, m->V,
                                 (const char * const *) m->l, a->rhs, nk, kn,
                                 kv, msg, sizeof(msg));
@@ -420,9 +418,6 @@ int orb_cmd_solve(int argc, char ** argv)
                t1 - t0, t2 - t1);
     if (!json && d->note != NULL)
         printf("  %s\n\n", d->note);
-    if (!json && a->square)
-        printf("  the direct route from (1) is derived for gamma3 ="
-               " g(gamma1): not applied to gamma3^2 = %s\n\n", a->rhs);
     if (!json && normalise)
         printf("  modulo the turn about the axis of symmetry (A = B):"
                " normalised by K23 = 0;\n  a member with (K13, K23) is"

@@ -151,6 +151,8 @@ expect_text "complete: 2 branches" "gamma3^2 affine, A = 2C: two branches"
 expect_text "keeps |gamma3^2 - g(gamma1)| <=" "gamma3^2 affine: a genuine motion, both signs of gamma3"
 expect_text "h = -1/2*s1*a1" "gamma3^2 affine: the Bobylev-Steklov member a0 = 0, f = 0"
 expect_text "a1 != 0" "gamma3^2 affine: P not constant (Res(P, P') = a1) recorded"
+expect_text "the direct route from (1): all its equations vanish (exact)" \
+    "gamma3^2 affine: the direct route from (1) agrees"
 "$tool" derive --ansatz 'gamma3^2 = c^2' --set A=1,B=1,C=17/10 | grep -v " ms" \
     | grep -v "is (c)^2" | sed 's/gamma3^2 = c^2,/gamma3 = c,/' >"$tmp/sq"
 "$tool" derive --ansatz 'gamma3 = c' --set A=1,B=1,C=17/10 | grep -v " ms" >"$tmp/circ"

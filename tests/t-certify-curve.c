@@ -14,11 +14,9 @@
       statement 4 is not proven (the orbit need not be invariant there).
     - The rational gamma3 = c0/(1 + d*gamma1) (branch with d = 0) and the
       square gamma3^2 = a0 + a1*gamma1 (Bobylev-Steklov, a0 = 0): a
-      motion proven; statement 5 proven for both (T against (1) for the
-      quotient as for the plane; for the square in
-      t-certify-curve-period), statement 6 proven for the quotient and
-      not proven for the square (the direct route is for gamma3 =
-      g(gamma1)).
+      motion proven, and statements 5 (T against (1) for the quotient as
+      for the plane; for the square in t-certify-curve-period) and 6;
+      for the square with s1 perturbed statement 6 is disproven.
 */
 #include <math.h>
 #include <stdio.h>
@@ -204,7 +202,12 @@ int main(void)
 
     run(st, "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0",
         "gamma3^2 = a0 + a1*gamma1", "s1=1,a1=-1/2", NULL, NULL, NULL, NULL);
-    TEST_ASSERT(strcmp(st, "000002") == 0, "square: statuses %s", st);
+    TEST_ASSERT(strcmp(st, "000000") == 0, "square: statuses %s", st);
+    run(st, "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0",
+        "gamma3^2 = a0 + a1*gamma1", "s1=1,a1=-1/2", "s1=1/1000", NULL, NULL,
+        NULL);
+    TEST_ASSERT(st[1] == '1' && st[5] == '1', "square perturbed: statuses"
+                " %s", st);
     printf("t-certify-curve: all checks pass\n");
     return 0;
 }

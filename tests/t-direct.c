@@ -1,10 +1,16 @@
 /*
-    t-direct.c: the two routes to the conditions of gamma3 = c agree.
+    t-direct.c: the two routes to the conditions of an ansatz agree.
     Route 1 (src/derive_circle.c) goes through the orbital equation (5);
     route 2 (verify/direct_circle.c) uses (1), (9) and the integrals only.
     For models where only f and h are unknown, each system has a single
     solution (f, h) (whether the motion is real is checked elsewhere): the
     two must be equal, and every equation of either system vanish there.
+    For gamma3 = c0 + c1*gamma1 (heavy gyrostat, A = B = 1 with C = 17/10
+    and C = 1; fluid model, A = B = 1, C = 17/10) and gamma3^2 = a0 +
+    a1*gamma1 (the Bobylev-Steklov body A = 2, B = 3/2, C = 1 and the
+    heavy A = B = 1, C = 17/10), with every other parameter unknown: each
+    branch through (5) solves the direct system, and each branch of the
+    direct system solves (5) or is a degenerate orbit that (5) excludes.
 */
 #include <string.h>
 #include "derive.h"
@@ -138,15 +144,52 @@ static slong nonzero_at(const orb_polysys_t D, const fmpq * vals)
     return n;
 }
 
-/* gamma3 = c0 + c1*gamma1 on the model file (set): every branch of the
-   system through (5) makes every equation of the direct route vanish
+/* The converse: solves the direct system D itself; every branch of it
+   either solves the system S through (5) (exactly, on the whole branch)
+   or lies where a non-degeneracy condition of S vanishes identically (a
+   degenerate orbit, 1 + c1^2 - c0^2 = 0 or P constant), and some branch
+   solves S. */
+static void converse(const orb_polysys_t D, const orb_polysys_t S,
+                     const char * ansatz, const char * set)
+{
+    orb_solve_result_t r;
+    slong j, q, nsolve = 0, nexcl = 0;
+    orb_solve_result_init(r, D);
+    TEST_ASSERT(orb_solve(r, D, NULL) == ORB_SOLVE_COMPLETE,
+                "%s %s: the direct system not solved", ansatz, set);
+    for (j = 0; j < r->len; j++)
+    {
+        slong ex = -1;
+        if (orb_branch_check(r->b + j, S->eqs, S->neqs, S->ctx))
+        {
+            nsolve++;
+            continue;
+        }
+        for (q = 0; q < S->nnonzero && ex < 0; q++)
+            if (orb_branch_check(r->b + j, S->nonzero + q, 1, S->ctx))
+                ex = q;
+        TEST_ASSERT(ex >= 0, "%s %s: branch %s of the direct route solves"
+                    " neither (5) nor a degenerate case", ansatz, set,
+                    r->b[j].id);
+        nexcl++;
+    }
+    TEST_ASSERT(nsolve > 0, "%s %s: no direct branch solves (5)", ansatz,
+                set);
+    printf("t-direct: %s, %s: the direct system solved (%ld steps): %ld"
+           " branches solve (5), %ld are degenerate orbits\n", ansatz, set,
+           (long) r->steps, (long) nsolve, (long) nexcl);
+    orb_solve_result_clear(r);
+}
+
+/* The ansatz (gamma3 = c0 + c1*gamma1, or gamma3^2 = a0 + a1*gamma1
+   through vfy_direct_orbit_sq) on the model file (set): every branch of
+   the system through (5) makes every equation of the direct route vanish
    (exactly, on the whole branch); at rational points of the branches
    without triangular relations the direct equations vanish, and with h
-   moved by 1/1000 some do not (the check is not empty).  Solving the
-   direct system itself is much slower than solving (5) (it did not
-   finish in 10 minutes for the heavy gyrostat with A = B = 1, C = 17/10),
-   so the converse is not run. */
-static void plane(const char * file, const char * set, orb_rand_t rs)
+   moved by 1/1000 some do not (the check is not empty); and the
+   converse (converse above). */
+static void plane(const char * file, const char * set, const char * ansatz,
+                  orb_rand_t rs)
 {
     orb_model_t m;
     orb_ansatz_t a;
@@ -163,11 +206,12 @@ static void plane(const char * file, const char * set, orb_rand_t rs)
     orb_ansatz_init(a);
     TEST_ASSERT(orb_model_read_file(m, file, err) == 0, "%s", err->msg);
     TEST_ASSERT(orb_model_set_list(m, set, err) == 0, "%s", err->msg);
-    TEST_ASSERT(orb_ansatz_parse_poly(a, "gamma3 = c0 + c1*gamma1", err) == 0
+    TEST_ASSERT(orb_ansatz_parse_poly(a, ansatz, err) == 0
                 && orb_ansatz_bind(a, m, err) == 0, "%s", err->msg);
     TEST_ASSERT(orb_derive(d, m, a, 0, err) == 0, "%s", err->msg);
     nk = orb_model_known_list(kn, kv, m);
-    TEST_ASSERT(vfy_direct_orbit(D, d->sys->nvars,
+    TEST_ASSERT((a->square ? vfy_direct_orbit_sq : vfy_direct_orbit)(D,
+                                 d->sys->nvars,
                                  (const char * const *) d->sys->names, m->V,
                                  (const char * const *) m->l, a->rhs, nk, kn,
                                  kv, msg, sizeof(msg)) == 0, "%s", msg);
@@ -199,9 +243,11 @@ static void plane(const char * file, const char * set, orb_rand_t rs)
             npts++;
         }
     }
-    printf("t-direct: gamma3 = c0 + c1*gamma1, %s %s: %ld equations through"
-           " (5), %ld direct; all %ld branches on the direct route, %ld"
-           " points checked and moved\n", m->name, set,
+    converse(D, d->sys, ansatz, set);
+    TEST_ASSERT(npts > 0, "%s %s: no point checked", ansatz, set);
+    printf("t-direct: %s, %s %s: %ld equations through (5), %ld direct; all"
+           " %ld branches on the direct route, %ld points checked and"
+           " moved\n", ansatz, m->name, set,
            (long) d->sys->neqs, (long) D->neqs, (long) r1->len, (long) npts);
     _fmpq_vec_clear(vals, D->nvars);
     orb_solve_result_clear(r1);
@@ -224,9 +270,16 @@ int main(void)
     {
         orb_rand_t rs;
         orb_rand_init(rs, test_seed("t-direct"));
-        plane("data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10", rs);
-        plane("data/models/heavy-gyrostat.model", "A=1,B=1,C=1", rs);
-        plane("data/models/fluid.model", "A=1,B=1,C=17/10", rs);
+        const char * d1 = "gamma3 = c0 + c1*gamma1";
+        plane("data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10", d1, rs);
+        plane("data/models/heavy-gyrostat.model", "A=1,B=1,C=1", d1, rs);
+        plane("data/models/fluid.model", "A=1,B=1,C=17/10", d1, rs);
+        /* the Bobylev-Steklov body, and a symmetric one */
+        plane("data/models/heavy-gyrostat.model",
+              "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0",
+              "gamma3^2 = a0 + a1*gamma1", rs);
+        plane("data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10",
+              "gamma3^2 = a0 + a1*gamma1", rs);
     }
     printf("t-direct: all checks pass\n");
     return 0;

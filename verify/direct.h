@@ -44,6 +44,17 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
                      const char * const * known, const fmpq * values,
                      char * msg, size_t msglen);
 
+/* vfy_direct_orbit for the orbit gamma3^2 = P(gamma1), P the text ptext:
+   gamma3 stays a variable with gamma3' = P'/(2 gamma3), and each Euler
+   equation is reduced modulo gamma3^2 = P and gamma2^2 = 1 - gamma1^2 -
+   P into its four parts (1, gamma2, gamma3, gamma2 gamma3), every
+   coefficient in gamma1 of each an equation. */
+int vfy_direct_orbit_sq(orb_polysys_t S, slong nu,
+                        const char * const * names, const char * V,
+                        const char * const * l, const char * ptext,
+                        slong nknown, const char * const * known,
+                        const fmpq * values, char * msg, size_t msglen);
+
 #ifdef __cplusplus
 }
 #endif

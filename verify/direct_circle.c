@@ -1,8 +1,9 @@
 /*
     direct_circle.c: the conditions for gamma3 = g(gamma1) (the circle
     gamma3 = c the case of a constant g) from (1) directly, as direct.h
-    describes.  It shares with the first route only the symbolic layer and
-    the reduction modulo the orbit; (5), U and lambda are not used.
+    describes, and for gamma3^2 = P(gamma1).  It shares with the first
+    route only the symbolic layer and the reduction modulo the orbit; (5),
+    U and lambda are not used.
 */
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,22 +13,27 @@
 
 static const char * const gname[3] = { "gamma1", "gamma2", "gamma3" };
 
-/* dX/dgamma1 along the orbit of X(gamma1, gamma2, v): dX/dgamma1 +
-   (dgamma2/dgamma1) dX/dgamma2 with dgamma2/dgamma1 = t2 (X not
-   consumed). */
-static sym_expr along(xb_t b, const sym_expr X, const sym_expr t2)
+/* dX/dgamma1 along the orbit of X(gamma1, gamma2, v), and gamma3 when
+   t3 is not NULL: dX/dgamma1 + t2 dX/dgamma2 (+ t3 dX/dgamma3) with t2 =
+   dgamma2/dgamma1 and t3 = dgamma3/dgamma1 (X not consumed). */
+static sym_expr along(xb_t b, const sym_expr X, const sym_expr t2,
+                      const sym_expr t3)
 {
-    return xb_add(b, xb_diff(b, xb_copy(b, X), "gamma1"),
-                  xb_mul(b, xb_copy(b, t2),
-                         xb_diff(b, xb_copy(b, X), "gamma2")));
+    sym_expr r = xb_add(b, xb_diff(b, xb_copy(b, X), "gamma1"),
+                        xb_mul(b, xb_copy(b, t2),
+                               xb_diff(b, xb_copy(b, X), "gamma2")));
+    if (t3 != NULL)
+        r = xb_add(b, r, xb_mul(b, xb_copy(b, t3),
+                                xb_diff(b, xb_copy(b, X), "gamma3")));
+    return r;
 }
 
-/* d/dt along the orbit of X(gamma1, gamma2, v): v dX/dgamma1 along the
-   orbit plus vdot dX/dv (X not consumed). */
+/* d/dt along the orbit of X: v dX/dgamma1 along the orbit plus vdot
+   dX/dv (X not consumed). */
 static sym_expr dt(xb_t b, const sym_expr X, const sym_expr vdot,
-                   const sym_expr t2)
+                   const sym_expr t2, const sym_expr t3)
 {
-    return xb_add(b, xb_mul(b, xb_sym(b, "v"), along(b, X, t2)),
+    return xb_add(b, xb_mul(b, xb_sym(b, "v"), along(b, X, t2, t3)),
                   xb_mul(b, xb_copy(b, vdot), xb_diff(b, xb_copy(b, X),
                                                        "v")));
 }
@@ -103,20 +109,44 @@ int vfy_direct_circle(orb_polysys_t S, slong nu, const char * const * names,
                             msg, msglen);
 }
 
-int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
-                     const char * V, const char * const * l,
-                     const char * gtext, slong nknown,
-                     const char * const * known, const fmpq * values,
-                     char * msg, size_t msglen)
+/* Appends the coefficients in gamma1 of the four parts of p (in fctx:
+   unknowns, gamma1, gamma2, gamma3) modulo gamma3^2 = P, gamma2^2 = 1 -
+   gamma1^2 - P, with origins "STEM00" ... "STEM11". */
+static void add_parts_sq(orb_polysys_t S, const fmpq_mpoly_t p,
+                         const fmpq_mpoly_t P, const fmpq_mpoly_ctx_t fctx,
+                         const char * stem)
+{
+    static const char * const suffix[4] = { "00", "10", "01", "11" };
+    fmpq_mpoly_struct q[4];
+    char origin[48];
+    int k;
+    for (k = 0; k < 4; k++)
+        fmpq_mpoly_init(q + k, fctx);
+    orb_reduce_orbit_sq(q, p, P, fctx);
+    for (k = 0; k < 4; k++)
+    {
+        snprintf(origin, sizeof(origin), "%s%s", stem, suffix[k]);
+        orb_polysys_add_coeffs(S, q + k, fctx, -1, origin);
+        fmpq_mpoly_clear(q + k, fctx);
+    }
+}
+
+/* The direct route on gamma3 = g (square = 0) or gamma3^2 = g (square =
+   1, gamma3 then a variable of the fractions, reduced at the end). */
+static int direct(orb_polysys_t S, slong nu, const char * const * names,
+                  const char * V, const char * const * l, const char * gtext,
+                  int square, slong nknown, const char * const * known,
+                  const fmpq * values, char * msg, size_t msglen)
 {
     xb_t b;
     sym_expr * kv = malloc(sizeof(sym_expr) * (nknown + 1));
     sym_expr * kx = malloc(sizeof(sym_expr) * (nknown + 1));
-    sym_expr * fv = malloc(sizeof(sym_expr) * (nu + 3));
-    slong * map = malloc(sizeof(slong) * (nu + 3));
+    sym_expr * fv = malloc(sizeof(sym_expr) * (nu + 4));
+    slong * map = malloc(sizeof(slong) * (nu + 4));
+    slong nf = nu + 2 + (square != 0);  /* unknowns, gamma1, gamma2(, 3) */
     sym_expr Vx, lx[3], gV[3], Lm[3][3], g[3], I[3], w[3], M[3], t1[3],
              t2[3], t3[3], t4[3], T[3], N[3], cx, gpx, g3, D, psid, En, G,
-             vdot;
+             vdot, Px = NULL;
     fmpq_mpoly_ctx_t fctx, vctx;
     fmpq_mpoly_t p, Gn, Gd, gp, gd;
     fmpq_mpoly_struct r[3];
@@ -134,10 +164,17 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
         if (sym_set_fmpq(kx + i, values + i) != SYM_OK)
             b->status = SYM_ERR_OTHER;
     }
-    /* the orbit gamma3 = g(gamma1), g' = dg/dgamma1 */
+    /* the orbit gamma3 = g(gamma1), g' = dg/dgamma1; on gamma3^2 = g,
+       gamma3 stays a symbol and gamma3' = g'/(2 gamma3) */
+    g3 = xb_sym(b, "gamma3");
     cx = xb_subs(b, xb_parse(b, "%s", gtext), nknown, kv, kx);
     gpx = xb_diff(b, xb_copy(b, cx), "gamma1");
-    g3 = xb_sym(b, "gamma3");
+    if (square)
+    {
+        Px = cx;
+        cx = xb_copy(b, g3);
+        gpx = xb_div(b, gpx, xb_mul(b, xb_parse(b, "2"), xb_copy(b, g3)));
+    }
     /* the model in R^3, then on the circle */
     Vx = xb_subs(b, xb_parse(b, "%s", V), nknown, kv, kx);
     for (i = 0; i < 3; i++)
@@ -197,14 +234,17 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
         fv[i] = xb_sym(b, names[i]);
     fv[nu] = xb_sym(b, "gamma1");
     fv[nu + 1] = xb_sym(b, "gamma2");
-    fv[nu + 2] = xb_sym(b, "v");
-    fmpq_mpoly_ctx_init(fctx, nu + 2, ORD_LEX);
-    fmpq_mpoly_ctx_init(vctx, nu + 3, ORD_LEX);
+    if (square)
+        fv[nu + 2] = xb_sym(b, "gamma3");
+    fv[nf] = xb_sym(b, "v");
+    fmpq_mpoly_ctx_init(fctx, nf, ORD_LEX);
+    fmpq_mpoly_ctx_init(vctx, nf + 1, ORD_LEX);
     fmpq_mpoly_init(p, fctx);
     fmpq_mpoly_init(gp, fctx);
     fmpq_mpoly_init(gd, fctx);
     if (b->status == SYM_OK
-        && sym_get_fmpq_mpoly_frac(gp, gd, cx, fv, nu + 2, fctx) != SYM_OK)
+        && sym_get_fmpq_mpoly_frac(gp, gd, square ? Px : cx, fv, nf, fctx)
+           != SYM_OK)
     {
         snprintf(msg, msglen, "the orbit: %s", sym_last_error());
         bad = 1;
@@ -213,9 +253,9 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
     fmpq_mpoly_init(Gd, vctx);
     for (i = 0; i < 3; i++)
         fmpq_mpoly_init(r + i, vctx);
-    for (i = 0; i < nu + 2; i++)
+    for (i = 0; i < nf; i++)
         map[i] = i;
-    map[nu + 2] = -1;           /* v does not occur */
+    map[nf] = -1;               /* v does not occur */
     G = NULL;
     if (b->status == SYM_OK && !bad)
     {
@@ -239,7 +279,8 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
         }
     }
     sym_free(En);
-    vdot = xb_mul(b, xb_parse(b, "1/2"), along(b, G, T[1]));
+    vdot = xb_mul(b, xb_parse(b, "1/2"), along(b, G, T[1],
+                                               square ? gpx : NULL));
     /* the Euler equations: I omega' = (I omega + l) x omega
        - L (gamma x omega) + (L^T omega) x gamma + gamma x grad V */
     for (i = 0; i < 3; i++)
@@ -266,7 +307,8 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
     for (i = 0; i < 3 && !bad; i++)
     {
         sym_expr res = xb_sub(b, xb_mul(b, xb_copy(b, I[i]),
-                                        dt(b, w[i], vdot, T[1])),
+                                        dt(b, w[i], vdot, T[1],
+                                           square ? gpx : NULL)),
             xb_add(b, xb_add(b, xb_sub(b, xb_copy(b, t1[i]),
                    xb_copy(b, t3[i])), xb_copy(b, t2[i])),
                    xb_copy(b, t4[i])));
@@ -291,7 +333,10 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
             fmpq_mpoly_compose_fmpq_mpoly_gen(p, r + k, map, vctx, fctx);
             snprintf(what, sizeof(what), "E%ld%s/", i + 1,
                      k ? "odd" : "even");
-            orb_polysys_add_orbit_parts(S, NULL, p, gp, gd, fctx, what);
+            if (square)
+                add_parts_sq(S, p, gp, fctx, what);
+            else
+                orb_polysys_add_orbit_parts(S, NULL, p, gp, gd, fctx, what);
         }
     }
     if (b->status != SYM_OK && !bad)
@@ -308,7 +353,7 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
         fmpq_mpoly_clear(r + i, vctx);
     fmpq_mpoly_ctx_clear(fctx);
     fmpq_mpoly_ctx_clear(vctx);
-    for (i = 0; i < nu + 3; i++)
+    for (i = 0; i <= nf; i++)
         sym_free(fv[i]);
     for (i = 0; i < nknown; i++)
     {
@@ -321,9 +366,29 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
             sym_free(Lm[i][j]);
     free3(lx); free3(gV); free3(g); free3(I); free3(w); free3(M);
     free3(t1); free3(t2); free3(t3); free3(t4); free3(T); free3(N);
-    sym_free(cx); sym_free(gpx); sym_free(g3); sym_free(D); sym_free(psid); sym_free(G);
+    sym_free(cx); sym_free(gpx); sym_free(g3); sym_free(Px); sym_free(D); sym_free(psid); sym_free(G);
     sym_free(vdot); sym_free(Vx);
     if (bad)
         orb_polysys_clear(S);
     return bad;
+}
+
+int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
+                     const char * V, const char * const * l,
+                     const char * gtext, slong nknown,
+                     const char * const * known, const fmpq * values,
+                     char * msg, size_t msglen)
+{
+    return direct(S, nu, names, V, l, gtext, 0, nknown, known, values, msg,
+                  msglen);
+}
+
+int vfy_direct_orbit_sq(orb_polysys_t S, slong nu,
+                        const char * const * names, const char * V,
+                        const char * const * l, const char * ptext,
+                        slong nknown, const char * const * known,
+                        const fmpq * values, char * msg, size_t msglen)
+{
+    return direct(S, nu, names, V, l, ptext, 1, nknown, known, values, msg,
+                  msglen);
 }
