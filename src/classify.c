@@ -228,6 +228,9 @@ static void classify(orb_class_t cl, const orb_branch_t b,
                 : orb_classify_plane(cl->reason, sizeof(cl->reason), b, d);
         if (k < 0 && b->tri->len == 0)
             k = orb_classify_curve(cl->reason, sizeof(cl->reason), b, d);
+        if (k < 0 && b->tri->len > 0)
+            k = orb_classify_tri_curve(cl->reason, sizeof(cl->reason), b,
+                                       d);
         if (k < 0)
             k = orb_classify_tangent(cl->reason, sizeof(cl->reason), b, d);
         if (k >= 0)

@@ -100,6 +100,15 @@ int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
    otherwise. */
 int orb_classify_curve(char * reason, size_t size, const orb_branch_t b,
                        const orb_derived_t d);
+/* On a branch with triangular relations, an orbit other than a circle
+   gamma3 = c (not gamma3^2 = g) whose gamma2^2 M^2 = R(gamma1) has, on
+   the whole branch, numbers as coefficients (each found at a point near
+   the branch and proven by exact reduction on it): ORB_CLASS_NOARC with
+   the reason when R <= 0 for every gamma1 (exact); on a plane c0 + c1
+   gamma1 also when 1 + c1^2 - c0^2 is a negative number on the whole
+   branch (shown so); else -1. */
+int orb_classify_tri_curve(char * reason, size_t size, const orb_branch_t b,
+                           const orb_derived_t d);
 /* For a branch b of d->sys (with or without triangular relations) on a
    curve gamma3 = g that is not a circle: returns ORB_CLASS_NOARC, with
    the reason written, if R = M^2 (1 - gamma1^2) - N^2 has degree 2 in

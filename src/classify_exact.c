@@ -4,7 +4,8 @@
     rational points to sample: a univariate triangular relation with no
     real root leaves no real member, and on a circle gamma3 = c one in c
     whose real roots all have |c| > 1 leaves no orbit on the sphere
-    (Sturm sequences over Z).  On a plane gamma3 = c0 + c1 gamma1 whose
+    (Sturm sequences over Z); so does one in an ansatz constant u of any
+    other orbit that is, on the whole branch, the circle gamma3 = u.  On a plane gamma3 = c0 + c1 gamma1 whose
     c0, c1 are numbers on the whole branch: 1 + c1^2 - c0^2 < 0 leaves no
     orbit (the plane misses the sphere), = 0 a single point.  On any
     other curve gamma3 = N/M (M = 1 for a polynomial) fixed on the branch:
@@ -85,6 +86,65 @@ static slong roots_in_unit_interval(const fmpz_poly_t z)
     return npos;
 }
 
+/* Sets c (in the unknowns of d->sys) to the coefficient of gamma1^k in p
+   (in d->full_ctx, free of gamma2 and gamma3). */
+static void gamma1_coeff(fmpq_mpoly_t c, const fmpq_mpoly_t p, slong k,
+                         const orb_derived_t d)
+{
+    slong nu = d->sys->nvars, nf = fmpq_mpoly_ctx_nvars(d->full_ctx), i;
+    slong * map = malloc(sizeof(slong) * nf);
+    ulong ek = (ulong) k;
+    fmpq_mpoly_t e;
+    for (i = 0; i < nf; i++)
+        map[i] = i < nu ? i : -1;
+    fmpq_mpoly_init(e, d->full_ctx);
+    fmpq_mpoly_get_coeff_vars_ui(e, p, &nu, &ek, 1, d->full_ctx);
+    fmpq_mpoly_compose_fmpq_mpoly_gen(c, e, map, d->full_ctx, d->sys->ctx);
+    fmpq_mpoly_clear(e, d->full_ctx);
+    free(map);
+}
+
+/* Returns 1 if the coefficients of gamma1^from, gamma1^(from + 1), ... in
+   p (in d->full_ctx) all vanish on b (exact), 0 if not shown. */
+static int coeffs_vanish(const fmpq_mpoly_t p, slong from,
+                         const orb_branch_t b, const orb_derived_t d)
+{
+    slong k, deg = fmpq_mpoly_degree_si(p, d->sys->nvars, d->full_ctx);
+    fmpq_mpoly_t c;
+    int ok = 1;
+    fmpq_mpoly_init(c, d->sys->ctx);
+    for (k = from; k <= deg && ok; k++)
+    {
+        gamma1_coeff(c, p, k, d);
+        ok = fmpq_mpoly_is_zero(c, d->sys->ctx)
+             || orb_branch_check(b, c, 1, d->sys->ctx);
+    }
+    fmpq_mpoly_clear(c, d->sys->ctx);
+    return ok;
+}
+
+/* Returns 1 if on b the orbit of d is the circle gamma3 = x (x an unknown
+   of d->sys): gamma3 = N/M (M = 1 for a polynomial) and every coefficient
+   in gamma1 of N - x M vanishes on b (exact); 0 if not shown, and for
+   gamma3^2 = g. */
+static int orbit_is_circle_of(const orb_branch_t b, const orb_derived_t d,
+                              slong x)
+{
+    fmpq_mpoly_t e, c;
+    int ok;
+    if (d->square)
+        return 0;
+    fmpq_mpoly_init(e, d->full_ctx);
+    fmpq_mpoly_init(c, d->full_ctx);
+    fmpq_mpoly_gen(c, x, d->full_ctx);
+    fmpq_mpoly_mul(c, c, d->g_den, d->full_ctx);
+    fmpq_mpoly_sub(e, d->g, c, d->full_ctx);        /* N - x M */
+    ok = coeffs_vanish(e, 0, b, d);
+    fmpq_mpoly_clear(e, d->full_ctx);
+    fmpq_mpoly_clear(c, d->full_ctx);
+    return ok;
+}
+
 int orb_classify_tri(char * reason, size_t size, const orb_branch_t b,
                      const orb_derived_t d)
 {
@@ -114,6 +174,15 @@ int orb_classify_tri(char * reason, size_t size, const orb_branch_t b,
             kind = ORB_CLASS_NOARC;
             snprintf(reason, size, "no orbit on the sphere: every real"
                      " root of %s = 0 has |c| > 1 (Sturm, exact)", s);
+        }
+        else if (!orb_derived_is_circle(d) && roots_in_unit_interval(z) == 0
+                 && orbit_is_circle_of(b, d, x))
+        {
+            kind = ORB_CLASS_NOARC;
+            snprintf(reason, size, "no orbit on the sphere: on the whole"
+                     " branch the orbit is the circle gamma3 = %s (exact),"
+                     " and every real root of %s = 0 has |%s| > 1 (Sturm,"
+                     " exact)", S->names[x], s, S->names[x]);
         }
         flint_free(s);
     }
@@ -321,15 +390,57 @@ int orb_classify_plane(char * reason, size_t size, const orb_branch_t b,
     return kind;
 }
 
+/* The verdict on R = gamma2^2 M^2 = M^2 (1 - gamma1^2) - N^2 when R is
+   one polynomial of Q[gamma1] on the whole branch (how that was shown is
+   said by how): ORB_CLASS_NOARC with the reason when R <= 0 everywhere
+   (leading coefficient < 0, no real root of odd multiplicity: Sturm,
+   exact), else -1. */
+static int r_verdict(char * reason, size_t size, const fmpq_poly_t R,
+                     int m_is_one, const char * how)
+{
+    fmpz_poly_t z;
+    fmpz_poly_factor_t fac;
+    slong k;
+    int kind = -1, odd_root = 0;
+    if (fmpq_poly_is_zero(R))
+        return -1;
+    fmpz_poly_init(z);
+    fmpz_poly_factor_init(fac);
+    fmpq_poly_get_numerator(z, R);
+    /* the leading coefficient of R is negative for real N, M != 0
+       (doc/ansatz.md); R <= 0 everywhere iff no real root has odd
+       multiplicity */
+    if (fmpz_sgn(fmpz_poly_lead(z)) < 0)
+    {
+        fmpz_poly_factor_squarefree(fac, z);
+        for (k = 0; k < fac->num; k++)
+            if (fac->exp[k] % 2 == 1
+                && fmpz_poly_num_real_roots(fac->p + k) > 0)
+                odd_root = 1;
+        if (!odd_root)
+        {
+            char * s = fmpq_poly_get_str_pretty(R, "gamma1");
+            kind = ORB_CLASS_NOARC;
+            snprintf(reason, size, "%s, and there gamma2^2%s = %s <= 0"
+                     " for every gamma1 (no real root of odd multiplicity:"
+                     " Sturm, exact): no arc on the sphere, at most"
+                     " isolated points (permanent rotations)", how,
+                     m_is_one ? "" : " M^2", s);
+            flint_free(s);
+        }
+    }
+    fmpz_poly_factor_clear(fac);
+    fmpz_poly_clear(z);
+    return kind;
+}
+
 int orb_classify_curve(char * reason, size_t size, const orb_branch_t b,
                        const orb_derived_t d)
 {
     slong n = d->g_deg + 1, k;
     fmpq * q;
     fmpq_poly_t N, M, R, t;
-    fmpz_poly_t z;
-    fmpz_poly_factor_t fac;
-    int kind = -1, odd_root = 0;
+    int kind = -1;
 
     if (d->square || b->tri->len > 0
             || (d->g_deg <= 1 && !orb_derived_rational(d)))
@@ -342,8 +453,6 @@ int orb_classify_curve(char * reason, size_t size, const orb_branch_t b,
     }
     fmpq_poly_init(N); fmpq_poly_init(M); fmpq_poly_init(R);
     fmpq_poly_init(t);
-    fmpz_poly_init(z);
-    fmpz_poly_factor_init(fac);
     for (k = 0; k < n; k++)
     {
         fmpq_poly_set_coeff_fmpq(N, k, q + k);
@@ -356,39 +465,140 @@ int orb_classify_curve(char * reason, size_t size, const orb_branch_t b,
     fmpq_poly_mul(R, R, t);
     fmpq_poly_mul(t, N, N);
     fmpq_poly_sub(R, R, t);
-    if (!fmpq_poly_is_zero(M) && !fmpq_poly_is_zero(R))
-    {
-        fmpq_poly_get_numerator(z, R);
-        /* the leading coefficient of R is negative for real N, M != 0
-           (doc/ansatz.md); R <= 0 everywhere iff no real root has odd
-           multiplicity */
-        if (fmpz_sgn(fmpz_poly_lead(z)) < 0)
-        {
-            fmpz_poly_factor_squarefree(fac, z);
-            for (k = 0; k < fac->num; k++)
-                if (fac->exp[k] % 2 == 1
-                    && fmpz_poly_num_real_roots(fac->p + k) > 0)
-                    odd_root = 1;
-            if (!odd_root)
-            {
-                char * s = fmpq_poly_get_str_pretty(R, "gamma1");
-                kind = ORB_CLASS_NOARC;
-                snprintf(reason, size, "the orbit is the same curve on the"
-                         " whole branch, and there gamma2^2%s = %s <= 0"
-                         " for every gamma1 (no real root of odd"
-                         " multiplicity: Sturm, exact): no arc on the"
-                         " sphere, at most isolated points (permanent"
-                         " rotations)", fmpq_poly_is_one(M) ? ""
-                         : " M^2", s);
-                flint_free(s);
-            }
-        }
-    }
-    fmpz_poly_factor_clear(fac);
-    fmpz_poly_clear(z);
+    if (!fmpq_poly_is_zero(M))
+        kind = r_verdict(reason, size, R, fmpq_poly_is_one(M),
+                         "the orbit is the same curve on the whole branch");
     fmpq_poly_clear(N); fmpq_poly_clear(M); fmpq_poly_clear(R);
     fmpq_poly_clear(t);
     _fmpq_vec_clear(q, 2 * n);
+    return kind;
+}
+
+/* Sets v to the number p is on the whole of b, found at the point vals
+   (exact, or rounded within about 2^-150 of b when rounded: then the
+   simplest rational within 2^-100 of p there) and proven by p - v
+   vanishing on b (exact); returns 1 then, 0 if not shown. */
+static int constant_on(fmpq_t v, const fmpq_mpoly_t p, const fmpq * vals,
+                       int rounded, const orb_branch_t b,
+                       const fmpq_mpoly_ctx_t ctx)
+{
+    slong nu = fmpq_mpoly_ctx_nvars(ctx), k;
+    fmpq ** ptr = malloc(sizeof(fmpq *) * (nu > 0 ? nu : 1));
+    fmpq_mpoly_t e;
+    fmpq_t w, lo, hi;
+    int ok;
+    for (k = 0; k < nu; k++)
+        ptr[k] = (fmpq *) vals + k;
+    fmpq_init(w);
+    fmpq_mpoly_evaluate_all_fmpq(w, p, ptr, ctx);
+    if (rounded)
+    {
+        fmpq_init(lo);
+        fmpq_init(hi);
+        fmpq_set_si(lo, 1, 1);
+        fmpq_div_2exp(lo, lo, 100);
+        fmpq_add(hi, w, lo);
+        fmpq_sub(lo, w, lo);
+        fmpq_simplest_between(v, lo, hi);
+        fmpq_clear(lo);
+        fmpq_clear(hi);
+    }
+    else
+        fmpq_set(v, w);
+    fmpq_mpoly_init(e, ctx);
+    fmpq_mpoly_sub_fmpq(e, p, v, ctx);
+    ok = orb_branch_check(b, e, 1, ctx);
+    fmpq_mpoly_clear(e, ctx);
+    fmpq_clear(w);
+    free(ptr);
+    return ok;
+}
+
+/* Returns 1 if the coefficients of gamma1^2, gamma1^3, ... in the
+   polynomial g of d vanish on b (exact): the orbit is a plane there. */
+static int plane_on(const orb_branch_t b, const orb_derived_t d)
+{
+    return coeffs_vanish(d->g, 2, b, d);
+}
+
+int orb_classify_tri_curve(char * reason, size_t size, const orb_branch_t b,
+                           const orb_derived_t d)
+{
+    const orb_polysys_struct * S = d->sys;
+    slong nu = S->nvars, k, deg, t;
+    fmpq * vals;
+    fmpq_mpoly_t R, e, c;
+    fmpq_poly_t Rq;
+    fmpq_t v;
+    orb_rand_t r;
+    int kind = -1, ok = 1, st = 1;
+
+    if (d->square || b->tri->len == 0 || orb_derived_is_circle(d))
+        return -1;
+    vals = _fmpq_vec_init(nu > 0 ? nu : 1);
+    fmpq_mpoly_init(R, d->full_ctx);
+    fmpq_mpoly_init(e, d->full_ctx);
+    fmpq_mpoly_init(c, S->ctx);
+    fmpq_poly_init(Rq);
+    fmpq_init(v);
+    /* R = M^2 (1 - gamma1^2) - N^2 */
+    fmpq_mpoly_gen(e, nu, d->full_ctx);
+    fmpq_mpoly_mul(e, e, e, d->full_ctx);
+    fmpq_mpoly_sub_si(e, e, 1, d->full_ctx);
+    fmpq_mpoly_neg(e, e, d->full_ctx);
+    fmpq_mpoly_mul(R, d->g_den, d->g_den, d->full_ctx);
+    fmpq_mpoly_mul(R, R, e, d->full_ctx);
+    fmpq_mpoly_mul(e, d->g, d->g, d->full_ctx);
+    fmpq_mpoly_sub(R, R, e, d->full_ctx);
+    /* a point of b: its own stream, the caller's sampling left as it was */
+    orb_rand_init(r, 1);
+    for (t = 0; t < 20 && st != 0 && st != 3; t++)
+        st = orb_branch_point_near(vals, b, (const char * const *) S->names,
+                                   S->ctx, r);
+    ok = (st == 0 || st == 3);
+    deg = fmpq_mpoly_degree_si(R, nu, d->full_ctx);
+    for (k = 0; k <= deg && ok; k++)
+    {
+        gamma1_coeff(c, R, k, d);
+        ok = constant_on(v, c, vals, st == 3, b, S->ctx);
+        fmpq_poly_set_coeff_fmpq(Rq, k, v);
+    }
+    if (ok)
+        kind = r_verdict(reason, size, Rq, fmpq_mpoly_is_one(d->g_den,
+                         d->full_ctx), "on the whole branch (its triangular"
+                         " relations) the coefficients of gamma2^2 M^2 in"
+                         " gamma1 are numbers (shown exactly)");
+    else if ((st == 0 || st == 3) && d->g_deg >= 1
+             && fmpq_mpoly_is_one(d->g_den, d->full_ctx)
+             && plane_on(b, d))
+    {
+        /* a plane c0 + c1 gamma1 misses the sphere iff 1 + c1^2 - c0^2 <
+           0 (the discriminant of R over 4) */
+        fmpq_mpoly_t c1;
+        fmpq_mpoly_init(c1, S->ctx);
+        gamma1_coeff(c, d->g, 0, d);
+        gamma1_coeff(c1, d->g, 1, d);
+        fmpq_mpoly_mul(c, c, c, S->ctx);
+        fmpq_mpoly_mul(c1, c1, c1, S->ctx);
+        fmpq_mpoly_sub(c, c1, c, S->ctx);
+        fmpq_mpoly_add_si(c, c, 1, S->ctx);         /* 1 + c1^2 - c0^2 */
+        if (constant_on(v, c, vals, st == 3, b, S->ctx) && fmpq_sgn(v) < 0)
+        {
+            char * sv = fmpq_get_str(NULL, 10, v);
+            kind = ORB_CLASS_NOARC;
+            snprintf(reason, size, "the plane misses the sphere on the"
+                     " whole branch: 1 + c1^2 - c0^2 = %s there (shown"
+                     " exactly on its triangular relations): no orbit", sv);
+            flint_free(sv);
+        }
+        fmpq_mpoly_clear(c1, S->ctx);
+    }
+    fmpq_clear(v);
+    fmpq_poly_clear(Rq);
+    fmpq_mpoly_clear(c, S->ctx);
+    fmpq_mpoly_clear(e, d->full_ctx);
+    fmpq_mpoly_clear(R, d->full_ctx);
+    _fmpq_vec_clear(vals, nu > 0 ? nu : 1);
     return kind;
 }
 
