@@ -1,6 +1,7 @@
 /* emit.c: what the double and MPFR emitters share (emit.h): Jacobi
-   functions in Arb through theta functions, the constants of the state,
-   the header comment and the whole-or-nothing write. */
+   functions in Arb through theta functions, the constants of the state
+   (on the circle, a plane gamma3 = c + c1 gamma1 or gamma3^2 = P), the
+   header comment and the whole-or-nothing write. */
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -136,18 +137,18 @@ void orb_emit_consts_init(orb_emit_consts_t k)
 {
     arb_init(k->g0); arb_init(k->E); arb_init(k->D0); arb_init(k->b1);
     arb_init(k->kap); arb_init(k->rho); arb_init(k->c); arb_init(k->c1);
-    arb_init(k->n0); arb_init(k->n1); arb_init(k->n2); arb_init(k->n11);
-    arb_init(k->n12); arb_init(k->nw); arb_init(k->nw1); arb_init(k->d0);
-    arb_init(k->d1); arb_init(k->d11);
+    arb_init(k->kap3); arb_init(k->n0); arb_init(k->n1); arb_init(k->n2);
+    arb_init(k->n11); arb_init(k->n12); arb_init(k->nw); arb_init(k->nw1);
+    arb_init(k->d0); arb_init(k->d1); arb_init(k->d11);
 }
 
 void orb_emit_consts_clear(orb_emit_consts_t k)
 {
     arb_clear(k->g0); arb_clear(k->E); arb_clear(k->D0); arb_clear(k->b1);
     arb_clear(k->kap); arb_clear(k->rho); arb_clear(k->c); arb_clear(k->c1);
-    arb_clear(k->n0); arb_clear(k->n1); arb_clear(k->n2); arb_clear(k->n11);
-    arb_clear(k->n12); arb_clear(k->nw); arb_clear(k->nw1); arb_clear(k->d0);
-    arb_clear(k->d1); arb_clear(k->d11);
+    arb_clear(k->kap3); arb_clear(k->n0); arb_clear(k->n1); arb_clear(k->n2);
+    arb_clear(k->n11); arb_clear(k->n12); arb_clear(k->nw); arb_clear(k->nw1);
+    arb_clear(k->d0); arb_clear(k->d1); arb_clear(k->d11);
 }
 
 /* r += w (a0 + a1 x + a2 y)(b0 + b1 x + b2 y) in the basis 1, x, x^2,
@@ -178,10 +179,12 @@ static void quad_addmul(fmpq * r, const fmpq * w, const fmpq * a,
 /* The coefficients of N and D of orb_emit_consts_t (exact, then balls):
    l.gamma = k.gamma + gamma.L gamma and D = A g1^2 + B g2^2 + C g3^2
    with g3 = c0 + c1 g1 and g2^2 = 1 - g1^2 - g3^2, f the cyclic
-   constant. */
+   constant; when sq is set, on gamma3^2 = P = c0 + c1 g1 instead: g3 = 0
+   in l.gamma (orb_emit_sq_check), C P in D, g2^2 = 1 - g1^2 - P, and the
+   terms of W = v/(gamma2 gamma3): -C P + A (c1/2) g1. */
 static void quad_curve(orb_emit_consts_t k, const vfy_system_struct * S,
                        const fmpq * c0, const fmpq * c1, const fmpq * f,
-                       slong prec)
+                       int sq, slong prec)
 {
     fmpq * g = _fmpq_vec_init(9), * y2 = _fmpq_vec_init(3),
          * lg = _fmpq_vec_init(5), * D = _fmpq_vec_init(5);
@@ -191,18 +194,28 @@ static void quad_curve(orb_emit_consts_t k, const vfy_system_struct * S,
     /* g_i = g[3 i] + g[3 i + 1] x + g[3 i + 2] y */
     fmpq_one(g + 1);
     fmpq_one(g + 5);
-    fmpq_set(g + 6, c0);
-    fmpq_set(g + 7, c1);
-    c0 = g + 6;                 /* the copies, from here on */
-    c1 = g + 7;
-    fmpq_mul(y2 + 0, c0, c0);
-    fmpq_sub_si(y2 + 0, y2 + 0, 1);
-    fmpq_neg(y2 + 0, y2 + 0);
-    fmpq_mul(y2 + 1, c0, c1);
-    fmpq_mul_si(y2 + 1, y2 + 1, -2);
-    fmpq_mul(y2 + 2, c1, c1);
-    fmpq_add_si(y2 + 2, y2 + 2, 1);
-    fmpq_neg(y2 + 2, y2 + 2);
+    if (sq)
+    {
+        fmpq_sub_si(y2 + 0, c0, 1);
+        fmpq_neg(y2 + 0, y2 + 0);
+        fmpq_neg(y2 + 1, c1);
+        fmpq_set_si(y2 + 2, -1, 1);
+    }
+    else
+    {
+        fmpq_set(g + 6, c0);
+        fmpq_set(g + 7, c1);
+        c0 = g + 6;             /* the copies, from here on */
+        c1 = g + 7;
+        fmpq_mul(y2 + 0, c0, c0);
+        fmpq_sub_si(y2 + 0, y2 + 0, 1);
+        fmpq_neg(y2 + 0, y2 + 0);
+        fmpq_mul(y2 + 1, c0, c1);
+        fmpq_mul_si(y2 + 1, y2 + 1, -2);
+        fmpq_mul(y2 + 2, c1, c1);
+        fmpq_add_si(y2 + 2, y2 + 2, 1);
+        fmpq_neg(y2 + 2, y2 + 2);
+    }
     for (i = 0; i < 3; i++)
     {
         for (j = 0; j < 3; j++)
@@ -210,6 +223,12 @@ static void quad_curve(orb_emit_consts_t k, const vfy_system_struct * S,
         for (j = 0; j < 3; j++)
             quad_addmul(lg, &S->L[i][j], g + 3 * i, g + 3 * j, y2);
         quad_addmul(D, S->I + i, g + 3 * i, g + 3 * i, y2);
+    }
+    if (sq)
+    {
+        /* C gamma3^2 = C (c0 + c1 g1) */
+        fmpq_addmul(D + 0, S->I + 2, c0);
+        fmpq_addmul(D + 1, S->I + 2, c1);
     }
     fmpq_sub(q, f, lg + 0);
     arb_set_fmpq(k->n0, q, prec);
@@ -221,11 +240,18 @@ static void quad_curve(orb_emit_consts_t k, const vfy_system_struct * S,
     arb_set_fmpq(k->n2, q, prec);
     fmpq_neg(q, lg + 4);
     arb_set_fmpq(k->n12, q, prec);
-    /* v/gamma2 times -(C g3 - A c1 g1) */
+    /* v/gamma2 times -(C g3 - A c1 g1); on gamma3^2 = P, W times -C P + A
+       (c1/2) g1 */
     fmpq_mul(q, S->I + 2, c0);
     fmpq_neg(q, q);
     arb_set_fmpq(k->nw, q, prec);
-    fmpq_sub(q, S->I + 0, S->I + 2);
+    if (sq)
+    {
+        fmpq_div_2exp(q, S->I + 0, 1);
+        fmpq_sub(q, q, S->I + 2);
+    }
+    else
+        fmpq_sub(q, S->I + 0, S->I + 2);
     fmpq_mul(q, q, c1);
     arb_set_fmpq(k->nw1, q, prec);
     arb_set_fmpq(k->d0, D + 0, prec);
@@ -258,13 +284,36 @@ void orb_emit_consts_set(orb_emit_consts_t k, const orb_timesol_t ts,
     arb_div(k->E, k->E, k->D0, prec);
     arb_set(k->b1, ts->b1);
     arb_set(k->kap, ts->kap);
-    arb_set(k->rho, ts->rho);
+    arb_set(k->rho, ts->square ? ts->rho4 : ts->rho);
     arb_set_fmpq(k->c, ts->c, prec);
-    arb_set_fmpq(k->c1, ts->c1, prec);
+    arb_set_fmpq(k->c1, ts->square ? ts->p1 : ts->c1, prec);
+    if (ts->square)
+    {
+        arb_mul_2exp_si(k->c1, k->c1, -1);
+        arb_set(k->kap3, ts->kap3);
+    }
     /* N = f - l.gamma - (C g3 - A c1 g1) v/gamma2 and D, each as the
        coefficients of 1, g1, g1^2, g2, g1 g2 (the basis of quad_curve) */
-    quad_curve(k, ts->sys, ts->c, ts->c1, ts->f, prec);
+    if (ts->square)
+        quad_curve(k, ts->sys, ts->p0, ts->p1, ts->f, 1, prec);
+    else
+        quad_curve(k, ts->sys, ts->c, ts->c1, ts->f, 0, prec);
     arb_clear(x);
+}
+
+int orb_emit_sq_check(const orb_timesol_t ts, char * why, size_t len)
+{
+    const vfy_system_struct * S = ts->sys;
+    int i, bad;
+    if (!ts->square)
+        return 0;
+    bad = !fmpq_is_zero(S->k + 2);
+    for (i = 0; i < 3; i++)
+        bad |= !fmpq_is_zero(&S->L[i][2]) || !fmpq_is_zero(&S->L[2][i]);
+    if (bad)
+        snprintf(why, len, "on gamma3^2 = P the emitters need l.gamma free"
+                 " of gamma3 (k3 = 0, L_i3 = L_3i = 0); not implemented");
+    return bad;
 }
 
 slong orb_emit_rel_bits(const arb_t x)
@@ -316,10 +365,15 @@ void orb_emit_header(FILE * fp, const orb_timesol_t ts,
     static const char * const ij[3] = { "1", "2", "3" };
     int i, j;
     char nm[8];
-    fprintf(fp, "/*\n    The closed-form time solution of a certified motion"
-            " on the %s\n    gamma3 = c%s, written by orbital " ORB_VERSION
-            " emit (%s).\n\n", ts->curve ? "curve" : "circle",
-            ts->curve ? " + c1 gamma1" : "", kind);
+    if (ts->square)
+        fprintf(fp, "/*\n    The closed-form time solution of a certified"
+                " motion on the curve\n    gamma3^2 = p0 + p1 gamma1, written"
+                " by orbital " ORB_VERSION "\n    emit (%s).\n\n", kind);
+    else
+        fprintf(fp, "/*\n    The closed-form time solution of a certified"
+                " motion on the %s\n    gamma3 = c%s, written by orbital "
+                ORB_VERSION " emit (%s).\n\n", ts->curve ? "curve"
+                : "circle", ts->curve ? " + c1 gamma1" : "", kind);
     fputs("    certificate:  ", fp);
     comment_str(fp, info->path);
     fputs("\n    branch:       ", fp);
@@ -340,9 +394,17 @@ void orb_emit_header(FILE * fp, const orb_timesol_t ts,
     comment_fmpq(fp, "A", S->I + 0);
     comment_fmpq(fp, "B", S->I + 1);
     comment_fmpq(fp, "C", S->I + 2);
-    comment_fmpq(fp, "c", ts->c);
-    if (ts->curve)
-        comment_fmpq(fp, "c1", ts->c1);
+    if (ts->square)
+    {
+        comment_fmpq(fp, "p0", ts->p0);
+        comment_fmpq(fp, "p1", ts->p1);
+    }
+    else
+    {
+        comment_fmpq(fp, "c", ts->c);
+        if (ts->curve)
+            comment_fmpq(fp, "c1", ts->c1);
+    }
     comment_fmpq(fp, "f", ts->f);
     comment_fmpq(fp, "h", ts->h);
     fputs("\n      l = k + L gamma:", fp);
@@ -363,13 +425,24 @@ void orb_emit_header(FILE * fp, const orb_timesol_t ts,
     fprintf(fp, "\n\n    The closed form (src/timesol.h): u = w t, Z = %s,\n"
             "      gamma1 = (a0 + a1 Z)/(b0 + b1 Z),\n"
             "      gamma2 = kap sn^%d cn^%d dn^%d / (b0 + b1 Z),"
-            " gamma3 = c%s,\n"
+            " gamma3 = %s,\n"
             "      v/gamma2 = rho sn^%d cn^%d dn^%d / (b0 + b1 Z)"
             " (v = gamma1dot),\n",
             ts->kind == ORB_TS_CN ? "cn(u|m)" : "sn(u|m)^2",
-            ts->e2[0], ts->e2[1], ts->e2[2], ts->curve ? " + c1 gamma1" : "",
+            ts->e2[0], ts->e2[1], ts->e2[2], ts->square ? "kap3 J4 (below)"
+            : ts->curve ? "c + c1 gamma1" : "c",
             ts->e3[0], ts->e3[1], ts->e3[2]);
-    if (ts->curve)
+    if (ts->square)
+        fprintf(fp, "      (gamma3 = kap3 sn^%d cn^%d dn^%d / (b0 + b1 Z),"
+                " W = v/(gamma2 gamma3)\n"
+                "       = rho4 sn^%d cn^%d dn^%d / (b0 + b1 Z)),\n"
+                "      psidot = (f - l.gamma - C gamma3 v/gamma2 + A (p1/2)"
+                " gamma1 W) / D,\n"
+                "      D = A gamma1^2 + B gamma2^2 + C gamma3^2,\n"
+                "      (p, q, r) = psidot gamma + (-(p1/2) W, 0, v/gamma2),"
+                "  with\n", ts->e4[0], ts->e4[1], ts->e4[2], ts->e5[0],
+                ts->e5[1], ts->e5[2]);
+    else if (ts->curve)
         fputs("      psidot = (f - l.gamma - (C gamma3 - A c1 gamma1)"
               " v/gamma2) / D,\n"
               "      D = A gamma1^2 + B gamma2^2 + C gamma3^2,\n"
@@ -392,10 +465,17 @@ void orb_emit_header(FILE * fp, const orb_timesol_t ts,
     comment_arb(fp, "rho", ts->rho);
     comment_arb(fp, "g_lo", ts->g_lo);
     comment_arb(fp, "g_hi", ts->g_hi);
+    if (ts->square)
+    {
+        comment_arb(fp, "kap3", ts->kap3);
+        comment_arb(fp, "rho4", ts->rho4);
+    }
     fprintf(fp, "\n    Time origin: t = 0 at the lower turning point gamma1 ="
             " g_lo, gamma1\n    increasing for small t > 0, gamma2 > 0 for"
             " small t > 0.  gamma1 has\n    period T; the state has period"
-            " %s.\n\n", ts->state_period == 2 ? "2T" : "T");
+            " %s.\n%s\n", ts->state_period == 2 ? "2T" : "T", ts->square
+            ? "    gamma3 has the sign of statement 4's state for small t > 0"
+              " and changes\n    sign through its zeros.\n" : "");
     fputs("    Accuracy: ", fp);
     fputs(accuracy, fp);
     fputs("\n*/\n", fp);

@@ -100,10 +100,16 @@ void orb_emit_jac_eval(arb_t s, arb_t c, arb_t d, const arb_t u,
    1 for cn), gamma3 = c + c1 g1, and psidot = N/D with N = n0 + g1 (n1 +
    n11 g1 + n12 g2) + n2 g2 + (nw + nw1 g1) v/gamma2, D = d0 + d1 g1 +
    d11 g1^2 (gamma3 and gamma2^2 = 1 - gamma1^2 - gamma3^2 substituted;
-   exact rationals from ts->sys; c1 = nw1 = d1 = 0 on the circle). */
+   exact rationals from ts->sys; c1 = nw1 = d1 = 0 on the circle).  On
+   gamma3^2 = P = p0 + p1 g1 (ts->square): v/gamma2 is replaced by W =
+   v/(gamma2 gamma3) = rho W-monomial id (rho = ts->rho4), since C g3
+   v/gamma2 = C P W, so nw = -C p0, nw1 = (A/2 - C) p1; c = 0, c1 = p1/2
+   (p = psidot g1 - c1 W), gamma3 = kap3 J4 id, gamma2^2 = 1 - g1^2 - P and
+   D with C P substituted; l.gamma must be free of gamma3
+   (orb_emit_sq_check). */
 typedef struct
 {
-    arb_t g0, E, D0, b1, kap, rho, c, c1;
+    arb_t g0, E, D0, b1, kap, rho, c, c1, kap3;
     arb_t n0, n1, n2, n11, n12, nw, nw1, d0, d1, d11;
 }
 orb_emit_consts_struct;
@@ -113,6 +119,10 @@ void orb_emit_consts_init(orb_emit_consts_t k);
 void orb_emit_consts_clear(orb_emit_consts_t k);
 void orb_emit_consts_set(orb_emit_consts_t k, const orb_timesol_t ts,
                          slong prec);
+/* Returns 0 if the emitters handle ts, or 1 with the reason in why: on
+   gamma3^2 = P, l.gamma = k.gamma + gamma.L gamma must not involve
+   gamma3 (k3 = 0, L_i3 = L_3i = 0). */
+int orb_emit_sq_check(const orb_timesol_t ts, char * why, size_t len);
 
 /* Writes the header comment of an emitted file: its origin (info), the
    closed form, the parameter values, the time origin and the accuracy

@@ -11,7 +11,9 @@
    k'/dn v, whose right-hand sides are tabulated (in Arb, here) as a
    second table on [0, K/2], so that no division is left at run time.
    After the kernel every step is in double-double, since the terms of
-   psidot D = f - l.gamma - C c v/gamma2 may cancel. */
+   psidot D = f - l.gamma - C c v/gamma2 may cancel.  On gamma3^2 = P the
+   monomial M3 is that of W = v/(gamma2 gamma3) and gamma3 = kap3 M4 id
+   in double-double (emit.h, orb_emit_consts_t). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -146,6 +148,8 @@ int orb_emit_double(FILE * fp, const orb_timesol_t ts,
     double * tab;
     char acc[400];
 
+    if (orb_emit_sq_check(ts, why, len))
+        return 1;
     orb_emit_consts_init(K);
     orb_emit_consts_set(K, ts, prec);
     need[0] = ts->w;
@@ -282,8 +286,14 @@ int orb_emit_double(FILE * fp, const orb_timesol_t ts,
     put_dd(fp, "sol_d0", K->D0, "id = 1/(d0 + b z)");
     put_dd(fp, "sol_b", K->b1, "b");
     put_dd(fp, "sol_kap", K->kap, "gamma2 = kap M2 id");
-    put_dd(fp, "sol_rho", K->rho, "v/gamma2 = rho M3 id");
-    if (ts->curve)
+    put_dd(fp, "sol_rho", K->rho, ts->square ? "W = v/(gamma2 gamma3) ="
+           " rho M3 id" : "v/gamma2 = rho M3 id");
+    if (ts->square)
+    {
+        put_dd(fp, "sol_kap3", K->kap3, "gamma3 = kap3 M4 id");
+        put_dd(fp, "sol_c1", K->c1, "p1/2: p = psidot gamma1 - c1 W");
+    }
+    else if (ts->curve)
     {
         put_dd(fp, "sol_c", K->c, "gamma3 = c + c1 gamma1");
         put_dd(fp, "sol_c1", K->c1, "c1");
@@ -375,7 +385,7 @@ int orb_emit_double(FILE * fp, const orb_timesol_t ts,
     else
         fprintf(fp, "    iD = 1.0 / (sol_q0 + sol_q11 * y[0] * y[0]);\n");
     put_monomial(fp, "m2", ts->e2, 1);
-    put_monomial(fp, "m3", ts->e3, 1);
+    put_monomial(fp, "m3", ts->square ? ts->e5 : ts->e3, 1);
     fprintf(fp, "    /* N = psidot D: its numerator in double-double */\n");
     if (pform)
     {
@@ -409,7 +419,19 @@ int orb_emit_double(FILE * fp, const orb_timesol_t ts,
             "    z2 = sol_mul(m3, id);\n"
             "    v = sol_rho[0] * z2.h + (sol_rho[0] * z2.l\n"
             "                             + sol_rho[1] * z2.h);\n");
-    if (ts->curve)
+    if (ts->square)
+    {
+        fprintf(fp, "    /* gamma3 = kap3 (M4 id), omega = psidot gamma +"
+                " (-c1 W, 0, gamma3 W),\n       W = v */\n");
+        put_monomial(fp, "g1", ts->e4, 1);
+        fprintf(fp, "    z2 = sol_mul(g1, id);\n"
+                "    y[2] = sol_kap3[0] * z2.h + (sol_kap3[0] * z2.l\n"
+                "                                 + sol_kap3[1] * z2.h);\n"
+                "    y[3] = ps * y[0] - sol_c1[0] * v;\n"
+                "    y[4] = ps * y[1];\n"
+                "    y[5] = (ps + v) * y[2];\n");
+    }
+    else if (ts->curve)
         fprintf(fp, "    /* gamma3 = c + c1 gamma1, omega = psidot gamma +"
                 " (-c1, 0, 1) v/gamma2 */\n"
                 "    g1 = sol_add(sol_c2(sol_c), sol_mulc(sol_c1, g1));\n"

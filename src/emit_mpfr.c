@@ -9,18 +9,20 @@
      T3, T4 = 1 + 2 sum (+-1)^n q^(n^2) cos(2 n zeta),
    Csn = theta3/S2, Ccn = theta4/S2, Cdn = theta4/theta3 at 0.  The
    reduction is the double emitter's, in MPFR at the working precision
-   plus the bits of t/T. */
+   plus the bits of t/T.  On gamma3^2 = P, v stands for W = v/(gamma2
+   gamma3) and gamma3 = kap3 J4/den (C_KAP3; emit.h, orb_emit_consts_t). */
 #include <math.h>
 #include <stdlib.h>
 #include "emit.h"
 
-#define NCONST 29          /* 26 on the circle: no C_C1, C_NW1, C_Q1 */
+#define NCONST 30          /* 26 on the circle: no C_C1, C_NW1, C_Q1;
+                              29 on a plane: no C_KAP3 */
 
 static const char * const cname[NCONST] = {
     "C_W", "C_4K", "C_2K", "C_K", "C_K2", "C_KP", "C_PI2K", "C_T", "C_SN",
     "C_CN", "C_DN", "C_G0", "C_E", "C_D0", "C_B1", "C_KAP", "C_RHO", "C_C",
     "C_N0", "C_N1", "C_N2", "C_N11", "C_N12", "C_NW", "C_Q0", "C_Q11",
-    "C_C1", "C_NW1", "C_Q1" };
+    "C_C1", "C_NW1", "C_Q1", "C_KAP3" };
 
 static void put_str(FILE * fp, const arb_t x, slong digits, int last)
 {
@@ -192,7 +194,8 @@ int orb_emit_mpfr(FILE * fp, const orb_timesol_t ts,
                   const orb_emit_info_t info, char * why, size_t len)
 {
     slong P = info->prec, wprec, cprec, digits, nth, n, i, loss;
-    slong ncon = ts->curve ? NCONST : NCONST - 3;
+    slong ncon = ts->square ? NCONST : ts->curve ? NCONST - 1
+                                                 : NCONST - 4;
     int cn = ts->kind == ORB_TS_CN;
     orb_emit_jac_t J;
     orb_emit_consts_t K;
@@ -212,6 +215,8 @@ int orb_emit_mpfr(FILE * fp, const orb_timesol_t ts,
     jp = ts->prec;
     orb_emit_jac_init(J, ts->m, jp);
     orb_emit_consts_set(K, ts, jp);
+    if (orb_emit_sq_check(ts, why, len))
+        goto done;
     /* bits lost to the division by T4 >= theta4(0) and in the sums */
     arb_get_abs_lbound_arf(arb_midref(x), acb_realref(J->t4), 30);
     loss = 2 * FLINT_MAX(0, -arf_abs_bound_lt_2exp_si(arb_midref(x)) + 1);
@@ -279,6 +284,7 @@ int orb_emit_mpfr(FILE * fp, const orb_timesol_t ts,
     arb_set(c + 26, K->c1);
     arb_set(c + 27, K->nw1);
     arb_set(c + 28, K->d1);
+    arb_set(c + 29, K->kap3);
     for (i = 0; i < ncon; i++)
         if (!arb_is_zero(c + i) && orb_emit_rel_bits(c + i) < cprec)
         {
@@ -311,7 +317,11 @@ int orb_emit_mpfr(FILE * fp, const orb_timesol_t ts,
             " (Z - Z0), kap, rho, c; psidot = N/D, N = n0 + g1 (n1\n   +"
             " n11 g1 + n12 g2) + n2 g2 + nw v/gamma2, D = q0 + q11 g1^2"
             " */\n%sstatic const char * const sol_cstr[C_NCONST] = {\n",
-            ts->curve ? "/* on the curve: gamma3 = c + c1 g1, N has nw1 g1"
+            ts->square ? "/* on gamma3^2 = p0 + p1 g1: gamma3 = kap3 J4/den,"
+            " v stands for W = v/(gamma2\n   gamma3) (rho = rho4), N has"
+            " (nw + nw1 g1) W, D = q0 + q1 g1 + q11 g1^2,\n   c1 = p1/2: p"
+            " = psidot g1 - c1 W, r = (psidot + W) gamma3 */\n"
+            : ts->curve ? "/* on the curve: gamma3 = c + c1 g1, N has nw1 g1"
             " v/gamma2 too, D = q0 + q1\n   g1 + q11 g1^2 */\n" : "");
     for (i = 0; i < ncon; i++)
         put_str(fp, c + i, digits, i + 1 == ncon);
@@ -353,7 +363,7 @@ int orb_emit_mpfr(FILE * fp, const orb_timesol_t ts,
     fprintf(fp, "    mpfr_mul(g2, sol_c[C_KAP], id, MPFR_RNDN);\n");
     put_monomial(fp, "g2", ts->e2);
     fprintf(fp, "    mpfr_mul(v, sol_c[C_RHO], id, MPFR_RNDN);\n");
-    put_monomial(fp, "v", ts->e3);
+    put_monomial(fp, "v", ts->square ? ts->e5 : ts->e3);
     fprintf(fp,
 "    /* N = n0 + g1 (n1 + n11 g1 + n12 g2) + n2 g2 + nw v */\n"
 "    mpfr_fmma(N, sol_c[C_N11], g1, sol_c[C_N12], g2, MPFR_RNDN);\n"
@@ -375,7 +385,19 @@ int orb_emit_mpfr(FILE * fp, const orb_timesol_t ts,
 "    mpfr_div(N, N, D, MPFR_RNDN);              /* psidot */\n"
 "    mpfr_set(y[0], g1, MPFR_RNDN);\n"
 "    mpfr_set(y[1], g2, MPFR_RNDN);\n");
-    if (ts->curve)
+    if (ts->square)
+    {
+        fprintf(fp, "    /* gamma3 = kap3 J4 id, omega = psidot gamma + (-c1"
+                " W, 0, gamma3 W), W = v */\n"
+                "    mpfr_mul(a, sol_c[C_KAP3], id, MPFR_RNDN);\n");
+        put_monomial(fp, "a", ts->e4);
+        fprintf(fp, "    mpfr_set(y[2], a, MPFR_RNDN);\n"
+                "    mpfr_fmms(y[3], N, g1, sol_c[C_C1], v, MPFR_RNDN);\n"
+                "    mpfr_mul(y[4], N, g2, MPFR_RNDN);\n"
+                "    mpfr_add(N, N, v, MPFR_RNDN);\n"
+                "    mpfr_mul(y[5], N, a, MPFR_RNDN);\n");
+    }
+    else if (ts->curve)
         fprintf(fp, "    /* gamma3 = c + c1 g1, omega = psidot gamma + (-c1,"
                 " 0, 1) v/gamma2 */\n"
                 "    mpfr_fma(a, sol_c[C_C1], g1, sol_c[C_C], MPFR_RNDN);\n"

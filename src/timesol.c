@@ -35,8 +35,8 @@
     ri' become [ij] = p_j q_i - p_i q_j, q = 0 there).
 
     The construction checks itself: at sample times, in balls, gamma1dot^2
-    = G(gamma1), |gamma|^2 = 1, gamma3 = c + c1 gamma1 and d gamma/dt =
-    gamma x omega.
+    = G(gamma1), |gamma|^2 = 1, gamma3 = c + c1 gamma1 (on gamma3^2 = P,
+    timesol_sq.c: gamma3^2 = P(gamma1)) and d gamma/dt = gamma x omega.
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
@@ -65,6 +65,10 @@ void orb_timesol_init(orb_timesol_t ts)
     fmpq_init(ts->c1);
     fmpq_init(ts->f);
     fmpq_init(ts->h);
+    fmpq_init(ts->p0);
+    fmpq_init(ts->p1);
+    arb_init(ts->kap3);
+    arb_init(ts->rho4);
     vfy_system_init(ts->sys);
 }
 
@@ -86,6 +90,10 @@ void orb_timesol_clear(orb_timesol_t ts)
     fmpq_clear(ts->c1);
     fmpq_clear(ts->f);
     fmpq_clear(ts->h);
+    fmpq_clear(ts->p0);
+    fmpq_clear(ts->p1);
+    arb_clear(ts->kap3);
+    arb_clear(ts->rho4);
     vfy_system_clear(ts->sys);
 }
 
@@ -335,12 +343,25 @@ static int self_check(const orb_timesol_t ts, const fmpq_poly_t Gnum,
         arb_addmul(e, y + 4, y + 4, prec);
         arb_sub_ui(e, e, 1, prec);
         ok = ok && arb_contains_zero(e);
-        /* gamma3 - (c + c1 gamma1) */
-        arb_set_fmpq(x, ts->c1, prec);
-        arb_mul(x, x, y + 0, prec);
-        arb_set_fmpq(e, ts->c, prec);
-        arb_add(x, x, e, prec);
-        arb_sub(e, y + 4, x, prec);
+        if (ts->square)
+        {
+            /* gamma3^2 - (p0 + p1 gamma1) */
+            arb_set_fmpq(x, ts->p1, prec);
+            arb_mul(x, x, y + 0, prec);
+            arb_set_fmpq(e, ts->p0, prec);
+            arb_add(x, x, e, prec);
+            arb_sqr(e, y + 4, prec);
+            arb_sub(e, e, x, prec);
+        }
+        else
+        {
+            /* gamma3 - (c + c1 gamma1) */
+            arb_set_fmpq(x, ts->c1, prec);
+            arb_mul(x, x, y + 0, prec);
+            arb_set_fmpq(e, ts->c, prec);
+            arb_add(x, x, e, prec);
+            arb_sub(e, y + 4, x, prec);
+        }
         ok = ok && arb_contains_zero(e);
         /* d gamma/dt = gamma x omega */
         for (i = 0; i < 3 && ok; i++)

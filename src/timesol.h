@@ -29,6 +29,18 @@
 
     D = A g1^2 + B g2^2 + C g3^2; for c1 = 0 these are the circle's.
 
+    On the orbit gamma3^2 = P = p0 + p1 gamma1 (ts->square = 1, also
+    ts->curve = 1; timesol_sq.c: P affine, G of degree 2 or 3, a root at
+    infinity, so that den is b0 or b0 dn^2)
+
+      gamma3 = kap3 sn^e4[0] cn^e4[1] dn^e4[2] / (b0 + b1 Z),
+      W = v/(gamma2 gamma3) = rho4 sn^e5[0] cn^e5[1] dn^e5[2] / (b0 + b1 Z),
+      psidot = (f - l.gamma - C gamma3 v/gamma2 + A (p1/2) gamma1 W) / D,
+      omega = psidot gamma + (-(p1/2) W, 0, v/gamma2),
+
+    (gamma3' = dgamma3/dgamma1 = p1/(2 gamma3) in place of c1; ts->c,
+    ts->c1 are 0).
+
     Time origin and direction: t = 0 at the lower turning point gamma1 =
     g_lo, gamma1 increasing for small t > 0, gamma2 > 0 for small t > 0
     (gamma2(0) = 0 when g_lo = -sqrt(1 - c^2)).  gamma1 has period T in t;
@@ -64,6 +76,10 @@ typedef struct
     fmpq_t c, f, h;         /* exact */
     int curve;              /* 1: from a certificate of another orbit */
     fmpq_t c1;              /* gamma3 = c + c1 gamma1 (0 on the circle) */
+    int square;             /* 1: on gamma3^2 = p0 + p1 gamma1 */
+    fmpq_t p0, p1;          /* exact, 0 unless square */
+    arb_t kap3, rho4;       /* gamma3 = kap3 J4/den, W = rho4 J5/den */
+    int e4[3], e5[3];       /* exponents of sn, cn, dn in J4, J5 */
     vfy_system_t sys;       /* the numeric system (1) at the point, exact */
     slong state_period;     /* 1 or 2: the state's period in units of T */
 }
@@ -90,13 +106,24 @@ int orb_timesol_set_cert(orb_timesol_t ts, const orb_cert_t c,
    other than the circle (timesol_curve.c; statements 4 and 5 of c
    proven, as orb_timesol_set_cert checks), with the same guarantee; 1
    with the reason in why when the motion is not of a handled form
-   (gamma3^2 = P, g of degree > 1 or a quotient with a non-constant
-   denominator at the point, gamma1dot^2 not of degree 2 to 4 over a
-   constant after exact cancellation, a multiple root, the roots of
-   gamma2^2 not roots of gamma1dot^2). */
+   (on gamma3^2 = P through orb_timesol_set_sq; g of degree > 1 or a
+   quotient with a non-constant denominator at the point, gamma1dot^2
+   not of degree 2 to 4 over a constant after exact cancellation, a
+   multiple root, the roots of gamma2^2 not roots of gamma1dot^2). */
 int orb_timesol_set_curve(orb_timesol_t ts, const orb_cert_t c,
                           const orb_model_t m, const orb_derived_t d,
                           slong prec, char * why, size_t len);
+
+/* orb_timesol_set_curve on the orbit gamma3^2 = P (timesol_sq.c), with
+   the same guarantee (the self-check with gamma3^2 - P(gamma1) in place
+   of gamma3 - g(gamma1)); 1 with the reason in why when P is not affine
+   at the point, G is not of degree 2 to 4 over a constant with simple
+   roots, gamma2^2 or P does not divide G, they share a root, or the
+   root configuration makes gamma3 = sqrt(P) no product of sn, cn, dn
+   over den (a quartic G, the cn form). */
+int orb_timesol_set_sq(orb_timesol_t ts, const orb_cert_t c,
+                       const orb_model_t m, const orb_derived_t d,
+                       slong prec, char * why, size_t len);
 
 /* Shared by timesol.c and timesol_curve.c.  The sn^2 form from the four
    roots p[] in primed order, q[j] = 0 where p[j] stands for a root at
@@ -108,6 +135,10 @@ int orb_timesol_set_curve(orb_timesol_t ts, const orb_cert_t c,
 int orb_timesol_set_sn2(orb_timesol_t ts, arb_srcptr p, const int * q,
                         const arb_t lead, arb_srcptr rr, const arb_t lr,
                         slong prec, char * why, size_t len);
+/* Sets r to the complex roots of p (of its integer numerator), sorted
+   as arb_fmpz_poly_complex_roots: the real ones first, ascending, each
+   ball containing one root; returns the number of real ones. */
+slong orb_timesol_roots(acb_ptr r, const fmpq_poly_t p, slong prec);
 /* The cn form from r[0] < r[1] real and r[2] = b1 + i a1, with lead and
    lr as orb_timesol_set_sn2 (gamma2^2 = -lr (x - r[0])(x - r[1])). */
 void orb_timesol_set_cn(orb_timesol_t ts, acb_srcptr r, const arb_t lead,

@@ -19,17 +19,15 @@
     gamma2 = rho (sn cn dn / J)/den is analytic through gamma2 = 0.
     omega = psidot gamma + (-c1, 0, 1) v/gamma2 (Poisson: gamma x omega
     = v (1, -(x + g c1)/gamma2, c1) = d gamma/dt on the curve), psidot
-    from the cyclic constant.
+    from the cyclic constant.  The orbit gamma3^2 = P goes to
+    orb_timesol_set_sq (timesol_sq.c).
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
 #include <arb_fmpz_poly.h>
 #include "timesol.h"
 
-/* The roots of p (integer numerator of p), sorted as
-   arb_fmpz_poly_complex_roots: real ones first, ascending; returns the
-   number of real ones. */
-static slong roots_of(acb_ptr r, const fmpq_poly_t p, slong prec)
+slong orb_timesol_roots(acb_ptr r, const fmpq_poly_t p, slong prec)
 {
     fmpz_poly_t z;
     slong k, n = 0;
@@ -154,8 +152,7 @@ int orb_timesol_set_curve(orb_timesol_t ts, const orb_cert_t c,
     fmpq_init(x);
     if (d->square)
     {
-        snprintf(why, len, "the orbit gamma3^2 = P: gamma3 = +-sqrt(P) is"
-                 " not a polynomial in gamma1; not implemented");
+        ok = !orb_timesol_set_sq(ts, c, m, d, prec, why, len);
         goto done;
     }
     if (curve_of(g, c, d, why, len) != NULL
@@ -163,8 +160,8 @@ int orb_timesol_set_curve(orb_timesol_t ts, const orb_cert_t c,
         || orb_timesol_set_system(ts, c, m, d, why, len))
         goto done;
     n = fmpq_poly_degree(num);
-    nreal = roots_of(rt, num, prec + 20);
-    if (roots_of(rr, r, prec + 20) != 2)
+    nreal = orb_timesol_roots(rt, num, prec + 20);
+    if (orb_timesol_roots(rr, r, prec + 20) != 2)
     {
         snprintf(why, len, "the roots of gamma2^2 are not shown real");
         goto done;

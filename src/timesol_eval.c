@@ -1,6 +1,7 @@
 /*
     timesol_eval.c: the state (gamma, omega) of the closed form at a time,
-    as Taylor series in t with ball coefficients, and its printed form.
+    as Taylor series in t with ball coefficients, and its printed form
+    (on gamma3 = c + c1 gamma1 and on gamma3^2 = P, timesol.h).
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
@@ -59,7 +60,8 @@ void orb_timesol_state_jet(arb_ptr y, const orb_timesol_t ts, const arb_t t,
     arb_ptr v = _arb_vec_init(12 * len), sn = v, cn = v + len,
             dn = v + 2 * len, Z = v + 3 * len, den = v + 4 * len,
             w3 = v + 5 * len, D = v + 6 * len, lg = v + 7 * len,
-            li = v + 8 * len, psid = v + 9 * len, tt = v + 10 * len;
+            li = v + 8 * len, psid = v + 9 * len, tt = v + 10 * len,
+            w4 = v + 11 * len;
     arb_srcptr f[3];
     arb_ptr g[3];
     ser_struct S;
@@ -100,10 +102,19 @@ void orb_timesol_state_jet(arb_ptr y, const orb_timesol_t ts, const arb_t t,
     sdiv(g[0], g[0], den, &S);
     mono(g[1], ts->kap, ts->e2, f, den, &S);
     mono(w3, ts->rho, ts->e3, f, den, &S);
-    /* gamma3 = c + c1 gamma1 */
-    smul_q(g[2], g[0], ts->c1, &S);
-    arb_set_fmpq(u, ts->c, prec);
-    arb_add(g[2], g[2], u, prec);
+    if (ts->square)
+    {
+        /* gamma3 = kap3 J4/den, W = rho4 J5/den */
+        mono(g[2], ts->kap3, ts->e4, f, den, &S);
+        mono(w4, ts->rho4, ts->e5, f, den, &S);
+    }
+    else
+    {
+        /* gamma3 = c + c1 gamma1 */
+        smul_q(g[2], g[0], ts->c1, &S);
+        arb_set_fmpq(u, ts->c, prec);
+        arb_add(g[2], g[2], u, prec);
+    }
     /* D = A g1^2 + B g2^2 + C c^2 */
     _arb_vec_zero(D, len);
     for (i = 0; i < 3; i++)
@@ -126,22 +137,43 @@ void orb_timesol_state_jet(arb_ptr y, const orb_timesol_t ts, const arb_t t,
         smul(tt, li, g[i], &S);
         _arb_vec_add(lg, lg, tt, len, prec);
     }
-    /* psidot = (f - lg - (C gamma3 - A c1 gamma1) w3)/D */
-    smul_q(tt, g[0], ts->c1, &S);
-    smul_q(tt, tt, ts->sys->I + 0, &S);
-    smul_q(li, g[2], ts->sys->I + 2, &S);
-    _arb_vec_sub(tt, li, tt, len, prec);
-    smul(tt, tt, w3, &S);
+    if (ts->square)
+    {
+        /* psidot = (f - lg - C gamma3 w3 + A (p1/2) gamma1 W)/D */
+        smul_q(tt, g[0], ts->p1, &S);
+        smul_q(tt, tt, ts->sys->I + 0, &S);
+        smul(tt, tt, w4, &S);
+        _arb_vec_scalar_mul_2exp_si(tt, tt, len, -1);
+        smul_q(li, g[2], ts->sys->I + 2, &S);
+        smul(li, li, w3, &S);
+        _arb_vec_sub(tt, li, tt, len, prec);
+    }
+    else
+    {
+        /* psidot = (f - lg - (C gamma3 - A c1 gamma1) w3)/D */
+        smul_q(tt, g[0], ts->c1, &S);
+        smul_q(tt, tt, ts->sys->I + 0, &S);
+        smul_q(li, g[2], ts->sys->I + 2, &S);
+        _arb_vec_sub(tt, li, tt, len, prec);
+        smul(tt, tt, w3, &S);
+    }
     _arb_vec_add(psid, lg, tt, len, prec);
     _arb_vec_neg(psid, psid, len);
     arb_set_fmpq(u, ts->f, prec);
     arb_add(psid, psid, u, prec);
     sdiv(psid, psid, D, &S);
-    /* omega = psidot gamma + (-c1, 0, 1) w3 */
+    /* omega = psidot gamma + (-c1, 0, 1) w3; on gamma3^2 = P, + (-(p1/2)
+       W, 0, w3) */
     for (i = 0; i < 3; i++)
         smul(y + (3 + i) * len, psid, g[i], &S);
     _arb_vec_add(y + 5 * len, y + 5 * len, w3, len, prec);
-    smul_q(tt, w3, ts->c1, &S);
+    if (ts->square)
+    {
+        smul_q(tt, w4, ts->p1, &S);
+        _arb_vec_scalar_mul_2exp_si(tt, tt, len, -1);
+    }
+    else
+        smul_q(tt, w3, ts->c1, &S);
     _arb_vec_sub(y + 3 * len, y + 3 * len, tt, len, prec);
     _arb_vec_clear(v, 12 * len);
     _arb_vec_clear(S.tmp, len);
@@ -180,16 +212,28 @@ static void pr_mono(FILE * fp, const char * k, const int e[3])
 void orb_timesol_fprint(FILE * fp, const orb_timesol_t ts, slong digits)
 {
     const char * Z = ts->kind == ORB_TS_SN2 ? "sn(u|m)^2" : "cn(u|m)";
-    fprintf(fp, "closed form on gamma3 = %s (u = w t, sn, cn, dn of"
+    fprintf(fp, "closed form on gamma3%s = %s (u = w t, sn, cn, dn of"
             " (u|m)):\n  gamma1 = (a0 + a1 Z)/(b0 + b1 Z), Z = %s\n"
-            "  gamma2 = ", ts->curve ? "c + c1 gamma1" : "c", Z);
+            "  gamma2 = ", ts->square ? "^2" : "", ts->square ? "p0 + p1"
+            " gamma1" : ts->curve ? "c + c1 gamma1" : "c", Z);
     pr_mono(fp, "kap", ts->e2);
     fprintf(fp, " / (b0 + b1 Z)\n  gamma1dot/gamma2 = ");
     pr_mono(fp, "rho", ts->e3);
-    fprintf(fp, " / (b0 + b1 Z)\n"
-            "  %s\n"
+    fprintf(fp, " / (b0 + b1 Z)\n");
+    if (ts->square)
+    {
+        fprintf(fp, "  gamma3 = ");
+        pr_mono(fp, "kap3", ts->e4);
+        fprintf(fp, " / (b0 + b1 Z), W = gamma1dot/(gamma2 gamma3) = ");
+        pr_mono(fp, "rho4", ts->e5);
+        fprintf(fp, " / (b0 + b1 Z)\n");
+    }
+    fprintf(fp, "  %s\n"
             "  t = 0 at gamma1 = g_lo, gamma1 increasing, gamma2 > 0 just"
-            " after; gamma2 %s; the state has period %s\n", ts->curve
+            " after; gamma2 %s; the state has period %s\n", ts->square
+            ? "omega = psidot gamma + (-(p1/2) W, 0, gamma1dot/gamma2),"
+              " psidot = (f - l.gamma - C gamma3 gamma1dot/gamma2 + A (p1/2)"
+              " gamma1 W)/D" : ts->curve
             ? "omega = psidot gamma + (-c1, 0, 1) gamma1dot/gamma2, psidot"
               " = (f - l.gamma - (C gamma3 - A c1 gamma1) gamma1dot/gamma2)"
               "/D" : "omega = psidot gamma + (0, 0, gamma1dot/gamma2), psidot"
@@ -209,7 +253,17 @@ void orb_timesol_fprint(FILE * fp, const orb_timesol_t ts, slong digits)
     pr(fp, "rho", ts->rho, digits);
     pr(fp, "g_lo", ts->g_lo, digits);
     pr(fp, "g_hi", ts->g_hi, digits);
-    if (ts->curve)
+    if (ts->square)
+    {
+        char * s = fmpq_get_str(NULL, 10, ts->p0);
+        char * s1 = fmpq_get_str(NULL, 10, ts->p1);
+        pr(fp, "kap3", ts->kap3, digits);
+        pr(fp, "rho4", ts->rho4, digits);
+        fprintf(fp, "  p0     = %s\n  p1     = %s\n", s, s1);
+        flint_free(s);
+        flint_free(s1);
+    }
+    else if (ts->curve)
     {
         char * s = fmpq_get_str(NULL, 10, ts->c);
         char * s1 = fmpq_get_str(NULL, 10, ts->c1);

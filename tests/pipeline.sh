@@ -369,19 +369,39 @@ if awk 'NR == 1 { d = $4 - (0.25 + $2 / 5); if (d < 0) d = -d }
     pass "the emitted plane state keeps gamma3 = 1/4 + gamma1/5"
 else fail "the emitted plane state"
     head -n 2 "$tmp/out" | sed 's/^/    /'; fi
-# a refusal: gamma3^2 = P (statement 5 proven there, no closed form)
+# gamma3^2 = P: the Bobylev-Steklov motion, gamma3^2 = -gamma1/2
+# (src/timesol_sq.c; gamma3 = kap3 cn/den, den constant)
 "$tool" certify --model data/models/heavy-gyrostat.model \
     --fix A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0 \
     --ansatz 'gamma3^2 = a0 + a1*gamma1' --branch c09f51a529d7fb2b \
     --set s1=1,a1=-1/2 --digits 30 -o "$tmp/sq.json" >/dev/null 2>&1
-expect_status 1 "emit refuses a certificate on gamma3^2 = P" \
+expect_status 0 "emit a certificate on gamma3^2 = P (Bobylev-Steklov)" \
     "$tool" emit "$tmp/sq.json" -o "$tmp/sq.c"
-expect_text "gamma3 = +-sqrt(P) is not a polynomial in gamma1" \
-    "emit: the refusal says why"
-expect_no_file "$tmp/sq.c" "emit refusal leaves no file"
-if ls "$tmp"/sq.c.tmp.* > /dev/null 2>&1; then
-    fail "the refused emit left its temporary file"
-else pass "the refused emit leaves no temporary file"; fi
+if grep -q "motion on the curve" "$tmp/sq.c" \
+        && grep -q "gamma3^2 = p0 + p1 gamma1" "$tmp/sq.c"; then
+    pass "the emitted file names the orbit gamma3^2 = p0 + p1 gamma1"
+else fail "the emitted gamma3^2 = P file does not name its orbit"; fi
+expect_status 0 "the emitted gamma3^2 = P file compiles clean (C99, pedantic)" \
+    ${CC:-cc} -std=c99 -Wall -Wextra -Werror -pedantic -O2 -DSOLUTION_MAIN \
+    "$tmp/sq.c" -o "$tmp/sq" -lm
+# over the state's period 2T (T = 3.4730634628113780)
+expect_status 0 "the emitted gamma3^2 = P program runs over 2T" \
+    "$tmp/sq" 0 6.946126925622756 24
+# gamma3^2 = -gamma1/2 on every line, gamma3 > 0 and < 0 both reached
+if awk '{ d = $4 * $4 + $2 / 2; if (d < 0) d = -d; if (d > w) w = d
+          if ($4 > 0.1) p = 1; if ($4 < -0.1) n = 1 }
+        END { exit !(NR == 25 && w < 1e-15 && p && n) }' "$tmp/out"; then
+    pass "the emitted state keeps gamma3^2 = -gamma1/2, gamma3 of both signs"
+else fail "the emitted gamma3^2 = P state"
+    head -n 3 "$tmp/out" | sed 's/^/    /'; fi
+expect_status 0 "emit the gamma3^2 = P certificate as C (MPFR)" \
+    "$tool" emit "$tmp/sq.json" -o "$tmp/sqm.c" --precision mpfr
+expect_status 0 "the emitted gamma3^2 = P MPFR file compiles clean" \
+    ${CC:-cc} -std=c99 -Wall -Wextra -Werror -pedantic -O2 -DSOLUTION_MAIN \
+    "$tmp/sqm.c" -o "$tmp/sqm" -lmpfr -lgmp -lm
+expect_status 0 "the emitted gamma3^2 = P MPFR program runs" "$tmp/sqm" 0 1 1
+expect_text "0 -7.807764064044151374553524639935" \
+    "the MPFR gamma3^2 = P state at t = 0 (gamma1 = a to 31 digits)"
 # the great circle as a plane (gamma1dot^2 cubic): emitted, compiled, run
 expect_status 0 "certify the great circle as the plane gamma3 = c0 + c1*g1" \
     "$tool" certify --model data/models/heavy-gyrostat.model \

@@ -16,7 +16,11 @@
    on gamma3 = 1/10 + gamma1/5 with gamma1dot^2 = -(1 - gamma1^2 -
    gamma3^2)(gamma1 - 2)(gamma1 + 3) (four real roots, c1 != 0) and the
    system of the great circle (not a motion of (1): the emitted formulas
-   against the reference's, with gamma2^2 = 1 - gamma1^2 - gamma3^2). */
+   against the reference's, with gamma2^2 = 1 - gamma1^2 - gamma3^2).
+   On the orbit gamma3^2 = P: the Bobylev-Steklov certificates of
+   t-timesol-curve (gamma3^2 = -gamma1/2, G cubic, gamma3 = kap3 cn/den
+   with den constant; its mirror gamma3^2 = gamma1/2, gamma3 = kap3 sn
+   dn/den with den = [13] dn^2). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -104,6 +108,7 @@ static void check(double * worst, const orb_timesol_t ts,
     char src[256], exe[256], tin[256], tout[256], cmd[1400];
     const char * cc = getenv("CC") ? getenv("CC") : "cc";
     double * t = malloc(NT * sizeof(double)), mx[6] = { 0 };
+    int zero[6] = { 1, 1, 1, 1, 1, 1 };
     arb_ptr ref = _arb_vec_init(6 * NT);
     arb_t tt, x;
     FILE * fp;
@@ -134,8 +139,15 @@ static void check(double * worst, const orb_timesol_t ts,
         arb_set_d(tt, t[i]);
         orb_timesol_state(ref + 6 * i, ts, tt, rp);
         for (k = 0; k < 6; k++)
+        {
             mx[k] = FLINT_MAX(mx[k], fabs(arf_get_d(arb_midref(ref + 6 * i
                                             + k), ARF_RND_NEAR)));
+            /* identically 0: every ball contains 0 and is below 2^-200
+               (the reference may reach 0 through cancellation only) */
+            arb_get_abs_ubound_arf(arb_midref(x), ref + 6 * i + k, 53);
+            zero[k] &= arb_contains_zero(ref + 6 * i + k)
+                       && arf_cmpabs_2exp_si(arb_midref(x), -200) < 0;
+        }
     }
     fp = fopen(tout, "r");
     TEST_ASSERT(fp != NULL, "%s: no output", tag);
@@ -152,6 +164,12 @@ static void check(double * worst, const orb_timesol_t ts,
             double e, unit;
             TEST_ASSERT(arb_set_str(x, s[k + 1], rp) == 0, "%s: '%s'",
                         tag, s[k + 1]);
+            if (zero[k])
+            {
+                TEST_ASSERT(arb_is_zero(x), "%s: component %ld is not 0",
+                            tag, (long) k);
+                continue;
+            }
             arb_sub(x, x, ref + 6 * i + k, rp);
             e = fabs(arf_get_d(arb_midref(x), ARF_RND_NEAR));
             unit = mx[k] == 0 ? 1 : kind == ORB_EMIT_MPFR ? mx[k]
@@ -357,6 +375,23 @@ int main(void)
                              ? "plane, cubic" : j == 2 ? "plane, quartic"
                              : "plane, quadratic", j == 2 ? ORB_TS_CN
                              : ORB_TS_SN2, 1 + (i == 4));
+        remove(cert);
+    }
+    /* gamma3^2 = P: the Bobylev-Steklov motion (G cubic, gamma3 = kap3
+       cn/den, den constant) and its mirror image (gamma3 = kap3 sn dn/den,
+       den = [13] dn^2) */
+    for (i = 0; i < 2; i++)
+    {
+        cert_run_struct r;
+        test_certify_run(&r, "data/models/heavy-gyrostat.model",
+                         "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0",
+                         "gamma3^2 = a0 + a1*gamma1", "c09f51a529d7fb2b",
+                         i ? "s1=-1,a1=1/2" : "s1=1,a1=-1/2", NULL);
+        path_of(cert, sizeof(cert), "sq", ".json");
+        TEST_ASSERT(orb_cert_write(r.c, cert) == 0, "write %s", cert);
+        test_cert_release(&r);
+        checks += check_cert(cert, i ? "gamma3^2 = gamma1/2"
+                             : "gamma3^2 = -gamma1/2", ORB_TS_SN2, 1);
         remove(cert);
     }
     /* 300 digits, MPFR */

@@ -20,15 +20,23 @@
    (1) in double started from the state orb_orbit_state builds on the
    curve at statement 4's gamma1 (gamma2 > 0, gamma1dot > 0), at 60 times
    over 1.5 T.  The quartic also against the closed form of the circle
-   certificate of the same motion.  A refusal with its reason: gamma3^2
-   = P. */
+   certificate of the same motion.  On the orbit gamma3^2 = P
+   (src/timesol_sq.c): the Bobylev-Steklov motion of the heavy body A =
+   2, B = 3/2, C = 1, s = (1, 0, 0), gamma3^2 = -gamma1/2 (G cubic, the
+   root at infinity first, gamma3 = kap3 cn/den, den constant), with the
+   same checks (the
+   double integration from orb_orbit_state_sq's state, gamma3 > 0 as
+   statement 4), and gamma3 passing from + to - at the turning point b =
+   0 (t = T/2); and its mirror image s1 = -1, gamma3^2 = gamma1/2 (the
+   motion [e2, e3] of a cubic, the root at infinity last, den = [13]
+   dn^2, gamma3 = kap3 sn dn/den, from + to - at a = 0, t = T).  No
+   certified point on gamma3^2 = P that is refused is known here (the
+   refusals are in src/timesol_sq.c). */
 #include <math.h>
 #include <flint/profiler.h>
 #include "classify.h"
 #include "testcertrun.h"
 #include "testtimesol.h"
-
-static const char * heavy = "data/models/heavy-gyrostat.model";
 
 /* The state of ts at the double t, as doubles. */
 static void state_d(double * y, const orb_timesol_t ts, double t)
@@ -80,9 +88,15 @@ static double against_orbit_state(const cert_run_struct * r,
     int i, k;
     TEST_ASSERT(orb_orbit_coeffs_at(gc, gq, &cv, r->d, r->c->point) == 0,
                 "g at the point");
-    TEST_ASSERT(orb_orbit_state(y0, ts->sys, &cv, q, 1, 1,
-                                fmpq_get_d(ts->f), fmpq_get_d(ts->h)) == 0,
-                "no state at gamma1 = %g", q);
+    if (ts->square)
+        TEST_ASSERT(orb_orbit_state_sq(y0, ts->sys, &cv, q, 1, 1, 1,
+                                       fmpq_get_d(ts->f),
+                                       fmpq_get_d(ts->h)) == 0,
+                    "no state at gamma1 = %g", q);
+    else
+        TEST_ASSERT(orb_orbit_state(y0, ts->sys, &cv, q, 1, 1,
+                                    fmpq_get_d(ts->f), fmpq_get_d(ts->h))
+                    == 0, "no state at gamma1 = %g", q);
     tq = time_at(ts, q);
     state_d(y, ts, tq);
     for (k = 0; k < 6; k++)
@@ -100,6 +114,56 @@ static double against_orbit_state(const cert_run_struct * r,
     free(gc);
     _fmpq_vec_clear(gq, ORB_ORBIT_NCOEFFS(r->d));
     return worst;
+}
+
+/* On gamma3^2 = P: gamma3 vanishes at t0 = T/2 (J4 has cn: at the upper
+   turning point) or t0 = T (J4 has sn: at the lower one), and is > 0
+   (statement 4's sign) on (t0 - T, t0), < 0 on (t0, t0 + T), 0 at t0
+   where gamma1 is the root of P (balls); returns the number of checks. */
+static int sign_change(const orb_timesol_t ts)
+{
+    arb_ptr y = _arb_vec_init(6);
+    arb_t t, t0, e;
+    fmpq_t q;
+    int k, checks = 0;
+    arb_init(t);
+    arb_init(t0);
+    arb_init(e);
+    fmpq_init(q);
+    TEST_ASSERT(ts->e4[0] + ts->e4[1] == 1, "gamma3 = kap3 J4/den: J4 has"
+                " neither sn nor cn");
+    arb_mul_2exp_si(t0, ts->T, ts->e4[1] ? -1 : 0);
+    for (k = 1; k < 40; k++)
+    {
+        /* t0 -+ k T/40 */
+        arb_mul_ui(e, ts->T, k, PREC);
+        arb_div_ui(e, e, 40, PREC);
+        arb_sub(t, t0, e, PREC);
+        orb_timesol_state(y, ts, t, PREC);
+        TEST_ASSERT(arb_is_positive(y + 2), "gamma3 not > 0 at t0 - %d"
+                    " T/40", k);
+        arb_add(t, t0, e, PREC);
+        orb_timesol_state(y, ts, t, PREC);
+        TEST_ASSERT(arb_is_negative(y + 2), "gamma3 not < 0 at t0 + %d"
+                    " T/40", k);
+        checks += 2;
+    }
+    orb_timesol_state(y, ts, t0, PREC);
+    fmpq_div(q, ts->p0, ts->p1);
+    fmpq_neg(q, q);
+    arb_set_fmpq(e, q, PREC);
+    arb_sub(e, e, y + 0, PREC);
+    TEST_ASSERT(arb_contains_zero(y + 2) && arb_contains_zero(e),
+                "at t0: gamma3 not 0, or gamma1 not the root of P");
+    printf("  gamma3 > 0 on (t0 - T, t0), < 0 on (t0, t0 + T), t0 = %s,"
+           " gamma3 = 0 and gamma1 = -p0/p1 at t0 (balls, 79 times)\n",
+           ts->e4[1] ? "T/2" : "T");
+    arb_clear(t);
+    arb_clear(t0);
+    arb_clear(e);
+    fmpq_clear(q);
+    _arb_vec_clear(y, 6);
+    return checks + 1;
 }
 
 /* The closed form of r (kind, state period), checked. */
@@ -133,6 +197,8 @@ static int check_curve(const cert_run_struct * r, const char * tag,
            dev);
     TEST_ASSERT(dev < 1e-10, "%s: the closed form and (1) from the curve's"
                 " state differ by %.3g", tag, dev);
+    if (ts->square)
+        checks += sign_change(ts);
     orb_timesol_clear(ts);
     return checks + 1;
 }
@@ -172,20 +238,6 @@ static void same_motion(const cert_run_struct * a, const cert_run_struct * b)
     orb_timesol_clear(u);
 }
 
-/* The closed form of r is refused with a reason containing what. */
-static void refused(const cert_run_struct * r, const char * what)
-{
-    orb_timesol_t ts;
-    char why[512] = "";
-    orb_timesol_init(ts);
-    TEST_ASSERT(orb_timesol_set_curve(ts, r->c, r->m, r->d, PREC, why,
-                                      sizeof(why)) == 1
-                && strstr(why, what) != NULL, "refusal: '%s', expected"
-                " '...%s...'", why, what);
-    printf("  refused: %s\n", why);
-    orb_timesol_clear(ts);
-}
-
 /* The certificates of the checks: model, fix, ansatz, branch, set, the
    tag, the kind and the state period expected. */
 typedef struct
@@ -219,7 +271,19 @@ static const curve_case cases[] = {
     { "data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10",
       "gamma3 = c0/(1 + d*gamma1)", "40ce11057b92e3c8",
       "s3=-1/2,f=1/3,c0=1/4", "the quotient at d = 0 (quadratic)",
-      ORB_TS_SN2, 1 }
+      ORB_TS_SN2, 1 },
+    /* gamma3^2 = P: Bobylev-Steklov (gamma2 and gamma3 change sign,
+       state period 2T) */
+    { "data/models/heavy-gyrostat.model",
+      "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0", "gamma3^2 = a0 + a1*gamma1",
+      "c09f51a529d7fb2b", "s1=1,a1=-1/2",
+      "Bobylev-Steklov, gamma3^2 = -gamma1/2 (cubic)", ORB_TS_SN2, 2 },
+    /* its mirror image s1 = -1: the motion [e2, e3], the root at infinity
+       last, den = [13] dn^2, gamma3 = kap3 sn dn/den */
+    { "data/models/heavy-gyrostat.model",
+      "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0", "gamma3^2 = a0 + a1*gamma1",
+      "c09f51a529d7fb2b", "s1=-1,a1=1/2",
+      "the mirror, gamma3^2 = gamma1/2 (cubic)", ORB_TS_SN2, 2 }
 };
 
 int main(void)
@@ -249,11 +313,6 @@ int main(void)
         }
         test_cert_release(&r);
     }
-    test_certify_run(&r, heavy, "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0",
-                     "gamma3^2 = a0 + a1*gamma1", "c09f51a529d7fb2b",
-                     "s1=1,a1=-1/2", NULL);
-    refused(&r, "gamma3^2 = P");
-    test_cert_release(&r);
     flint_randclear(st);
     printf("t-timesol-curve: %d checks pass\n", checks);
     return 0;
