@@ -138,6 +138,9 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
         {
             orb_certify(c, m, d, b);
             xb->cert_motion = c->st[3].status == ORB_CERT_PROVEN;
+            xb->cert_proven = 0;
+            for (k = 0; k < ORB_CERT_NSTMT; k++)
+                xb->cert_proven += c->st[k].status == ORB_CERT_PROVEN;
             n = 0;
             n += snprintf(cert + n, cap - n, "point %ld of seed %lu%s, free",
                           (long) t + 1, (unsigned long) o->seed, t % 2

@@ -58,6 +58,7 @@ typedef struct
     orb_xstrs_struct match;     /* "NAME: kind" per known solution */
     int cert_tried;             /* points tried; 0: none (reason) */
     int cert_motion;            /* statement 4 proven at the last point */
+    int cert_proven;            /* statements proven at the last point */
     char cert[1536];            /* what the certificate says, or why none */
 }
 orb_xbranch_struct;

@@ -1,6 +1,7 @@
 /* explore_report.c: the report of a run, Markdown and LaTeX. */
 #include <string.h>
 #include "explore.h"
+#include "certify.h"
 
 static const char * const class_word[] =
 {
@@ -25,10 +26,17 @@ static const char * cls(const orb_xbranch_struct * b)
     return b->circ ? circ_word[b->cls] : class_word[b->cls];
 }
 
-static const char * cert_word(const orb_xbranch_struct * b)
+/* The certificate column: how many statements a certified point has
+   proven (statement 4, a motion, among them), or why there is none. */
+static const char * cert_word(const orb_xbranch_struct * b, char * buf,
+                              size_t len)
 {
     if (b->cert_motion)
-        return "motion proven";
+    {
+        snprintf(buf, len, "motion proven, %d of %d statements",
+                 b->cert_proven, ORB_CERT_NSTMT);
+        return buf;
+    }
     return b->cert_tried ? "no motion proven" : "none";
 }
 
@@ -74,6 +82,7 @@ void orb_explore_fprint_md(FILE * fp, const orb_explore_t x)
     for (i = 0; i < x->nb; i++)
     {
         const orb_xbranch_struct * b = x->b + i;
+        char cw[64];
         genuine += (!b->circ && b->cls == ORB_CLASS_GENUINE);
         matched += (b->match.n > 0);
         nopen += b->open;
@@ -83,7 +92,7 @@ void orb_explore_fprint_md(FILE * fp, const orb_explore_t x)
         for (j = 0; j < b->match.n; j++)
             fprintf(fp, "%s%s", j ? "; " : "", b->match.s[j]);
         fprintf(fp, "%s | %s |\n", b->match.n ? "" : b->open
-                ? "not compared" : "new", cert_word(b));
+                ? "not compared" : "new", cert_word(b, cw, sizeof(cw)));
     }
     fprintf(fp, "\n%ld branches, %ld genuine, %ld matching a known"
             " solution, %ld new", (long) x->nb, (long) genuine,
@@ -155,6 +164,7 @@ void orb_explore_fprint_latex(FILE * fp, const orb_explore_t x)
     for (i = 0; i < x->nb; i++)
     {
         const orb_xbranch_struct * b = x->b + i;
+        char cw[64];
         fprintf(fp, "\\texttt{%s} & %s & ", b->id, b->circ ? "circulating"
                 : "generic");
         tex_esc(fp, cls(b));
@@ -166,7 +176,7 @@ void orb_explore_fprint_latex(FILE * fp, const orb_explore_t x)
         }
         fprintf(fp, "%s & %s%ld & %s \\\\\n", b->match.n ? "" : b->open
                 ? "not compared" : "new", b->open ? "$\\le$ " : "",
-                (long) b->dim, cert_word(b));
+                (long) b->dim, cert_word(b, cw, sizeof(cw)));
     }
     fprintf(fp, "\\hline\n\\end{tabular}\n\\caption{Branches of the"
             " coefficient system of \\texttt{");

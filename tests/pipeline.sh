@@ -699,6 +699,8 @@ expect_text "centre of mass on the third axis; relabelled from frame = e3, e2, -
     "explore: the relabelled file says so"
 expect_text "| circulating ((5) squared) | 27 | 5 |" \
     "explore: the size of (5) squared"
+expect_text "motion proven, 6 of 6 statements" \
+    "explore: the Bobylev-Steklov certificate: period and direct route proven too"
 expect_status 2 "explore refuses --normalise without A = B" \
     "$tool" explore --ansatz 'gamma3 = c' --normalise
 expect_status 2 "explore without --ansatz" "$tool" explore
