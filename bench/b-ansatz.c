@@ -11,7 +11,10 @@
             ORBITAL_BENCH_LONG is set: the solve stopped at 60 s, with
             the branches closed and open then;
       (rat) the rational gamma3 = (c0 + c1*gamma1)/(1 + d*gamma1) on the
-            heavy gyrostat, A = 1, B = 1, C = 17/10 (no target).
+            heavy gyrostat, A = 1, B = 1, C = 17/10 (no target);
+      (d2h, d2c) the degree-2 ansatz gamma3 = c0 + c1*gamma1 +
+            c2*gamma1^2 on the heavy gyrostat and the fluid model, A = 1,
+            B = 5/4, C = 17/10 (no target).
     The solve runs orb_solve_default_threads() workers (ORBITAL_THREADS);
     its wall time and its CPU time over all workers are both printed.
     Prints "name value unit" lines (bench/run.sh).
@@ -128,6 +131,10 @@ int main(void)
                "gamma3 = (c0 + c1*gamma1)/(1 + d*gamma1)", 1, 0);
     row("d1f", NULL, "A=1,B=1,C=17/10", 1, 0);
     row("d1c", NULL, "A=1,B=5/4,C=17/10", 1, 0);
+    row_ansatz("d2h", "data/models/heavy-gyrostat.model", "A=1,B=5/4,C=17/10",
+               "gamma3 = c0 + c1*gamma1 + c2*gamma1^2", 1, 0);
+    row_ansatz("d2c", NULL, "A=1,B=5/4,C=17/10",
+               "gamma3 = c0 + c1*gamma1 + c2*gamma1^2", 1, 0);
     if (getenv("ORBITAL_BENCH_LONG") != NULL)
         row("d1s", NULL, NULL, 1, 60);
     else
