@@ -8,10 +8,11 @@
     gamma1, gamma2^2 = R/M^2, R = M^2 (1 - x^2) - N^2; M = 1 for a
     polynomial) gamma1dot^2 = 2D(U + h) gamma2^2/rho is a rational
     function G = num/den of x alone when the gamma2-odd parts vanish,
-    built exactly (on gamma3^2 = g: gamma2^2 = 1 - x^2 - g, and the parts
-    odd in gamma2 or gamma3 must vanish; g must divide num).  The motion through statement 4's gamma1 = q (G(q) > 0)
-    turns at the real roots a < q < b of num nearest q when both are
-    simple and den has no root on [a, b]; its period is
+    built exactly (on gamma3^2 = g: gamma2^2 = 1 - x^2 - g, the parts odd
+    in gamma2 or gamma3 must vanish, and g must divide num).  The motion
+    through statement 4's gamma1 = q (G(q) > 0) turns at the real roots
+    a < q < b of num nearest q when both are simple and den has no root
+    on [a, b]; its period is
 
         T = 2 int_a^b dx/sqrt(G) = pi int_{-1}^{1} du/sqrt(H(x(u))),
         x(u) = (a + b)/2 + (b - a)/2 sin(pi u/2),
@@ -151,16 +152,12 @@ static const char * speed_sq(fmpq_poly_t num, fmpq_poly_t den,
     const char * bad = NULL;
     slong k;
     fmpq_poly_init(r);
-    orb_cert_univ(r, d->g, c, d);
-    fmpq_poly_neg(r, r);
-    {
-        fmpq_poly_t one;
-        fmpq_poly_init(one);
-        fmpq_poly_set_si(one, 1);
-        fmpq_poly_set_coeff_si(one, 2, -1);
-        fmpq_poly_add(r, r, one);           /* r = 1 - x^2 - g */
-        fmpq_poly_clear(one);
-    }
+    fmpq_poly_init(u[0]);
+    orb_cert_univ(u[0], d->g, c, d);
+    fmpq_poly_set_si(r, 1);
+    fmpq_poly_set_coeff_si(r, 2, -1);
+    fmpq_poly_sub(r, r, u[0]);              /* r = 1 - x^2 - g */
+    fmpq_poly_clear(u[0]);
     for (k = 0; k < 4; k++)
     {
         fmpq_poly_init(u[k]);

@@ -5,13 +5,16 @@
     real root leaves no real member, and on a circle gamma3 = c one in c
     whose real roots all have |c| > 1 leaves no orbit on the sphere
     (Sturm sequences over Z); so does one in an ansatz constant u of any
-    other orbit that is, on the whole branch, the circle gamma3 = u.  On a plane gamma3 = c0 + c1 gamma1 whose
-    c0, c1 are numbers on the whole branch: 1 + c1^2 - c0^2 < 0 leaves no
-    orbit (the plane misses the sphere), = 0 a single point.  On any
-    other curve gamma3 = N/M (M = 1 for a polynomial) fixed on the branch:
-    no arc when M^2 (1 - gamma1^2) - N^2 has no real root of odd
-    multiplicity; on any branch, a quadratic R with zero discriminant (a
-    tangent orbit).
+    other orbit that is, on the whole branch, the circle gamma3 = u.  On a
+    plane gamma3 = c0 + c1 gamma1 whose c0, c1 are numbers on the whole
+    branch: 1 + c1^2 - c0^2 < 0 leaves no orbit (the plane misses the
+    sphere), = 0 a single point.  On any other curve gamma3 = N/M (M = 1
+    for a polynomial) fixed on the branch: no arc when M^2 (1 - gamma1^2)
+    - N^2 has no real root of odd multiplicity; on any branch, a
+    quadratic R with zero discriminant (a tangent orbit).  On triangular
+    branches the same for a plane or curve whose 1 + c1^2 - c0^2 or
+    whose coefficients of R are numbers on the branch (found at a point
+    near it, proven by exact reduction).
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */

@@ -366,7 +366,8 @@ static int direct(orb_polysys_t S, slong nu, const char * const * names,
             sym_free(Lm[i][j]);
     free3(lx); free3(gV); free3(g); free3(I); free3(w); free3(M);
     free3(t1); free3(t2); free3(t3); free3(t4); free3(T); free3(N);
-    sym_free(cx); sym_free(gpx); sym_free(g3); sym_free(Px); sym_free(D); sym_free(psid); sym_free(G);
+    sym_free(cx); sym_free(gpx); sym_free(g3); sym_free(Px); sym_free(D);
+    sym_free(psid); sym_free(G);
     sym_free(vdot); sym_free(Vx);
     if (bad)
         orb_polysys_clear(S);
