@@ -106,7 +106,9 @@ int orb_classify_curve(char * reason, size_t size, const orb_branch_t b,
    the branch and proven by exact reduction on it): ORB_CLASS_NOARC with
    the reason when R <= 0 for every gamma1 (exact); on a plane c0 + c1
    gamma1 also when 1 + c1^2 - c0^2 is a negative number on the whole
-   branch (shown so); else -1. */
+   branch (shown so), or is negative in Arb at every combination of the
+   real roots of univariate triangular relations, the only unknowns it
+   involves once the relations are substituted; else -1. */
 int orb_classify_tri_curve(char * reason, size_t size, const orb_branch_t b,
                            const orb_derived_t d);
 /* For a branch b of d->sys (with or without triangular relations) on a

@@ -22,7 +22,9 @@
 #include <string.h>
 #include <flint/fmpz_poly.h>
 #include <flint/fmpq_poly.h>
+#include <arb_fmpz_poly.h>
 #include "classify.h"
+#include "certify.h"
 
 /* Sets z to the primitive integer multiple of T (univariate in x). */
 static int univariate(fmpz_poly_t z, const fmpq_mpoly_t T, slong x,
@@ -524,6 +526,92 @@ static int plane_on(const orb_branch_t b, const orb_derived_t d)
     return coeffs_vanish(d->g, 2, b, d);
 }
 
+#define ROOT_COMBOS_MAX 256
+
+/* Returns 1 if p < 0 at every real point of b, shown so: p with the
+   relations of b substituted (each cleared by an even power of its
+   denominator, nonzero on b) must involve the unknowns of univariate
+   triangular relations only, and its Arb ball at every combination of
+   their real roots (arb_fmpz_poly_complex_roots, at most ROOT_COMBOS_MAX
+   combinations) must be negative.  The real points of b are among those
+   combinations. */
+static int negative_at_roots(const fmpq_mpoly_t p, const orb_branch_t b,
+                             const fmpq_mpoly_ctx_t ctx, slong prec)
+{
+    slong n = fmpq_mpoly_ctx_nvars(ctx), ntri = b->tri->len, i, j, k;
+    slong ncomb = 1, * nreal = flint_calloc(ntri > 0 ? ntri : 1,
+                                              sizeof(slong));
+    slong * nalloc = flint_calloc(ntri > 0 ? ntri : 1, sizeof(slong));
+    acb_ptr * roots = flint_calloc(ntri > 0 ? ntri : 1, sizeof(acb_ptr));
+    arb_ptr x = _arb_vec_init(n > 0 ? n : 1);
+    fmpq_mpoly_t q, t;
+    fmpz_poly_t z;
+    arb_t v;
+    int ok = ntri > 0;
+    fmpq_mpoly_init(q, ctx);
+    fmpq_mpoly_init(t, ctx);
+    fmpz_poly_init(z);
+    arb_init(v);
+    fmpq_mpoly_set(q, p, ctx);
+    for (i = 0; i < b->nrel; i++)
+    {
+        slong xv = b->rel_var[i], e = fmpq_mpoly_degree_si(q, xv, ctx);
+        if (e <= 0)
+            continue;
+        orb_solve_subst(t, q, xv, b->rel_num->p + i, b->rel_den->p + i, ctx);
+        if (e % 2)
+            fmpq_mpoly_mul(t, t, b->rel_den->p + i, ctx);
+        fmpq_mpoly_swap(q, t, ctx);
+    }
+    for (k = 0; k < n && ok; k++)
+    {
+        int tri = 0;
+        for (j = 0; j < ntri; j++)
+            tri |= (b->tri_var[j] == k);
+        ok = tri || fmpq_mpoly_degree_si(q, k, ctx) <= 0;
+    }
+    for (j = 0; j < ntri && ok; j++)
+    {
+        slong dj, m = 0;
+        ok = univariate(z, b->tri->p + j, b->tri_var[j], ctx);
+        if (!ok)
+            break;
+        dj = fmpz_poly_degree(z);
+        roots[j] = _acb_vec_init(dj);
+        nalloc[j] = dj;
+        arb_fmpz_poly_complex_roots(roots[j], z, 0, prec);
+        for (k = 0; k < dj; k++)
+            if (acb_is_real(roots[j] + k))
+                acb_swap(roots[j] + m++, roots[j] + k);
+        nreal[j] = m;
+        ncomb *= m > 0 ? m : 1;
+        ok = m > 0 && ncomb <= ROOT_COMBOS_MAX;
+    }
+    for (i = 0; i < ncomb && ok; i++)
+    {
+        slong r = i;
+        for (j = 0; j < ntri; j++)
+        {
+            arb_set(x + b->tri_var[j], acb_realref(roots[j] + r % nreal[j]));
+            r /= nreal[j];
+        }
+        orb_cert_mpoly_arb(v, q, x, ctx, prec);
+        ok = arb_is_negative(v);
+    }
+    for (j = 0; j < ntri; j++)
+        if (roots[j] != NULL)
+            _acb_vec_clear(roots[j], nalloc[j]);
+    fmpq_mpoly_clear(q, ctx);
+    fmpq_mpoly_clear(t, ctx);
+    fmpz_poly_clear(z);
+    arb_clear(v);
+    _arb_vec_clear(x, n > 0 ? n : 1);
+    flint_free(roots);
+    flint_free(nreal);
+    flint_free(nalloc);
+    return ok;
+}
+
 int orb_classify_tri_curve(char * reason, size_t size, const orb_branch_t b,
                            const orb_derived_t d)
 {
@@ -585,14 +673,26 @@ int orb_classify_tri_curve(char * reason, size_t size, const orb_branch_t b,
         fmpq_mpoly_mul(c1, c1, c1, S->ctx);
         fmpq_mpoly_sub(c, c1, c, S->ctx);
         fmpq_mpoly_add_si(c, c, 1, S->ctx);         /* 1 + c1^2 - c0^2 */
-        if (constant_on(v, c, vals, st == 3, b, S->ctx) && fmpq_sgn(v) < 0)
+        if (constant_on(v, c, vals, st == 3, b, S->ctx))
         {
-            char * sv = fmpq_get_str(NULL, 10, v);
+            if (fmpq_sgn(v) < 0)
+            {
+                char * sv = fmpq_get_str(NULL, 10, v);
+                kind = ORB_CLASS_NOARC;
+                snprintf(reason, size, "the plane misses the sphere on the"
+                         " whole branch: 1 + c1^2 - c0^2 = %s there (shown"
+                         " exactly on its triangular relations): no orbit",
+                         sv);
+                flint_free(sv);
+            }
+        }
+        else if (negative_at_roots(c, b, S->ctx, 128))
+        {
             kind = ORB_CLASS_NOARC;
             snprintf(reason, size, "the plane misses the sphere on the"
-                     " whole branch: 1 + c1^2 - c0^2 = %s there (shown"
-                     " exactly on its triangular relations): no orbit", sv);
-            flint_free(sv);
+                     " whole branch: 1 + c1^2 - c0^2 < 0 at every"
+                     " combination of the real roots of its triangular"
+                     " relations (Arb enclosures at 128 bits): no orbit");
         }
         fmpq_mpoly_clear(c1, S->ctx);
     }

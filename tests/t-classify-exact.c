@@ -216,6 +216,17 @@ int main(void)
               ORB_CLASS_NOARC);                 /* 1 + c1^2 - c0^2 < 0 */
     tri_curve(d, "K11=c0", "c1:c1^2 - 43/27;c0:c0^2 - 2", -1);
     tri_curve(d, "", "c0:c0^4 - 8810/189*c0^2 + 172225/729", -1);
+    /* c0^2 = 40.8 or 5.79, c1^2 = 43/27: 1 + c1^2 - c0^2 < 0 at each of
+       the 8 real combinations, but not one number */
+    tri_curve(d, "", "c1:c1^2 - 43/27;c0:c0^4 - 8810/189*c0^2 + 172225/729",
+              ORB_CLASS_NOARC);
+    /* c0^2 = 1 or 4: positive at c0 = +-1 */
+    tri_curve(d, "", "c1:c1^2 - 43/27;c0:c0^4 - 5*c0^2 + 4", -1);
+    /* a relation c0 = 1/(5 c1) substituted: c1 = +-1/10 (c1^2 = -1/100
+       is not real), c0^2 = 4, 1 + c1^2 - c0^2 = -2.99 */
+    tri_curve(d, "c0=1/5|c1", "c1:c1^4 - 1/10000", ORB_CLASS_NOARC);
+    /* c0 = 1/(10 c1): c0^2 = 1, 1 + c1^2 - c0^2 = 1/100 > 0 */
+    tri_curve(d, "c0=1/10|c1", "c1:c1^4 - 1/10000", -1);
     orb_derived_clear(d);
     orb_ansatz_clear(a);
     orb_model_clear(m);
