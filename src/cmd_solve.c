@@ -198,14 +198,33 @@ static void print_branch(const orb_branch_t b, const orb_class_t cl,
    circle those with S != 0 (S = 0 makes lambda1 W vanish: U + h = 0 on
    the orbit); for the other ansaetze ((5) squared, in the unknowns of the
    generic system) every branch; each classified with the motion started
-   both ways (orb_classify_circ).  Returns 1 if a branch fails back-substitution
-   or the solver did not finish. */
+   both ways (orb_classify_circ), and checked against the direct route
+   from (1) for one-way motions (D1, in the unknowns of the generic
+   system, or NULL when it failed).  Returns 1 if a branch fails
+   back-substitution or the direct route, or the solver did not finish. */
 static int circulating_report(const orb_derived_t d, const orb_model_t m,
-                              slong samples, orb_rand_t r, double tlimit)
+                              const orb_polysys_struct * D1, slong samples,
+                              orb_rand_t r, double tlimit)
 {
     orb_solve_result_t res;
     slong i, k, shown = 0;
     int bad = 0, st, sform = d->circ->nvars > d->sys->nvars;
+    slong * map = malloc(sizeof(slong) * (d->sys->nvars + 1));
+    fmpq_mpoly_struct * D1c = NULL;
+    /* D1 in the unknowns of the circulating system (the generic ones
+       first, then those of S for the circle) */
+    if (D1 != NULL)
+    {
+        D1c = malloc(sizeof(fmpq_mpoly_struct) * (D1->neqs + 1));
+        for (k = 0; k < d->sys->nvars; k++)
+            map[k] = k;
+        for (k = 0; k < D1->neqs; k++)
+        {
+            fmpq_mpoly_init(D1c + k, d->circ->ctx);
+            fmpq_mpoly_compose_fmpq_mpoly_gen(D1c + k, D1->eqs + k, map,
+                                              D1->ctx, d->circ->ctx);
+        }
+    }
 
     orb_solve_result_init(res, d->circ);
     st = cli_solve(res, d->circ, tlimit);
@@ -247,6 +266,14 @@ static int circulating_report(const orb_derived_t d, const orb_model_t m,
         shown++;
         printf("circulating branch %s, dimension %ld: back-substitution %s\n",
                b->id, (long) orb_branch_dim(b), exact ? "exact" : "FAILS");
+        if (D1c != NULL)
+        {
+            int dr = orb_branch_check(b, D1c, D1->neqs, d->circ->ctx);
+            bad |= !dr;
+            printf("  the direct route from (1) for a motion one way,"
+                   " (R0 + R2 G)^2 = R1^2 G: %s\n", dr ? "all its equations"
+                   " vanish (exact)" : "FAILS: an equation does not vanish");
+        }
         orb_class_init(cl, d->circ->nvars);
         orb_classify_circ(cl, b, d, m, samples, r);
         printf("  %s: %s\n", class_name[cl->kind], cl->reason);
@@ -260,6 +287,13 @@ static int circulating_report(const orb_derived_t d, const orb_model_t m,
                " those of the generic system\n");
     else if (shown == 0)
         printf("  no branch: (5) has no solution on the orbit\n");
+    if (D1c != NULL)
+    {
+        for (k = 0; k < D1->neqs; k++)
+            fmpq_mpoly_clear(D1c + k, d->circ->ctx);
+        free(D1c);
+    }
+    free(map);
     orb_solve_result_clear(res);
     return bad;
 }
@@ -449,7 +483,36 @@ int orb_cmd_solve(int argc, char ** argv)
     if (json)
         printf("]}\n");
     if (circ && !json)
-        bad |= circulating_report(d, m, samples, r, tlimit);
+    {
+        orb_polysys_t D1;
+        int have = 0;
+        if (use_direct)
+        {
+            const char ** kn = malloc(sizeof(char *)
+                                      * (ORB_NPARAMS_MAX + a->nconst + 1));
+            fmpq * kv = malloc(sizeof(fmpq)
+                               * (ORB_NPARAMS_MAX + a->nconst + 1));
+            slong nk = orb_ansatz_known_list(kn, kv, m, a);
+            char msg[256];
+            have = !vfy_direct_oneway(D1, d->sys->nvars,
+                                      (const char * const *) d->sys->names,
+                                      m->V, (const char * const *) m->l,
+                                      a->rhs, a->square, nk, kn, kv, msg,
+                                      sizeof(msg));
+            if (!have)
+            {
+                fprintf(stderr, "orbital: the direct route (one way)"
+                        " failed: %s\n", msg);
+                bad = 1;
+            }
+            free(kn);
+            free(kv);
+        }
+        bad |= circulating_report(d, m, have ? D1 : NULL, samples, r,
+                                  tlimit);
+        if (have)
+            orb_polysys_clear(D1);
+    }
     if (D->nvars >= 0)
         orb_polysys_clear(D);
     orb_solve_result_clear(res);

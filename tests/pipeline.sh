@@ -179,6 +179,10 @@ expect_text "h = (1/2*f^2*a0 + 1/4*f^2*a1^2)/(a0^2)" \
     "Bobylev-Steklov: the energy"
 expect_text "in the closure of branch adca71928888333b" \
     "Bobylev-Steklov: the a0 = 0 members in the closure of the family"
+if [ "$(grep -c "one way, (R0 + R2 G)^2 = R1^2 G: all its equations vanish" \
+        "$tmp/out")" = 2 ]; then
+    pass "Bobylev-Steklov: both circulating branches on the one-way direct route"
+else fail "Bobylev-Steklov: the one-way direct route"; fi
 expect_text "genuine: real motion at a sample point" \
     "Bobylev-Steklov: a member confirmed by (1)"
 

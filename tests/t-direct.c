@@ -181,6 +181,41 @@ static void converse(const orb_polysys_t D, const orb_polysys_t S,
     orb_solve_result_clear(r);
 }
 
+/* Reads the model file with set, the ansatz, and derives d (with the
+   circulating case when oneway) and D, the direct route (for both signs
+   of gamma1dot, or for one when oneway). */
+static void two_routes(orb_model_t m, orb_ansatz_t a, orb_derived_t d,
+                       orb_polysys_t D, const char * file, const char * set,
+                       const char * ansatz, int oneway)
+{
+    const char * kn[ORB_NPARAMS_MAX];
+    fmpq kv[ORB_NPARAMS_MAX];
+    char msg[256];
+    orb_err_t err;
+    slong nk;
+    int bad;
+    orb_model_init(m);
+    orb_ansatz_init(a);
+    TEST_ASSERT(orb_model_read_file(m, file, err) == 0, "%s", err->msg);
+    TEST_ASSERT(orb_model_set_list(m, set, err) == 0, "%s", err->msg);
+    TEST_ASSERT(orb_ansatz_parse_poly(a, ansatz, err) == 0
+                && orb_ansatz_bind(a, m, err) == 0, "%s", err->msg);
+    TEST_ASSERT(orb_derive(d, m, a, oneway ? ORB_DERIVE_CIRCULATING : 0,
+                           err) == 0, "%s", err->msg);
+    nk = orb_model_known_list(kn, kv, m);
+    if (oneway)
+        bad = vfy_direct_oneway(D, d->sys->nvars,
+                                (const char * const *) d->sys->names, m->V,
+                                (const char * const *) m->l, a->rhs,
+                                a->square, nk, kn, kv, msg, sizeof(msg));
+    else
+        bad = (a->square ? vfy_direct_orbit_sq : vfy_direct_orbit)(D,
+                  d->sys->nvars, (const char * const *) d->sys->names, m->V,
+                  (const char * const *) m->l, a->rhs, nk, kn, kv, msg,
+                  sizeof(msg));
+    TEST_ASSERT(bad == 0, "%s", msg);
+}
+
 /* The ansatz (gamma3 = c0 + c1*gamma1, or gamma3^2 = a0 + a1*gamma1
    through vfy_direct_orbit_sq) on the model file (set): every branch of
    the system through (5) makes every equation of the direct route vanish
@@ -193,28 +228,12 @@ static void plane(const char * file, const char * set, const char * ansatz,
 {
     orb_model_t m;
     orb_ansatz_t a;
-    orb_err_t err;
     orb_derived_t d;
     orb_polysys_t D;
     orb_solve_result_t r1;
-    const char * kn[ORB_NPARAMS_MAX];
-    fmpq kv[ORB_NPARAMS_MAX];
-    char msg[256];
-    slong nk, k, i, npts = 0, hi;
+    slong k, i, npts = 0, hi;
     fmpq * vals;
-    orb_model_init(m);
-    orb_ansatz_init(a);
-    TEST_ASSERT(orb_model_read_file(m, file, err) == 0, "%s", err->msg);
-    TEST_ASSERT(orb_model_set_list(m, set, err) == 0, "%s", err->msg);
-    TEST_ASSERT(orb_ansatz_parse_poly(a, ansatz, err) == 0
-                && orb_ansatz_bind(a, m, err) == 0, "%s", err->msg);
-    TEST_ASSERT(orb_derive(d, m, a, 0, err) == 0, "%s", err->msg);
-    nk = orb_model_known_list(kn, kv, m);
-    TEST_ASSERT((a->square ? vfy_direct_orbit_sq : vfy_direct_orbit)(D,
-                                 d->sys->nvars,
-                                 (const char * const *) d->sys->names, m->V,
-                                 (const char * const *) m->l, a->rhs, nk, kn,
-                                 kv, msg, sizeof(msg)) == 0, "%s", msg);
+    two_routes(m, a, d, D, file, set, ansatz, 0);
     orb_solve_result_init(r1, d->sys);
     TEST_ASSERT(orb_solve(r1, d->sys, NULL) == ORB_SOLVE_COMPLETE,
                 "%s: incomplete", set);
@@ -257,6 +276,104 @@ static void plane(const char * file, const char * set, const char * ansatz,
     orb_model_clear(m);
 }
 
+/* The circulating case of the ansatz on the model file (set): every
+   branch of the system through (5) squared (on the circle, those with S
+   != 0) makes every equation of the direct route for one-way motions
+   vanish (exactly, on the whole branch), and at rational points of them
+   with h moved by 1/1000 some do not. */
+static void oneway(const char * file, const char * set, const char * ansatz,
+                   orb_rand_t rs)
+{
+    orb_model_t m;
+    orb_ansatz_t a;
+    orb_derived_t d;
+    orb_polysys_t D;
+    orb_solve_result_t r1;
+    slong k, i, npts = 0, hi, nc, nchecked = 0;
+    slong * map;
+    fmpq * vals;
+    fmpq_mpoly_struct * Dc;
+    two_routes(m, a, d, D, file, set, ansatz, 1);
+    /* D in the unknowns of the circulating system (those of S after) */
+    nc = d->circ->nvars;
+    map = malloc(sizeof(slong) * D->nvars);
+    for (k = 0; k < D->nvars; k++)
+        map[k] = k;
+    Dc = malloc(sizeof(fmpq_mpoly_struct) * D->neqs);
+    for (k = 0; k < D->neqs; k++)
+    {
+        fmpq_mpoly_init(Dc + k, d->circ->ctx);
+        fmpq_mpoly_compose_fmpq_mpoly_gen(Dc + k, D->eqs + k, map, D->ctx,
+                                          d->circ->ctx);
+    }
+    orb_solve_result_init(r1, d->circ);
+    TEST_ASSERT(orb_solve(r1, d->circ, NULL) == ORB_SOLVE_COMPLETE,
+                "%s: incomplete", set);
+    vals = _fmpq_vec_init(nc);
+    hi = orb_polysys_var(d->circ, "h");
+    for (i = 0; i < r1->len; i++)
+    {
+        /* on the circle, S = 0 (every unknown of S zero on the branch)
+           makes U + h vanish on the orbit: no motion, not a branch of
+           the circulating case (orbital solve leaves it out too) */
+        int szero = nc > d->sys->nvars;
+        for (k = d->sys->nvars; k < nc && szero; k++)
+        {
+            slong ri = orb_branch_rel_index(r1->b + i, k);
+            szero = ri >= 0 && fmpq_mpoly_is_zero(r1->b[i].rel_num->p + ri,
+                                                  d->circ->ctx);
+        }
+        if (szero)
+            continue;
+        nchecked++;
+        TEST_ASSERT(orb_branch_check(r1->b + i, Dc, D->neqs, d->circ->ctx),
+                    "%s: circulating branch %s fails the one-way direct"
+                    " route", set, r1->b[i].id);
+        for (k = 0; k < 5 && hi >= 0; k++)
+        {
+            fmpq_t t;
+            slong j, nz = 0;
+            if (orb_branch_point(vals, NULL, r1->b + i,
+                                 (const char * const *) d->circ->names,
+                                 d->circ->ctx, rs))
+                continue;
+            fmpq_init(t);
+            fmpq_set_si(t, 1, 1000);
+            fmpq_add(vals + hi, vals + hi, t);
+            for (j = 0; j < D->neqs; j++)
+            {
+                fmpq ** ptr = malloc(sizeof(fmpq *) * nc);
+                slong q;
+                for (q = 0; q < nc; q++)
+                    ptr[q] = vals + q;
+                fmpq_mpoly_evaluate_all_fmpq(t, Dc + j, ptr, d->circ->ctx);
+                nz += !fmpq_is_zero(t);
+                free(ptr);
+            }
+            fmpq_clear(t);
+            TEST_ASSERT(nz > 0 || orb_branch_is_dependent(r1->b + i, hi)
+                        == 0, "%s: h moved, still on the one-way direct"
+                        " route (%s)", set, r1->b[i].id);
+            npts++;
+        }
+    }
+    TEST_ASSERT(npts > 0, "%s %s: no point checked", ansatz, set);
+    printf("t-direct: %s, circulating, %s %s: %ld equations of (5) squared,"
+           " %ld direct one way; all %ld branches (of %ld) on it, %ld points"
+           " moved\n", ansatz, m->name, set, (long) d->circ->neqs,
+           (long) D->neqs, (long) nchecked, (long) r1->len, (long) npts);
+    for (k = 0; k < D->neqs; k++)
+        fmpq_mpoly_clear(Dc + k, d->circ->ctx);
+    free(Dc);
+    free(map);
+    _fmpq_vec_clear(vals, nc);
+    orb_solve_result_clear(r1);
+    orb_polysys_clear(D);
+    orb_derived_clear(d);
+    orb_ansatz_clear(a);
+    orb_model_clear(m);
+}
+
 int main(void)
 {
     /* the heavy symmetric top, and a symmetric gyrostat with gyroscopic
@@ -280,6 +397,13 @@ int main(void)
               "gamma3^2 = a0 + a1*gamma1", rs);
         plane("data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10",
               "gamma3^2 = a0 + a1*gamma1", rs);
+        /* motions one way: Bobylev-Steklov (its whole family), and the
+           circle of the symmetric heavy body */
+        oneway("data/models/heavy-gyrostat.model",
+               "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0",
+               "gamma3^2 = a0 + a1*gamma1", rs);
+        oneway("data/models/heavy-gyrostat.model",
+               "A=1,B=1,C=17/10,s1=0,s2=0,k1=0,k2=0", "gamma3 = c", rs);
     }
     printf("t-direct: all checks pass\n");
     return 0;

@@ -55,6 +55,18 @@ int vfy_direct_orbit_sq(orb_polysys_t S, slong nu,
                         slong nknown, const char * const * known,
                         const fmpq * values, char * msg, size_t msglen);
 
+/* The direct route for motions that run one way only (the circulating
+   case): with v = gamma1dot, each Euler equation R0 + R1 v + R2 v^2 = 0
+   for one sign of v, i.e. (R0 + R2 G)^2 = R1^2 G, its numerator reduced
+   modulo the orbit (gamma3 = g, or gamma3^2 = g when square), every
+   coefficient in gamma1 of every part an equation.  Otherwise as
+   vfy_direct_orbit. */
+int vfy_direct_oneway(orb_polysys_t S, slong nu, const char * const * names,
+                      const char * V, const char * const * l,
+                      const char * gtext, int square, slong nknown,
+                      const char * const * known, const fmpq * values,
+                      char * msg, size_t msglen);
+
 #ifdef __cplusplus
 }
 #endif

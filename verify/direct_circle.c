@@ -132,11 +132,13 @@ static void add_parts_sq(orb_polysys_t S, const fmpq_mpoly_t p,
 }
 
 /* The direct route on gamma3 = g (square = 0) or gamma3^2 = g (square =
-   1, gamma3 then a variable of the fractions, reduced at the end). */
+   1, gamma3 then a variable of the fractions, reduced at the end), for
+   both signs of gamma1dot (oneway = 0) or for one (oneway = 1). */
 static int direct(orb_polysys_t S, slong nu, const char * const * names,
                   const char * V, const char * const * l, const char * gtext,
-                  int square, slong nknown, const char * const * known,
-                  const fmpq * values, char * msg, size_t msglen)
+                  int square, int oneway, slong nknown,
+                  const char * const * known, const fmpq * values,
+                  char * msg, size_t msglen)
 {
     xb_t b;
     sym_expr * kv = malloc(sizeof(sym_expr) * (nknown + 1));
@@ -325,14 +327,26 @@ static int direct(orb_polysys_t S, slong nu, const char * const * names,
             fmpq_mpoly_mul(r, r, Gd, vctx);
             fmpq_mpoly_mul(r + 2, r + 2, Gn, vctx);
             fmpq_mpoly_add(r, r, r + 2, vctx);
+        }
+        if (!bad && oneway)
+        {
+            /* one sign of v: (r0 Gd + r2 Gn)^2 - r1^2 Gn Gd */
+            fmpq_mpoly_mul(r, r, r, vctx);
+            fmpq_mpoly_mul(r + 1, r + 1, r + 1, vctx);
+            fmpq_mpoly_mul(r + 1, r + 1, Gn, vctx);
+            fmpq_mpoly_mul(r + 1, r + 1, Gd, vctx);
+            fmpq_mpoly_sub(r, r, r + 1, vctx);
+        }
+        if (!bad)
+        {
             fmpq_mpoly_gcd(r + 2, r, Gd, vctx);
             fmpq_mpoly_div(r, r, r + 2, vctx);
         }
-        for (k = 0; k < 2 && !bad; k++)
+        for (k = 0; k < (oneway ? 1 : 2) && !bad; k++)
         {
             fmpq_mpoly_compose_fmpq_mpoly_gen(p, r + k, map, vctx, fctx);
             snprintf(what, sizeof(what), "E%ld%s/", i + 1,
-                     k ? "odd" : "even");
+                     oneway ? "oneway" : k ? "odd" : "even");
             if (square)
                 add_parts_sq(S, p, gp, fctx, what);
             else
@@ -380,8 +394,8 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
                      const char * const * known, const fmpq * values,
                      char * msg, size_t msglen)
 {
-    return direct(S, nu, names, V, l, gtext, 0, nknown, known, values, msg,
-                  msglen);
+    return direct(S, nu, names, V, l, gtext, 0, 0, nknown, known, values,
+                  msg, msglen);
 }
 
 int vfy_direct_orbit_sq(orb_polysys_t S, slong nu,
@@ -390,6 +404,16 @@ int vfy_direct_orbit_sq(orb_polysys_t S, slong nu,
                         slong nknown, const char * const * known,
                         const fmpq * values, char * msg, size_t msglen)
 {
-    return direct(S, nu, names, V, l, ptext, 1, nknown, known, values, msg,
-                  msglen);
+    return direct(S, nu, names, V, l, ptext, 1, 0, nknown, known, values,
+                  msg, msglen);
+}
+
+int vfy_direct_oneway(orb_polysys_t S, slong nu, const char * const * names,
+                      const char * V, const char * const * l,
+                      const char * gtext, int square, slong nknown,
+                      const char * const * known, const fmpq * values,
+                      char * msg, size_t msglen)
+{
+    return direct(S, nu, names, V, l, gtext, square, 1, nknown, known,
+                  values, msg, msglen);
 }
