@@ -49,6 +49,9 @@ typedef struct
     char limit_of[17];          /* see orb_branch_struct */
     slong dim;
     int exact;                  /* back-substitution into its system */
+    int direct;                 /* the direct route from (1) on the whole
+                                   branch: 1 vanishes, 0 fails, -1 not
+                                   checked (one way for circulating) */
     int cls;                    /* ORB_CLASS_*, or -1 (not classified) */
     int open;                   /* not solved (a limit of the solver) */
     char reason[512];

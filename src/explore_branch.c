@@ -76,6 +76,7 @@ void _orb_xbranch_set(orb_xbranch_struct * x, const orb_branch_t b,
     memset(x, 0, sizeof(orb_xbranch_struct));
     x->circ = circ;
     x->cls = -1;
+    x->direct = -1;
     x->open = b->open;
     strcpy(x->id, b->id);
     strcpy(x->limit_of, b->limit_of);

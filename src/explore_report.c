@@ -118,8 +118,15 @@ void orb_explore_fprint_md(FILE * fp, const orb_explore_t x)
         if (b->open)
             fprintf(fp, "- OPEN: %s\n", b->reason);
         else
+        {
             fprintf(fp, "- back-substitution into its system: %s\n",
                     b->exact ? "every equation vanishes (exact)" : "FAILS");
+            if (b->direct >= 0)
+                fprintf(fp, "- the direct route from (1)%s: %s\n", b->circ
+                        ? " for a motion one way ((R0 + R2 G)^2 = R1^2 G)"
+                        : "", b->direct ? "every equation vanishes on the"
+                        " whole branch (exact)" : "FAILS");
+        }
         fprintf(fp, "- free: %s\n", b->free_names[0] ? b->free_names
                 : "(none)");
         fprintf(fp, "- known: ");

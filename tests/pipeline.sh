@@ -705,6 +705,10 @@ expect_text "| circulating ((5) squared) | 27 | 5 |" \
     "explore: the size of (5) squared"
 expect_text "motion proven, 6 of 6 statements" \
     "explore: the Bobylev-Steklov certificate: period and direct route proven too"
+if [ "$(grep -c "direct route from (1) for a motion one way ((R0 + R2 G)^2 = R1^2 G): every equation vanishes on the whole branch" "$tmp/out")" = 2 ] \
+   && [ "$(grep -c "direct route from (1): every equation vanishes on the whole branch" "$tmp/out")" = 2 ]
+then pass "explore: every Bobylev-Steklov branch on the direct route (one way where circulating)"
+else fail "explore: the direct route on the Bobylev-Steklov branches"; fi
 expect_status 2 "explore refuses --normalise without A = B" \
     "$tool" explore --ansatz 'gamma3 = c' --normalise
 expect_status 2 "explore without --ansatz" "$tool" explore
