@@ -139,6 +139,20 @@ int orb_timesol_set_sn2(orb_timesol_t ts, arb_srcptr p, const int * q,
    as arb_fmpz_poly_complex_roots: the real ones first, ascending, each
    ball containing one root; returns the number of real ones. */
 slong orb_timesol_roots(acb_ptr r, const fmpq_poly_t p, slong prec);
+/* Sets rt to the roots of num (as orb_timesol_roots; *nreal the real
+   ones), rb to the two roots of r = gamma2^2 and *ia to the index of the
+   real root of num just below q when the next one lies above it (-1
+   otherwise): the motion through gamma1 = q; returns 1, or 0 with the
+   reason in why if the roots of r are not shown real. */
+int orb_timesol_motion_roots(acb_ptr rt, slong * nreal, slong * ia,
+                             arb_ptr rb, const fmpq_poly_t num,
+                             const fmpq_poly_t r, const fmpq_t q, slong prec,
+                             char * why, size_t len);
+/* Returns 1 if gamma1dot^2 = num/den (their common factor cancelled) is
+   a polynomial of degree 2, 3 or 4 with simple roots (exact), else 0
+   with the reason in why. */
+int orb_timesol_elliptic(const fmpq_poly_t num, const fmpq_poly_t den,
+                         char * why, size_t len);
 /* The cn form from r[0] < r[1] real and r[2] = b1 + i a1, with lead and
    lr as orb_timesol_set_sn2 (gamma2^2 = -lr (x - r[0])(x - r[1])). */
 void orb_timesol_set_cn(orb_timesol_t ts, acb_srcptr r, const arb_t lead,

@@ -72,6 +72,63 @@ static const char * curve_of(fmpq_poly_t g, const orb_cert_t c,
     return why[0] ? why : NULL;
 }
 
+int orb_timesol_motion_roots(acb_ptr rt, slong * nreal, slong * ia,
+                             arb_ptr rb, const fmpq_poly_t num,
+                             const fmpq_poly_t r, const fmpq_t q, slong prec,
+                             char * why, size_t len)
+{
+    acb_ptr rr = _acb_vec_init(2);
+    arb_t qb;
+    slong k;
+    int ok = orb_timesol_roots(rr, r, prec + 20) == 2;
+    arb_init(qb);
+    *nreal = orb_timesol_roots(rt, num, prec + 20);
+    *ia = -1;
+    if (!ok)
+        snprintf(why, len, "the roots of gamma2^2 are not shown real");
+    else
+    {
+        arb_set(rb + 0, acb_realref(rr + 0));
+        arb_set(rb + 1, acb_realref(rr + 1));
+        arb_set_fmpq(qb, q, prec);
+        for (k = 0; k + 1 < *nreal; k++)
+            if (arb_lt(acb_realref(rt + k), qb)
+                && arb_gt(acb_realref(rt + k + 1), qb))
+                *ia = k;
+    }
+    arb_clear(qb);
+    _acb_vec_clear(rr, 2);
+    return ok;
+}
+
+int orb_timesol_elliptic(const fmpq_poly_t num, const fmpq_poly_t den,
+                         char * why, size_t len)
+{
+    fmpq_poly_t t;
+    slong n = fmpq_poly_degree(num);
+    int ok = 0;
+    if (fmpq_poly_degree(den) != 0)
+        snprintf(why, len, "gamma1dot^2 = num/den keeps a denominator of"
+                 " degree %ld after exact cancellation: not a polynomial;"
+                 " not implemented", (long) fmpq_poly_degree(den));
+    else if (n < 2 || n > 4)
+        snprintf(why, len, "gamma1dot^2 is of degree %ld after exact"
+                 " cancellation: not elliptic or trigonometric (degree 2,"
+                 " 3 or 4 needed)", (long) n);
+    else
+    {
+        fmpq_poly_init(t);
+        fmpq_poly_derivative(t, num);
+        fmpq_poly_gcd(t, num, t);
+        if (fmpq_poly_degree(t) > 0)
+            snprintf(why, len, "gamma1dot^2 has a multiple root (exact)");
+        else
+            ok = 1;
+        fmpq_poly_clear(t);
+    }
+    return ok;
+}
+
 /* Sets num, den to gamma1dot^2 on the curve with their common factor
    cancelled, and r to gamma2^2 = 1 - x^2 - g^2; returns 1 if G is a
    quadratic, cubic or quartic over a constant, square-free, with r
@@ -82,13 +139,11 @@ static int speed_of(fmpq_poly_t num, fmpq_poly_t den, fmpq_poly_t r,
 {
     const char * odd = orb_cert_curve_speed(num, den, c, d);
     fmpq_poly_t t;
-    slong n;
     int ok = 0;
     fmpq_poly_init(t);
     fmpq_poly_gcd(t, num, den);
     fmpq_poly_div(num, num, t);
     fmpq_poly_div(den, den, t);
-    n = fmpq_poly_degree(num);
     fmpq_poly_mul(r, g, g);
     fmpq_poly_zero(t);
     fmpq_poly_set_coeff_si(t, 2, 1);
@@ -99,31 +154,16 @@ static int speed_of(fmpq_poly_t num, fmpq_poly_t den, fmpq_poly_t r,
     if (odd != NULL)
         snprintf(why, len, "gamma1dot^2 depends on the sign of gamma2 (%s)",
                  odd);
-    else if (fmpq_poly_degree(den) != 0)
-        snprintf(why, len, "gamma1dot^2 = num/den keeps a denominator of"
-                 " degree %ld after exact cancellation: not a polynomial;"
-                 " not implemented", (long) fmpq_poly_degree(den));
-    else if (n < 2 || n > 4)
-        snprintf(why, len, "gamma1dot^2 is of degree %ld after exact"
-                 " cancellation: not elliptic or trigonometric (degree 2,"
-                 " 3 or 4 needed)", (long) n);
-    else
+    else if (orb_timesol_elliptic(num, den, why, len))
     {
-        fmpq_poly_derivative(t, num);
-        fmpq_poly_gcd(t, num, t);
-        if (fmpq_poly_degree(t) > 0)
-            snprintf(why, len, "gamma1dot^2 has a multiple root (exact)");
+        fmpq_poly_rem(t, num, r);
+        if (!fmpq_poly_is_zero(t))
+            snprintf(why, len, "the roots of gamma2^2 = 1 - gamma1^2 -"
+                     " gamma3^2 are not roots of gamma1dot^2 (exact):"
+                     " gamma2 is no product of sn, cn, dn over the"
+                     " denominator; not implemented");
         else
-        {
-            fmpq_poly_rem(t, num, r);
-            if (!fmpq_poly_is_zero(t))
-                snprintf(why, len, "the roots of gamma2^2 = 1 - gamma1^2 -"
-                         " gamma3^2 are not roots of gamma1dot^2 (exact):"
-                         " gamma2 is no product of sn, cn, dn over the"
-                         " denominator; not implemented");
-            else
-                ok = 1;
-        }
+            ok = 1;
     }
     fmpq_poly_clear(t);
     return ok;
@@ -134,7 +174,7 @@ int orb_timesol_set_curve(orb_timesol_t ts, const orb_cert_t c,
                           slong prec, char * why, size_t len)
 {
     fmpq_poly_t g, num, den, r;
-    acb_ptr rt = _acb_vec_init(4), rr = _acb_vec_init(2);
+    acb_ptr rt = _acb_vec_init(4);
     arb_ptr p = _arb_vec_init(4), rb = _arb_vec_init(2);
     arb_t lead, lr, q;
     fmpq_t x;
@@ -160,21 +200,9 @@ int orb_timesol_set_curve(orb_timesol_t ts, const orb_cert_t c,
         || orb_timesol_set_system(ts, c, m, d, why, len))
         goto done;
     n = fmpq_poly_degree(num);
-    nreal = orb_timesol_roots(rt, num, prec + 20);
-    if (orb_timesol_roots(rr, r, prec + 20) != 2)
-    {
-        snprintf(why, len, "the roots of gamma2^2 are not shown real");
+    if (!orb_timesol_motion_roots(rt, &nreal, &ia, rb, num, r, c->curve_q,
+                                  prec, why, len))
         goto done;
-    }
-    arb_set(rb + 0, acb_realref(rr + 0));
-    arb_set(rb + 1, acb_realref(rr + 1));
-    /* the motion: between the real roots on either side of statement
-       4's gamma1 */
-    arb_set_fmpq(q, c->curve_q, prec);
-    for (i = 0; i + 1 < nreal; i++)
-        if (arb_lt(acb_realref(rt + i), q) && arb_gt(acb_realref(rt + i + 1),
-                                                     q))
-            ia = i;
     /* lead: G = lead prod (q_j x - p_j); lr = 1 + c1^2 */
     fmpq_poly_get_coeff_fmpq(x, num, n);
     arb_set_fmpq(lead, x, prec);
@@ -231,7 +259,6 @@ int orb_timesol_set_curve(orb_timesol_t ts, const orb_cert_t c,
         ok = orb_timesol_finish(ts, num, den, prec, why, len);
 done:
     _acb_vec_clear(rt, 4);
-    _acb_vec_clear(rr, 2);
     _arb_vec_clear(p, 4);
     _arb_vec_clear(rb, 2);
     fmpq_poly_clear(g);

@@ -43,7 +43,6 @@ static int sq_speed(fmpq_poly_t P, fmpq_poly_t num, fmpq_poly_t den,
 {
     const char * odd;
     fmpq_poly_t t;
-    slong n;
     int ok = 0;
     fmpq_poly_init(t);
     orb_cert_univ(P, d->g, c, d);
@@ -51,7 +50,6 @@ static int sq_speed(fmpq_poly_t P, fmpq_poly_t num, fmpq_poly_t den,
     fmpq_poly_gcd(t, num, den);
     fmpq_poly_div(num, num, t);
     fmpq_poly_div(den, den, t);
-    n = fmpq_poly_degree(num);
     fmpq_poly_set_si(r, 1);
     fmpq_poly_set_coeff_si(r, 2, -1);
     fmpq_poly_sub(r, r, P);                 /* 1 - x^2 - P */
@@ -62,21 +60,9 @@ static int sq_speed(fmpq_poly_t P, fmpq_poly_t num, fmpq_poly_t den,
     else if (odd != NULL)
         snprintf(why, len, "gamma1dot^2 depends on the sign of gamma2 or"
                  " gamma3 (%s)", odd);
-    else if (fmpq_poly_degree(den) != 0)
-        snprintf(why, len, "gamma1dot^2 = num/den keeps a denominator of"
-                 " degree %ld after exact cancellation: not a polynomial;"
-                 " not implemented", (long) fmpq_poly_degree(den));
-    else if (n < 2 || n > 4)
-        snprintf(why, len, "gamma1dot^2 is of degree %ld after exact"
-                 " cancellation: not elliptic or trigonometric (degree 2,"
-                 " 3 or 4 needed)", (long) n);
-    else
+    else if (orb_timesol_elliptic(num, den, why, len))
     {
-        fmpq_poly_derivative(t, num);
-        fmpq_poly_gcd(t, num, t);
-        if (fmpq_poly_degree(t) > 0)
-            snprintf(why, len, "gamma1dot^2 has a multiple root (exact)");
-        else if (fmpq_poly_rem(t, num, r), !fmpq_poly_is_zero(t))
+        if (fmpq_poly_rem(t, num, r), !fmpq_poly_is_zero(t))
             snprintf(why, len, "the roots of gamma2^2 = 1 - gamma1^2 - P are"
                      " not roots of gamma1dot^2 (exact): gamma2 is no"
                      " product of sn, cn, dn; not implemented");
@@ -117,7 +103,7 @@ int orb_timesol_set_sq(orb_timesol_t ts, const orb_cert_t c,
 {
     static const int jexp[4][3] = { {0,0,0}, {1,0,0}, {0,1,0}, {0,0,1} };
     fmpq_poly_t P, num, den, r;
-    acb_ptr rt = _acb_vec_init(4), rr = _acb_vec_init(2);
+    acb_ptr rt = _acb_vec_init(4);
     arb_ptr p = _arb_vec_init(4), rb = _arb_vec_init(2);
     arb_t lead, one, t, e, Cj;
     fmpq_t x;
@@ -138,19 +124,9 @@ int orb_timesol_set_sq(orb_timesol_t ts, const orb_cert_t c,
         || orb_timesol_set_system(ts, c, m, d, why, len))
         goto done;
     n = fmpq_poly_degree(num);
-    nreal = orb_timesol_roots(rt, num, prec + 20);
-    if (orb_timesol_roots(rr, r, prec + 20) != 2)
-    {
-        snprintf(why, len, "the roots of gamma2^2 are not shown real");
+    if (!orb_timesol_motion_roots(rt, &nreal, &ia, rb, num, r, c->curve_q,
+                                  prec, why, len))
         goto done;
-    }
-    arb_set(rb + 0, acb_realref(rr + 0));
-    arb_set(rb + 1, acb_realref(rr + 1));
-    arb_set_fmpq(t, c->curve_q, prec);
-    for (k = 0; k + 1 < nreal; k++)
-        if (arb_lt(acb_realref(rt + k), t)
-            && arb_gt(acb_realref(rt + k + 1), t))
-            ia = k;
     /* lead: G = lead prod (q_j x - p_j), the root at infinity a factor
        -1 for a cubic */
     fmpq_poly_get_coeff_fmpq(x, num, n);
@@ -271,7 +247,6 @@ int orb_timesol_set_sq(orb_timesol_t ts, const orb_cert_t c,
         ts->state_period = 2;
 done:
     _acb_vec_clear(rt, 4);
-    _acb_vec_clear(rr, 2);
     _arb_vec_clear(p, 4);
     _arb_vec_clear(rb, 2);
     fmpq_poly_clear(P);
