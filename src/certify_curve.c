@@ -184,10 +184,8 @@ static void curve_direct(orb_cert_t c, const orb_model_t m,
     orb_model_t tmp;
     orb_err_t err;
     orb_polysys_t D;
-    const char ** kn = NULL;
-    fmpq * kv = NULL;
     char msg[256];
-    slong nk, k, nz = 0, first = -1;
+    slong k, nz = 0, first = -1;
     fmpq_t v;
 
     st->status = ORB_CERT_NOTPROVEN;
@@ -203,14 +201,9 @@ static void curve_direct(orb_cert_t c, const orb_model_t m,
         orb_model_clear(tmp);
         return;
     }
-    kn = malloc(sizeof(char *) * (ORB_NPARAMS_MAX + a->nconst + 1));
-    kv = malloc(sizeof(fmpq) * (ORB_NPARAMS_MAX + a->nconst + 1));
-    nk = orb_ansatz_known_list(kn, kv, m, a);
-    if ((d->square ? vfy_direct_orbit_sq : vfy_direct_orbit)(D,
-                         d->sys->nvars,
-                         (const char * const *) d->sys->names, m->V,
-                         (const char * const *) m->l, a->rhs, nk, kn, kv,
-                         msg, sizeof(msg)))
+    if (vfy_direct_ansatz(D, d->sys->nvars,
+                          (const char * const *) d->sys->names, m, a, 0, msg,
+                          sizeof(msg)))
         snprintf(st->reason, sizeof(st->reason), "not proven: the direct"
                  " route failed: %.400s", msg);
     else
@@ -243,8 +236,6 @@ static void curve_direct(orb_cert_t c, const orb_model_t m,
         }
         orb_polysys_clear(D);
     }
-    free(kn);
-    free(kv);
     orb_ansatz_clear(a);
     orb_model_clear(tmp);
 }

@@ -532,8 +532,8 @@ static int plane_on(const orb_branch_t b, const orb_derived_t d)
    relations of b substituted (each cleared by an even power of its
    denominator, nonzero on b) must involve the unknowns of univariate
    triangular relations only, and its Arb ball at every combination of
-   their real roots (arb_fmpz_poly_complex_roots, at most ROOT_COMBOS_MAX
-   combinations) must be negative.  The real points of b are among those
+   their real roots (arb_fmpz_poly_complex_roots, as many as Sturm
+   counts, at most ROOT_COMBOS_MAX combinations) must be negative.  The real points of b are among those
    combinations. */
 static int negative_at_roots(const fmpq_mpoly_t p, const orb_branch_t b,
                              const fmpq_mpoly_ctx_t ctx, slong prec)
@@ -585,7 +585,9 @@ static int negative_at_roots(const fmpq_mpoly_t p, const orb_branch_t b,
                 acb_swap(roots[j] + m++, roots[j] + k);
         nreal[j] = m;
         ncomb *= m > 0 ? m : 1;
-        ok = m > 0 && ncomb <= ROOT_COMBOS_MAX;
+        /* every real root enclosed: as many as Sturm counts (exact) */
+        ok = m > 0 && m == fmpz_poly_num_real_roots(z)
+             && ncomb <= ROOT_COMBOS_MAX;
     }
     for (i = 0; i < ncomb && ok; i++)
     {

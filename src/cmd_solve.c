@@ -209,22 +209,6 @@ static int circulating_report(const orb_derived_t d, const orb_model_t m,
     orb_solve_result_t res;
     slong i, k, shown = 0;
     int bad = 0, st, sform = d->circ->nvars > d->sys->nvars;
-    slong * map = malloc(sizeof(slong) * (d->sys->nvars + 1));
-    fmpq_mpoly_struct * D1c = NULL;
-    /* D1 in the unknowns of the circulating system (the generic ones
-       first, then those of S for the circle) */
-    if (D1 != NULL)
-    {
-        D1c = malloc(sizeof(fmpq_mpoly_struct) * (D1->neqs + 1));
-        for (k = 0; k < d->sys->nvars; k++)
-            map[k] = k;
-        for (k = 0; k < D1->neqs; k++)
-        {
-            fmpq_mpoly_init(D1c + k, d->circ->ctx);
-            fmpq_mpoly_compose_fmpq_mpoly_gen(D1c + k, D1->eqs + k, map,
-                                              D1->ctx, d->circ->ctx);
-        }
-    }
 
     orb_solve_result_init(res, d->circ);
     st = cli_solve(res, d->circ, tlimit);
@@ -266,9 +250,9 @@ static int circulating_report(const orb_derived_t d, const orb_model_t m,
         shown++;
         printf("circulating branch %s, dimension %ld: back-substitution %s\n",
                b->id, (long) orb_branch_dim(b), exact ? "exact" : "FAILS");
-        if (D1c != NULL)
+        if (D1 != NULL)
         {
-            int dr = orb_branch_check(b, D1c, D1->neqs, d->circ->ctx);
+            int dr = vfy_direct_on_circ(b, D1, d);
             bad |= !dr;
             printf("  the direct route from (1) for a motion one way,"
                    " (R0 + R2 G)^2 = R1^2 G: %s\n", dr ? "all its equations"
@@ -287,13 +271,6 @@ static int circulating_report(const orb_derived_t d, const orb_model_t m,
                " those of the generic system\n");
     else if (shown == 0)
         printf("  no branch: (5) has no solution on the orbit\n");
-    if (D1c != NULL)
-    {
-        for (k = 0; k < D1->neqs; k++)
-            fmpq_mpoly_clear(D1c + k, d->circ->ctx);
-        free(D1c);
-    }
-    free(map);
     orb_solve_result_clear(res);
     return bad;
 }
@@ -413,19 +390,10 @@ int orb_cmd_solve(int argc, char ** argv)
     D->nvars = -1;
     if (use_direct)
     {
-        const char ** kn = malloc(sizeof(char *)
-                                  * (ORB_NPARAMS_MAX + a->nconst + 1));
-        fmpq * kv = malloc(sizeof(fmpq) * (ORB_NPARAMS_MAX + a->nconst + 1));
-        slong nk = orb_ansatz_known_list(kn, kv, m, a);
         char msg[256];
-        int fail;
-        fail = (a->square ? vfy_direct_orbit_sq : vfy_direct_orbit)(D,
-                                d->sys->nvars,
-                                (const char * const *) d->sys->names, m->V,
-                                (const char * const *) m->l, a->rhs, nk, kn,
-                                kv, msg, sizeof(msg));
-        free(kn);
-        free(kv);
+        int fail = vfy_direct_ansatz(D, d->sys->nvars,
+                                     (const char * const *) d->sys->names,
+                                     m, a, 0, msg, sizeof(msg));
         if (fail)
         {
             fprintf(stderr, "orbital: the direct route failed: %s\n", msg);
@@ -488,25 +456,16 @@ int orb_cmd_solve(int argc, char ** argv)
         int have = 0;
         if (use_direct)
         {
-            const char ** kn = malloc(sizeof(char *)
-                                      * (ORB_NPARAMS_MAX + a->nconst + 1));
-            fmpq * kv = malloc(sizeof(fmpq)
-                               * (ORB_NPARAMS_MAX + a->nconst + 1));
-            slong nk = orb_ansatz_known_list(kn, kv, m, a);
             char msg[256];
-            have = !vfy_direct_oneway(D1, d->sys->nvars,
+            have = !vfy_direct_ansatz(D1, d->sys->nvars,
                                       (const char * const *) d->sys->names,
-                                      m->V, (const char * const *) m->l,
-                                      a->rhs, a->square, nk, kn, kv, msg,
-                                      sizeof(msg));
+                                      m, a, 1, msg, sizeof(msg));
             if (!have)
             {
                 fprintf(stderr, "orbital: the direct route (one way)"
                         " failed: %s\n", msg);
                 bad = 1;
             }
-            free(kn);
-            free(kv);
         }
         bad |= circulating_report(d, m, have ? D1 : NULL, samples, r,
                                   tlimit);

@@ -229,72 +229,6 @@ static int read_input(orb_model_t m, orb_ansatz_t a,
     return 0;
 }
 
-/* Sets D to the direct route from (1) for the ansatz a of d (both signs
-   of gamma1dot, or one when oneway); returns 1, or 0 if it failed (then
-   the branches are not checked against it). */
-static int direct_system(orb_polysys_t D, const orb_model_t m,
-                         const orb_ansatz_t a, const orb_derived_t d,
-                         int oneway)
-{
-    const char ** kn = malloc(sizeof(char *)
-                              * (ORB_NPARAMS_MAX + a->nconst + 1));
-    fmpq * kv = malloc(sizeof(fmpq) * (ORB_NPARAMS_MAX + a->nconst + 1));
-    slong nk = orb_ansatz_known_list(kn, kv, m, a);
-    const char * const * names = (const char * const *) d->sys->names;
-    char msg[256];
-    int bad;
-    if (oneway)
-        bad = vfy_direct_oneway(D, d->sys->nvars, names, m->V,
-                                (const char * const *) m->l, a->rhs,
-                                a->square, nk, kn, kv, msg, sizeof(msg));
-    else
-        bad = (a->square ? vfy_direct_orbit_sq : vfy_direct_orbit)(D,
-                  d->sys->nvars, names, m->V, (const char * const *) m->l,
-                  a->rhs, nk, kn, kv, msg, sizeof(msg));
-    free(kn);
-    free(kv);
-    return !bad;
-}
-
-/* 1 if the circulating branch b makes every equation of the one-way
-   direct route D1 (in the unknowns of the generic system) vanish, 0 if
-   not, -1 on the circle's S = 0 branches (U + h = 0 on the orbit: no
-   motion to check). */
-static int on_direct_circ(const orb_branch_t b, const orb_polysys_t D1,
-                          const orb_derived_t d)
-{
-    slong nu = d->sys->nvars, nc = d->circ->nvars, k;
-    slong * map = malloc(sizeof(slong) * (nu > 0 ? nu : 1));
-    fmpq_mpoly_struct * e;
-    int szero = nc > nu, ok;
-    for (k = nu; k < nc && szero; k++)
-    {
-        slong ri = orb_branch_rel_index(b, k);
-        szero = ri >= 0 && fmpq_mpoly_is_zero(b->rel_num->p + ri,
-                                              d->circ->ctx);
-    }
-    if (szero)
-    {
-        free(map);
-        return -1;
-    }
-    for (k = 0; k < nu; k++)
-        map[k] = k;
-    e = malloc(sizeof(fmpq_mpoly_struct) * (D1->neqs > 0 ? D1->neqs : 1));
-    for (k = 0; k < D1->neqs; k++)
-    {
-        fmpq_mpoly_init(e + k, d->circ->ctx);
-        fmpq_mpoly_compose_fmpq_mpoly_gen(e + k, D1->eqs + k, map, D1->ctx,
-                                          d->circ->ctx);
-    }
-    ok = orb_branch_check(b, e, D1->neqs, d->circ->ctx);
-    for (k = 0; k < D1->neqs; k++)
-        fmpq_mpoly_clear(e + k, d->circ->ctx);
-    free(e);
-    free(map);
-    return ok;
-}
-
 int orb_explore_run(orb_explore_t x, const orb_explore_opts_struct * o,
                     orb_err_t err)
 {
@@ -307,6 +241,8 @@ int orb_explore_run(orb_explore_t x, const orb_explore_opts_struct * o,
     double t0 = now_ms();
     slong i;
     int st, circle, have_d = 0, have_d1 = 0;
+    const char * const * names;
+    char msg[256];
 
     orb_model_init(m);
     orb_ansatz_init(a);
@@ -336,8 +272,12 @@ int orb_explore_run(orb_explore_t x, const orb_explore_opts_struct * o,
         return 1;
     }
     x->derive_ms = now_ms() - t0;
-    have_d = direct_system(D, m, a, d, 0);
-    have_d1 = o->circulating && direct_system(D1, m, a, d, 1);
+    names = (const char * const *) d->sys->names;
+    have_d = !vfy_direct_ansatz(D, d->sys->nvars, names, m, a, 0, msg,
+                                sizeof(msg));
+    have_d1 = o->circulating && !vfy_direct_ansatz(D1, d->sys->nvars, names,
+                                                   m, a, 1, msg,
+                                                   sizeof(msg));
     solve_timed(rs, &x->sys, d->sys, "generic", o->progress, o->time_limit);
     x->has_circ = o->circulating;
     if (x->has_circ)
@@ -392,7 +332,7 @@ int orb_explore_run(orb_explore_t x, const orb_explore_opts_struct * o,
             set_open(xb, rc->b + i);
             continue;
         }
-        xb->direct = have_d1 ? on_direct_circ(rc->b + i, D1, d) : -1;
+        xb->direct = have_d1 ? vfy_direct_on_circ(rc->b + i, D1, d) : -1;
         {
             orb_class_t cl;
             orb_class_init(cl, d->circ->nvars);

@@ -188,12 +188,8 @@ static void two_routes(orb_model_t m, orb_ansatz_t a, orb_derived_t d,
                        orb_polysys_t D, const char * file, const char * set,
                        const char * ansatz, int oneway)
 {
-    const char * kn[ORB_NPARAMS_MAX];
-    fmpq kv[ORB_NPARAMS_MAX];
     char msg[256];
     orb_err_t err;
-    slong nk;
-    int bad;
     orb_model_init(m);
     orb_ansatz_init(a);
     TEST_ASSERT(orb_model_read_file(m, file, err) == 0, "%s", err->msg);
@@ -202,18 +198,9 @@ static void two_routes(orb_model_t m, orb_ansatz_t a, orb_derived_t d,
                 && orb_ansatz_bind(a, m, err) == 0, "%s", err->msg);
     TEST_ASSERT(orb_derive(d, m, a, oneway ? ORB_DERIVE_CIRCULATING : 0,
                            err) == 0, "%s", err->msg);
-    nk = orb_model_known_list(kn, kv, m);
-    if (oneway)
-        bad = vfy_direct_oneway(D, d->sys->nvars,
-                                (const char * const *) d->sys->names, m->V,
-                                (const char * const *) m->l, a->rhs,
-                                a->square, nk, kn, kv, msg, sizeof(msg));
-    else
-        bad = (a->square ? vfy_direct_orbit_sq : vfy_direct_orbit)(D,
-                  d->sys->nvars, (const char * const *) d->sys->names, m->V,
-                  (const char * const *) m->l, a->rhs, nk, kn, kv, msg,
-                  sizeof(msg));
-    TEST_ASSERT(bad == 0, "%s", msg);
+    TEST_ASSERT(vfy_direct_ansatz(D, d->sys->nvars,
+                                  (const char * const *) d->sys->names, m, a,
+                                  oneway, msg, sizeof(msg)) == 0, "%s", msg);
 }
 
 /* The ansatz (gamma3 = c0 + c1*gamma1, or gamma3^2 = a0 + a1*gamma1
@@ -294,7 +281,8 @@ static void oneway(const char * file, const char * set, const char * ansatz,
     fmpq * vals;
     fmpq_mpoly_struct * Dc;
     two_routes(m, a, d, D, file, set, ansatz, 1);
-    /* D in the unknowns of the circulating system (those of S after) */
+    /* D in the unknowns of the circulating system (those of S after),
+       to evaluate at moved points */
     nc = d->circ->nvars;
     map = malloc(sizeof(slong) * D->nvars);
     for (k = 0; k < D->nvars; k++)
@@ -313,22 +301,15 @@ static void oneway(const char * file, const char * set, const char * ansatz,
     hi = orb_polysys_var(d->circ, "h");
     for (i = 0; i < r1->len; i++)
     {
-        /* on the circle, S = 0 (every unknown of S zero on the branch)
-           makes U + h vanish on the orbit: no motion, not a branch of
-           the circulating case (orbital solve leaves it out too) */
-        int szero = nc > d->sys->nvars;
-        for (k = d->sys->nvars; k < nc && szero; k++)
-        {
-            slong ri = orb_branch_rel_index(r1->b + i, k);
-            szero = ri >= 0 && fmpq_mpoly_is_zero(r1->b[i].rel_num->p + ri,
-                                                  d->circ->ctx);
-        }
-        if (szero)
+        /* on the circle, S = 0 (-1: every unknown of S zero on the
+           branch) makes U + h vanish on the orbit: no motion, not a
+           branch of the circulating case (orbital solve leaves it out) */
+        int on = vfy_direct_on_circ(r1->b + i, D, d);
+        if (on < 0)
             continue;
         nchecked++;
-        TEST_ASSERT(orb_branch_check(r1->b + i, Dc, D->neqs, d->circ->ctx),
-                    "%s: circulating branch %s fails the one-way direct"
-                    " route", set, r1->b[i].id);
+        TEST_ASSERT(on == 1, "%s: circulating branch %s fails the one-way"
+                    " direct route", set, r1->b[i].id);
         for (k = 0; k < 5 && hi >= 0; k++)
         {
             fmpq_t t;

@@ -17,6 +17,8 @@
 #define DIRECT_H
 
 #include "polysys.h"
+#include "derive.h"
+#include "solve.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -66,6 +68,21 @@ int vfy_direct_oneway(orb_polysys_t S, slong nu, const char * const * names,
                       const char * gtext, int square, slong nknown,
                       const char * const * known, const fmpq * values,
                       char * msg, size_t msglen);
+
+/* The direct route of the ansatz a on the model m (the values known to
+   m and a put in), in the nu unknowns names[] of its system: through
+   vfy_direct_orbit_sq for gamma3^2 = P, else vfy_direct_orbit, or
+   vfy_direct_oneway when oneway.  Returns 0, or 1 with msg set. */
+int vfy_direct_ansatz(orb_polysys_t S, slong nu, const char * const * names,
+                      const orb_model_t m, const orb_ansatz_t a, int oneway,
+                      char * msg, size_t msglen);
+
+/* The circulating branch b of d against D1 (vfy_direct_oneway, in the
+   unknowns of the generic system): 1 if every equation vanishes on b
+   (exact), 0 if not, -1 on the circle's S = 0 branches (U + h = 0 on the
+   orbit: no motion to check). */
+int vfy_direct_on_circ(const orb_branch_t b, const orb_polysys_t D1,
+                       const orb_derived_t d);
 
 #ifdef __cplusplus
 }

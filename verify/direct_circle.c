@@ -417,3 +417,53 @@ int vfy_direct_oneway(orb_polysys_t S, slong nu, const char * const * names,
     return direct(S, nu, names, V, l, gtext, square, 1, nknown, known,
                   values, msg, msglen);
 }
+
+int vfy_direct_ansatz(orb_polysys_t S, slong nu, const char * const * names,
+                      const orb_model_t m, const orb_ansatz_t a, int oneway,
+                      char * msg, size_t msglen)
+{
+    const char ** kn = malloc(sizeof(char *)
+                              * (ORB_NPARAMS_MAX + a->nconst + 1));
+    fmpq * kv = malloc(sizeof(fmpq) * (ORB_NPARAMS_MAX + a->nconst + 1));
+    slong nk = orb_ansatz_known_list(kn, kv, m, a);
+    int bad = direct(S, nu, names, m->V, (const char * const *) m->l,
+                     a->rhs, a->square, oneway, nk, kn, kv, msg, msglen);
+    free(kn);
+    free(kv);
+    return bad;
+}
+
+int vfy_direct_on_circ(const orb_branch_t b, const orb_polysys_t D1,
+                       const orb_derived_t d)
+{
+    slong nu = d->sys->nvars, nc = d->circ->nvars, k;
+    slong * map = malloc(sizeof(slong) * (nu > 0 ? nu : 1));
+    fmpq_mpoly_struct * e;
+    int szero = nc > nu, ok;
+    for (k = nu; k < nc && szero; k++)
+    {
+        slong ri = orb_branch_rel_index(b, k);
+        szero = ri >= 0 && fmpq_mpoly_is_zero(b->rel_num->p + ri,
+                                              d->circ->ctx);
+    }
+    if (szero)
+    {
+        free(map);
+        return -1;
+    }
+    for (k = 0; k < nu; k++)
+        map[k] = k;
+    e = malloc(sizeof(fmpq_mpoly_struct) * (D1->neqs > 0 ? D1->neqs : 1));
+    for (k = 0; k < D1->neqs; k++)
+    {
+        fmpq_mpoly_init(e + k, d->circ->ctx);
+        fmpq_mpoly_compose_fmpq_mpoly_gen(e + k, D1->eqs + k, map, D1->ctx,
+                                          d->circ->ctx);
+    }
+    ok = orb_branch_check(b, e, D1->neqs, d->circ->ctx);
+    for (k = 0; k < D1->neqs; k++)
+        fmpq_mpoly_clear(e + k, d->circ->ctx);
+    free(e);
+    free(map);
+    return ok;
+}
