@@ -9,6 +9,15 @@ int orb_branch_find(orb_model_t m, orb_derived_t d, orb_solve_result_t res,
                     const char * fix, const char * ansatz, const char * id,
                     const char * job)
 {
+    return orb_branch_find_sys(m, d, res, b, file, fix, ansatz, id, 0, job);
+}
+
+int orb_branch_find_sys(orb_model_t m, orb_derived_t d,
+                        orb_solve_result_t res, const orb_branch_struct ** b,
+                        const char * file, const char * fix,
+                        const char * ansatz, const char * id,
+                        int circulating, const char * job)
+{
     orb_err_t err;
     orb_ansatz_t a;
     slong j;
@@ -40,7 +49,7 @@ int orb_branch_find(orb_model_t m, orb_derived_t d, orb_solve_result_t res,
         orb_model_clear(m);
         return 2;
     }
-    if (orb_derive(d, m, a, 0, err))
+    if (orb_derive(d, m, a, circulating ? ORB_DERIVE_CIRCULATING : 0, err))
     {
         fprintf(stderr, "orbital: %s\n", err->msg);
         orb_ansatz_clear(a);
@@ -48,6 +57,17 @@ int orb_branch_find(orb_model_t m, orb_derived_t d, orb_solve_result_t res,
         return 1;
     }
     orb_ansatz_clear(a);
+    if (circulating && orb_derived_use_circulating(d))
+    {
+        fprintf(stderr, "orbital: %s: --circulating: %s\n", job,
+                d->circ->neqs == 0 ? "the circulating system has no"
+                " equations" : "on the circle gamma3 = c the circulating"
+                " case has unknowns of its own (the square root S) and no"
+                " certificate yet; it covers the other orbits");
+        orb_derived_clear(d);
+        orb_model_clear(m);
+        return 2;
+    }
     orb_solve_result_init(res, d->sys);
     orb_solve(res, d->sys, NULL);
     for (j = 0; j < res->len && *b == NULL; j++)

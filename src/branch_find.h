@@ -28,6 +28,16 @@ int orb_branch_find(orb_model_t m, orb_derived_t d, orb_solve_result_t res,
                     const char * fix, const char * ansatz, const char * id,
                     const char * job);
 
+/* orb_branch_find, for circulating = 1 a branch of the circulating
+   system ((5) squared, orb_derived_use_circulating: d->sys is then that
+   system); refused (exit code 2, message printed) on the circle, whose
+   circulating system has unknowns of its own. */
+int orb_branch_find_sys(orb_model_t m, orb_derived_t d,
+                        orb_solve_result_t res, const orb_branch_struct ** b,
+                        const char * file, const char * fix,
+                        const char * ansatz, const char * id,
+                        int circulating, const char * job);
+
 /* Declares in m (as orb_model_declare) every unknown of S that is not a
    parameter of m (the ansatz constants), so that orb_model_set_list
    reads values for them too. */

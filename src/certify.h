@@ -43,6 +43,8 @@ extern const char * const orb_cert_titles[ORB_CERT_NSTMT];
 /* The titles of statements 4 to 6 on an orbit other than the circle
    (certify_curve.c). */
 extern const char * const orb_cert_curve_titles[3];
+/* Those of a branch of the circulating system (certify --circulating). */
+extern const char * const orb_cert_circ_titles[3];
 
 /* A named ball, with the exact rational value when one is known. */
 typedef struct
@@ -56,7 +58,7 @@ orb_cert_ball_struct;
 typedef struct
 {
     int status;
-    char reason[512];
+    char reason[1024];
     slong nballs, alloc;
     orb_cert_ball_struct * balls;
 }
@@ -69,6 +71,8 @@ typedef struct
                * perturb;
     slong digits;
     slong prec;             /* 0: the default from digits */
+    int circulating;        /* 1: a branch of the circulating system,
+                               statements 4 to 6 for a motion one way */
 }
 orb_cert_input_struct;
 
@@ -126,6 +130,9 @@ typedef struct
     acb_ptr roots;
     fmpq_t curve_q;         /* another orbit: the gamma1 of statement 4's
                                state (when c->motion = 1) */
+    int curve_s2, curve_s3; /* the signs of gamma2 and gamma3 there */
+    int curve_dir;          /* circulating: the sign of gamma1dot there
+                               (0 when not shown) */
 }
 orb_cert_struct;
 typedef orb_cert_struct orb_cert_t[1];
@@ -223,6 +230,22 @@ void orb_cert_curve_period(orb_cert_t c, const orb_derived_t d);
 const char * orb_cert_curve_speed(fmpq_poly_t num, fmpq_poly_t den,
                                   const orb_cert_t c, const orb_derived_t d);
 
+/* Parses the ansatz of c's inputs, with the constants --fix gives, into
+   a (initialised here); returns 0 (clear a), or 1 with msg set. */
+int orb_cert_ansatz(orb_ansatz_t a, const orb_cert_t c, char * msg,
+                    size_t len);
+/* The direction of a motion one way round the orbit at the state x (the
+   point, gamma1, gamma2, and gamma3 on gamma3^2 = P, as balls; G the
+   ball of its gamma1dot^2), read off (1) (certify_curve_dir.c): returns
+   +1 or -1 when each Euler equation that fixes the sign of gamma1dot
+   there (E + O gamma1dot = 0 on the orbit with O's ball excluding 0)
+   gives gamma1dot = -E/O of that sign with its square overlapping G, and
+   at least one does (their balls added to st, the reason in why); else
+   0 with why saying what was not shown. */
+int orb_cert_curve_direction(orb_cert_stmt_struct * st, char * why,
+                             size_t len, arb_srcptr x, const arb_t G,
+                             const orb_cert_t c, const orb_model_t m,
+                             const orb_derived_t d, slong prec);
 /* Sets r to the univariate polynomial in gamma1 of p (full_ctx, free of
    gamma2) at the point of c (certify_motion.c). */
 void orb_cert_univ(fmpq_poly_t r, const fmpq_mpoly_t p, const orb_cert_t c,

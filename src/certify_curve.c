@@ -25,6 +25,15 @@ const char * const orb_cert_curve_titles[3] =
     "the equations of the direct route from (1) vanish exactly at the point"
 };
 
+const char * const orb_cert_circ_titles[3] =
+{
+    "a real motion one way round the orbit of the ansatz exists, in the"
+    " direction stated",
+    "the period of gamma1(t) for that motion",
+    "the equations of the direct route from (1) for a motion one way"
+    " vanish exactly at the point"
+};
+
 /* The exact value of p (in d->full_ctx) at the point of c, gamma1 = q,
    gamma2 = 0 (and gamma3 = 0). */
 static void at_q(fmpq_t r, const fmpq_mpoly_t p, const orb_cert_t c,
@@ -92,15 +101,34 @@ static void speed(arb_t G, arb_t rho, arb_srcptr x, const orb_derived_t d,
     arb_clear(w); arb_clear(wd); arb_clear(l); arb_clear(ld);
 }
 
-/* Statement 4 on a curve. */
-static void curve_motion(orb_cert_t c, const orb_derived_t d)
+/* Returns 1 if every equation of S (in the unknowns of c) vanishes
+   exactly at the point of c. */
+static int solves(const orb_polysys_t S, const orb_cert_t c)
+{
+    slong k;
+    int ok = S->nvars == c->nvars;
+    fmpq_t v;
+    fmpq_init(v);
+    for (k = 0; k < S->neqs && ok; k++)
+    {
+        orb_cert_eval_exact(v, S->eqs + k, c->point, S->nvars, S->ctx);
+        ok = fmpq_is_zero(v);
+    }
+    fmpq_clear(v);
+    return ok;
+}
+
+/* Statement 4 on a curve (and the direction of the motion on a branch of
+   the circulating system). */
+static void curve_motion(orb_cert_t c, const orb_model_t m,
+                         const orb_derived_t d)
 {
     orb_cert_stmt_struct * st = c->st + 3;
     slong nf = fmpq_mpoly_ctx_nvars(d->full_ctx), i, j, k, prec;
     arb_ptr x = _arb_vec_init(nf);
     arb_t G, rho, r2b;
     fmpq_t q, r2, P;
-    int found = 0, arc = 0, s2 = 1, s3 = 1, sgn;
+    int found = 0, arc = 0, s2 = 1, s3 = 1, sgn, both;
 
     prec = c->prec + 64;
     arb_init(G); arb_init(rho); arb_init(r2b);
@@ -139,9 +167,13 @@ static void curve_motion(orb_cert_t c, const orb_derived_t d)
     if (found)
     {
         char * sq = fmpq_get_str(NULL, 10, q);
+        char why[400] = "";
         st->status = ORB_CERT_PROVEN;
         c->motion = 1;
         fmpq_set(c->curve_q, q);
+        c->curve_s2 = s2;
+        c->curve_s3 = s3;
+        c->curve_dir = 0;
         orb_cert_add_ball(st, "gamma1", x + c->nvars, q);
         orb_cert_add_ball(st, "gamma2^2", r2b, r2);
         if (d->square)
@@ -151,15 +183,54 @@ static void curve_motion(orb_cert_t c, const orb_derived_t d)
         }
         orb_cert_add_ball(st, "rho", rho, NULL);
         orb_cert_add_ball(st, "gamma1dot^2", G, NULL);
-        snprintf(st->reason, sizeof(st->reason), "proven: at gamma1 = %s"
-                 " the orbit has gamma2^2 > 0 (exact)%s, and with gamma2 %s"
-                 " 0%s gamma1dot^2 = 2D(U + h) gamma2^2/rho lies in a ball"
-                 " > 0 with rho > 0 (Arb, %ld bits): a real state with the"
-                 " point's f and h, whose motion keeps to the orbit by"
-                 " statements 1 and 2 (doc/ansatz.md)", sq, d->square
-                 ? " and gamma3^2 > 0" : "", s2 > 0 ? ">" : "<", d->square
-                 ? (s3 > 0 ? ", gamma3 > 0," : ", gamma3 < 0,") : "",
-                 (long) prec);
+        /* d->circ is the generic system here (orb_derived_use_circulating):
+           a point that solves it moves both ways */
+        both = c->in.circulating && solves(d->circ, c);
+        if (c->in.circulating && !both)
+            c->curve_dir = orb_cert_curve_direction(st, why, sizeof(why), x,
+                                                    G, c, m, d, prec);
+        if (both)
+            snprintf(st->reason, sizeof(st->reason), "proven: at gamma1 ="
+                     " %s, gamma2 %s 0%s (gamma2^2 > 0%s exact),"
+                     " gamma1dot^2 = 2D(U + h) gamma2^2/rho lies in a ball >"
+                     " 0 with rho > 0 (Arb, %ld bits), and the point also"
+                     " solves the %ld equations of the generic system"
+                     " (exact): its motions keep to the orbit in both"
+                     " directions, as on the generic system", sq, s2 > 0
+                     ? ">" : "<", d->square ? (s3 > 0 ? ", gamma3 > 0"
+                     : ", gamma3 < 0") : "", d->square ? " and gamma3^2 > 0"
+                     : "", (long) prec, (long) d->circ->neqs);
+        else if (!c->in.circulating)
+            snprintf(st->reason, sizeof(st->reason), "proven: at gamma1 ="
+                     " %s the orbit has gamma2^2 > 0 (exact)%s, and with"
+                     " gamma2 %s 0%s gamma1dot^2 = 2D(U + h) gamma2^2/rho"
+                     " lies in a ball > 0 with rho > 0 (Arb, %ld bits): a"
+                     " real state with the point's f and h, whose motion"
+                     " keeps to the orbit by statements 1 and 2"
+                     " (doc/ansatz.md)", sq, d->square ? " and gamma3^2 > 0"
+                     : "", s2 > 0 ? ">" : "<", d->square ? (s3 > 0
+                     ? ", gamma3 > 0," : ", gamma3 < 0,") : "", (long) prec);
+        else if (c->curve_dir != 0)
+            snprintf(st->reason, sizeof(st->reason), "proven: at gamma1 ="
+                     " %s, gamma2 %s 0%s (gamma2^2 > 0%s exact),"
+                     " gamma1dot^2 = 2D(U + h) gamma2^2/rho lies in a ball >"
+                     " 0 with rho > 0, and the motion one way has gamma1dot"
+                     " %s 0 there: %.300s; so a real state with the point's f"
+                     " and h whose motion keeps to the orbit by statements 1"
+                     " and 2 (with gamma1dot reversed it leaves it)", sq,
+                     s2 > 0 ? ">" : "<", d->square ? (s3 > 0
+                     ? ", gamma3 > 0" : ", gamma3 < 0") : "", d->square
+                     ? " and gamma3^2 > 0" : "", c->curve_dir > 0 ? ">" : "<",
+                     why);
+        else
+        {
+            st->status = ORB_CERT_NOTPROVEN;
+            c->motion = 0;
+            snprintf(st->reason, sizeof(st->reason), "not proven: at"
+                     " gamma1 = %s, gamma2 %s 0, gamma1dot^2 > 0 is proven,"
+                     " but not the direction of the motion one way: %.300s",
+                     sq, s2 > 0 ? ">" : "<", why);
+        }
         flint_free(sq);
     }
     else
@@ -181,29 +252,20 @@ static void curve_direct(orb_cert_t c, const orb_model_t m,
 {
     orb_cert_stmt_struct * st = c->st + 5;
     orb_ansatz_t a;
-    orb_model_t tmp;
-    orb_err_t err;
     orb_polysys_t D;
     char msg[256];
     slong k, nz = 0, first = -1;
     fmpq_t v;
 
     st->status = ORB_CERT_NOTPROVEN;
-    orb_ansatz_init(a);
-    orb_model_init(tmp);
-    if (orb_ansatz_parse_poly(a, c->in.ansatz ? c->in.ansatz : "gamma3 = c",
-                              err)
-        || (c->in.fix != NULL && orb_ansatz_set_list(a, tmp, c->in.fix, err)))
+    if (orb_cert_ansatz(a, c, msg, sizeof(msg)))
     {
-        snprintf(st->reason, sizeof(st->reason), "not proven: the ansatz"
-                 " of the inputs: %.400s", err->msg);
-        orb_ansatz_clear(a);
-        orb_model_clear(tmp);
+        snprintf(st->reason, sizeof(st->reason), "not proven: %s", msg);
         return;
     }
     if (vfy_direct_ansatz(D, d->sys->nvars,
-                          (const char * const *) d->sys->names, m, a, 0, msg,
-                          sizeof(msg)))
+                          (const char * const *) d->sys->names, m, a,
+                          c->in.circulating, msg, sizeof(msg)))
         snprintf(st->reason, sizeof(st->reason), "not proven: the direct"
                  " route failed: %.400s", msg);
     else
@@ -223,8 +285,12 @@ static void curve_direct(orb_cert_t c, const orb_model_t m,
                      " equations of the direct route from (1) (omega ="
                      " psidot gamma + gamma1dot (T x gamma) on the orbit,"
                      " the Euler equations reduced modulo it; (5) is not"
-                     " used) vanish exactly at the point: (1) holds"
-                     " identically along the orbit", (long) D->neqs);
+                     " used) vanish exactly at the point: %s",
+                     (long) D->neqs, c->in.circulating ? "each Euler"
+                     " equation R0 + R1 v + R2 v^2 holds along the orbit for"
+                     " v = gamma1dot of one sign, (R0 + R2 G)^2 = R1^2 G"
+                     " identically" : "(1) holds identically along the"
+                     " orbit");
         }
         else
         {
@@ -237,7 +303,6 @@ static void curve_direct(orb_cert_t c, const orb_model_t m,
         orb_polysys_clear(D);
     }
     orb_ansatz_clear(a);
-    orb_model_clear(tmp);
 }
 
 void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
@@ -245,7 +310,8 @@ void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
 {
     int k;
     for (k = 0; k < 3; k++)
-        c->title[3 + k] = orb_cert_curve_titles[k];
+        c->title[3 + k] = c->in.circulating ? orb_cert_circ_titles[k]
+                                            : orb_cert_curve_titles[k];
     /* the motion keeps to the orbit only on the branch */
     if (!c->point_ok)
         snprintf(c->st[3].reason, sizeof(c->st[3].reason), "not proven:"
@@ -256,7 +322,7 @@ void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
                  " statements 1 and 2 (the point on the branch) are not"
                  " both proven, so the orbit need not be invariant there");
     else
-        curve_motion(c, d);
+        curve_motion(c, m, d);
     orb_cert_curve_period(c, d);
     if (c->point_ok)
         curve_direct(c, m, d);

@@ -24,6 +24,7 @@
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
 #include <stdlib.h>
+#include <string.h>
 #include <acb_calc.h>
 #include <arb_fmpz_poly.h>
 #include <flint/fmpz_poly_factor.h>
@@ -138,6 +139,37 @@ static int on_orbit_sq(fmpq_poly_t n, const fmpq_mpoly_t p,
     return even;
 }
 
+/* Sets R to the numerator of gamma2^2 on the orbit at the point of c,
+   and M (when not NULL) to M at the point: gamma2^2 = R/M^2 with R = M^2
+   (1 - x^2) - N^2 on gamma3 = N/M (M = 1 for a polynomial), R = 1 - x^2 -
+   P on gamma3^2 = P. */
+static void gamma2_sq(fmpq_poly_t R, fmpq_poly_t M, const orb_cert_t c,
+                      const orb_derived_t d)
+{
+    fmpq_poly_t N, m, t;
+    fmpq_poly_init(N);
+    fmpq_poly_init(m);
+    fmpq_poly_init(t);
+    orb_cert_univ(N, d->g, c, d);
+    orb_cert_univ(m, d->g_den, c, d);
+    fmpq_poly_set_si(t, 1);
+    fmpq_poly_set_coeff_si(t, 2, -1);       /* 1 - x^2 */
+    if (d->square)
+        fmpq_poly_sub(R, t, N);
+    else
+    {
+        fmpq_poly_mul(R, m, m);
+        fmpq_poly_mul(R, R, t);
+        fmpq_poly_mul(t, N, N);
+        fmpq_poly_sub(R, R, t);
+    }
+    if (M != NULL)
+        fmpq_poly_swap(M, m);
+    fmpq_poly_clear(N);
+    fmpq_poly_clear(m);
+    fmpq_poly_clear(t);
+}
+
 /* orb_cert_curve_speed on gamma3^2 = g: gamma2^2 = r = 1 - x^2 - g and
    G = (W/W_den) r rho_scale rho_den/lambda1, each part even in gamma2
    and gamma3 (rho_den = gamma3^2 becomes g). */
@@ -152,12 +184,7 @@ static const char * speed_sq(fmpq_poly_t num, fmpq_poly_t den,
     const char * bad = NULL;
     slong k;
     fmpq_poly_init(r);
-    fmpq_poly_init(u[0]);
-    orb_cert_univ(u[0], d->g, c, d);
-    fmpq_poly_set_si(r, 1);
-    fmpq_poly_set_coeff_si(r, 2, -1);
-    fmpq_poly_sub(r, r, u[0]);              /* r = 1 - x^2 - g */
-    fmpq_poly_clear(u[0]);
+    gamma2_sq(r, NULL, c, d);               /* r = 1 - x^2 - g */
     for (k = 0; k < 4; k++)
     {
         fmpq_poly_init(u[k]);
@@ -183,7 +210,7 @@ const char * orb_cert_curve_speed(fmpq_poly_t num, fmpq_poly_t den,
                                           d->rho_den };
     const char * what[4] = { "2D(U + h)", "the denominator of 2D(U + h)",
                              "rho", "the denominator of rho" };
-    fmpq_poly_t N, M, R, t, u[4];
+    fmpq_poly_t M, R, t, u[4];
     slong J[4], k;
     const char * bad = NULL;
     fmpq_t v;
@@ -200,19 +227,11 @@ const char * orb_cert_curve_speed(fmpq_poly_t num, fmpq_poly_t den,
         fmpq_clear(v);
         return bad;
     }
-    fmpq_poly_init(N);
     fmpq_poly_init(M);
     fmpq_poly_init(R);
     fmpq_poly_init(t);
     fmpq_init(v);
-    orb_cert_univ(N, d->g, c, d);
-    orb_cert_univ(M, d->g_den, c, d);
-    fmpq_poly_mul(R, M, M);
-    fmpq_poly_set_si(t, 1);
-    fmpq_poly_set_coeff_si(t, 2, -1);
-    fmpq_poly_mul(R, R, t);
-    fmpq_poly_mul(t, N, N);
-    fmpq_poly_sub(R, R, t);             /* R = M^2 (1 - x^2) - N^2 */
+    gamma2_sq(R, M, c, d);              /* R = M^2 (1 - x^2) - N^2 */
     for (k = 0; k < 4; k++)
     {
         fmpq_poly_init(u[k]);
@@ -236,7 +255,6 @@ const char * orb_cert_curve_speed(fmpq_poly_t num, fmpq_poly_t den,
     }
     for (k = 0; k < 4; k++)
         fmpq_poly_clear(u[k]);
-    fmpq_poly_clear(N);
     fmpq_poly_clear(M);
     fmpq_poly_clear(R);
     fmpq_poly_clear(t);
@@ -394,6 +412,44 @@ static int sheet_turns(const fmpq_poly_t num, const orb_cert_t c,
     return ok;
 }
 
+/* Returns 1 if the simple root x (a ball) of num is shown to be a root
+   of gamma2^2 (of R = M^2 (1 - x^2) - N^2, or 1 - x^2 - P), or of P on
+   gamma3^2 = P, at the point of c: with g = gcd(num, that product) and
+   num = g h, x is a root of exactly one of g and h, so h(x) != 0 (ball)
+   makes it one of g.  A motion one way turns in gamma1 only there. */
+static int orbit_turns(const fmpq_poly_t num, const arb_t x,
+                       const orb_cert_t c, const orb_derived_t d, slong prec)
+{
+    fmpq_poly_t R, t;
+    arb_t v;
+    int ok;
+    fmpq_poly_init(R);
+    fmpq_poly_init(t);
+    arb_init(v);
+    gamma2_sq(R, NULL, c, d);
+    if (d->square)
+    {
+        orb_cert_univ(t, d->g, c, d);
+        fmpq_poly_mul(R, R, t);             /* times P */
+    }
+    fmpq_poly_gcd(t, num, R);
+    ok = fmpq_poly_degree(t) > 0;
+    if (ok)
+    {
+        arb_poly_t h;
+        arb_poly_init(h);
+        fmpq_poly_div(t, num, t);
+        arb_poly_set_fmpq_poly(h, t, prec);
+        arb_poly_evaluate(v, h, x, prec);
+        ok = !arb_contains_zero(v);
+        arb_poly_clear(h);
+    }
+    fmpq_poly_clear(R);
+    fmpq_poly_clear(t);
+    arb_clear(v);
+    return ok;
+}
+
 /* Statement 5 on a curve: "proven" only with the ball T containing the
    period of gamma1(t) (certify.h). */
 void orb_cert_curve_period(orb_cert_t c, const orb_derived_t d)
@@ -489,6 +545,16 @@ void orb_cert_curve_period(orb_cert_t c, const orb_derived_t d)
                  " not shown nonzero on [a, b]");
         goto roots;
     }
+    if (c->curve_dir != 0 && (!orbit_turns(num, a, c, d, prec)
+                              || !orbit_turns(num, b, c, d, prec)))
+    {
+        snprintf(st->reason, sizeof(st->reason), "not proven: the turning"
+                 " point %s is not shown to be a root of gamma2^2%s: a"
+                 " motion one way turns in gamma1 only there",
+                 orbit_turns(num, a, c, d, prec) ? "b" : "a", d->square
+                 ? " or of gamma3^2" : "");
+        goto roots;
+    }
     /* H: the other roots, -lc(num), den as balls */
     arb_init(p.m);
     arb_init(p.h);
@@ -527,6 +593,14 @@ void orb_cert_curve_period(orb_cert_t c, const orb_derived_t d)
     {
         st->status = ORB_CERT_PROVEN;
         proven_reason(st, num, den, T, prec);
+        if (c->curve_dir != 0)
+        {
+            size_t n = strlen(st->reason);
+            snprintf(st->reason + n, sizeof(st->reason) - n, "; a and b"
+                     " are roots of gamma2^2%s (exact gcd, Arb), the only"
+                     " places where a motion one way turns in gamma1",
+                     d->square ? " or gamma3^2" : "");
+        }
     }
     arb_clear(p.m);
     arb_clear(p.h);

@@ -68,8 +68,10 @@ void orb_cert_fprint_json(FILE * fp, const orb_cert_t c)
     {
         fprintf(fp, "    \"%s\": ", keys[i]);
         cli_json_str(fp, vals[i]);
-        fprintf(fp, "%s\n", i < 8 ? "," : "");
+        fprintf(fp, "%s\n", i < 8 || c->in.circulating ? "," : "");
     }
+    if (c->in.circulating)
+        fprintf(fp, "    \"case\": \"circulating\"\n");
     fprintf(fp, "  },\n  \"precision_bits\": %ld,\n", (long) c->prec);
     fprintf(fp, "  \"system\": {\"hash\": \"fnv1a64:%s\", \"equations\":"
             " %ld, \"unknowns\": %ld},\n", c->hash, (long) c->neqs,
@@ -166,8 +168,9 @@ int orb_cert_write(const orb_cert_t c, const char * path)
 void orb_cert_fprint_text(FILE * fp, const orb_cert_t c)
 {
     slong k, i;
-    fprintf(fp, "certificate of branch %s at %ld digits (%ld bits), system"
-            " %s, %.1f ms\n", c->in.branch, (long) c->in.digits,
+    fprintf(fp, "certificate of branch %s%s at %ld digits (%ld bits), system"
+            " %s, %.1f ms\n", c->in.branch, c->in.circulating ? " of the"
+            " circulating system" : "", (long) c->in.digits,
             (long) c->prec, c->hash, c->ms);
     if (c->box != NULL)
     {

@@ -12,6 +12,7 @@ static void usage(FILE * fp)
 "                       [-o FILE] [--ansatz 'gamma3 = c'] [--model FILE]\n"
 "                       [--fix LIST] [--force NAME=VALUE,...]\n"
 "                       [--perturb NAME=EPS,...] [--prec BITS]\n"
+"                       [--circulating]\n"
 "       orbital certify --branch ID --digits D (--points FILE |\n"
 "                       --grid NAME=lo:hi:n,...) [--set COMMON] [--shard i/n]\n"
 "                       [-o FILE] [--fix ...] [--ansatz ...] [--model ...]\n"
@@ -25,6 +26,9 @@ static void usage(FILE * fp)
 "or not at all.  Exit 0: all proven; 1: refused (statement 1, 2 or 3\n"
 "disproven, nothing written); 3: written, some statement not proven or\n"
 "disproven; 2: bad input.\n"
+"--circulating takes branch ID of the circulating system (solve\n"
+"--circulating lists it; orbits other than the circle): motions that run\n"
+"one way round the orbit, with their direction in statement 4.\n"
 "The second form is a sweep: one certificate per point, as JSON lines;\n"
 "--shard i/n takes points i, i + n, ... (1-based), so that GNU parallel or\n"
 "a job array spreads a sweep over machines.  Exit 0: every point proven,\n"
@@ -53,6 +57,11 @@ int orb_cmd_certify(int argc, char ** argv)
             usage(stdout);
             orb_cert_clear(c);
             return 0;
+        }
+        if (strcmp(a, "--circulating") == 0)
+        {
+            c->in.circulating = 1;
+            continue;
         }
         if (strcmp(a, "--branch") && strcmp(a, "--set") && strcmp(a, "--fix")
             && strcmp(a, "--model") && strcmp(a, "--ansatz")
@@ -138,8 +147,9 @@ int orb_cmd_certify(int argc, char ** argv)
     }
     c->in.digits = dg;
     c->in.prec = pb;
-    if ((bad = orb_branch_find(m, d, res, &b, c->in.model, c->in.fix,
-                               c->in.ansatz, c->in.branch, "certify")) != 0)
+    if ((bad = orb_branch_find_sys(m, d, res, &b, c->in.model, c->in.fix,
+                                   c->in.ansatz, c->in.branch,
+                                   c->in.circulating, "certify")) != 0)
     {
         orb_cert_clear(c);
         return bad;

@@ -40,6 +40,11 @@ static int read_cert(orb_cert_t c, const char ** hash,
         return problem(path, v->line, "refused: a certificate of a box of"
                        " points has no single motion to emit (certify one"
                        " point)", 1);
+    if (c->in.circulating)
+        return problem(path, vfy_json_get(j, "inputs")->line, "refused: a"
+                       " certificate of the circulating system (a motion one"
+                       " way round the orbit): emit does not take these yet",
+                       1);
     v = vfy_json_get(vfy_json_get(j, "system"), "hash");
     if (v == NULL || v->type != VFY_JSON_STRING
         || strncmp(v->str, "fnv1a64:", 8) != 0)

@@ -287,3 +287,14 @@ void _orb_derive_circulating(orb_derived_t d, int flags)
         q_form(d);
     copy_conditions(d);
 }
+
+int orb_derived_use_circulating(orb_derived_t d)
+{
+    orb_polysys_struct t;
+    if (d->circ->neqs == 0 || d->circ->nvars != d->sys->nvars)
+        return 1;
+    t = *d->sys;
+    *d->sys = *d->circ;
+    *d->circ = t;
+    return 0;
+}

@@ -95,11 +95,13 @@ static void set_open(orb_xbranch_struct * xb, const orb_branch_t b)
     snprintf(xb->cert, sizeof(xb->cert), "no certificate: not solved");
 }
 
-/* Tries points of the genuine branch b until statement 4 proves a motion;
-   fills xb->cert. */
+/* Tries points of the genuine branch b of d->sys (of the circulating
+   system when circulating = 1: certify --circulating) until statement 4
+   proves a motion; fills xb->cert. */
 static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
                            const orb_derived_t d, const orb_model_t m,
-                           const orb_explore_opts_struct * o, orb_rand_t r)
+                           const orb_explore_opts_struct * o, orb_rand_t r,
+                           int circulating)
 {
     fmpq * vals = _fmpq_vec_init(d->sys->nvars);
     slong t, i, k;
@@ -135,6 +137,7 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
         c->in.branch = b->id;
         c->in.ansatz = o->ansatz;   /* statement 6 of another orbit */
         c->in.fix = o->set;
+        c->in.circulating = circulating;
         if (orb_cert_point(c, b, d, vals, "explore") == 0)
         {
             orb_certify(c, m, d, b);
@@ -308,14 +311,14 @@ int orb_explore_run(orb_explore_t x, const orb_explore_opts_struct * o,
             snprintf(xb->cert, sizeof(xb->cert), "no certificate: not"
                      " genuine");
         else if (circle)
-            certify_branch(xb, rs->b + i, d, m, o, r);
+            certify_branch(xb, rs->b + i, d, m, o, r, 0);
         else
         {
             /* another orbit (certify_curve.c): points from a stream of
                the branch's own, so that the samples of the others stay */
             orb_rand_t rb;
             orb_rand_init(rb, (ulong) strtoull(xb->id, NULL, 16) ^ o->seed);
-            certify_branch(xb, rs->b + i, d, m, o, rb);
+            certify_branch(xb, rs->b + i, d, m, o, rb, 0);
         }
         if (o->progress)
             fprintf(stderr, "explore: branch %ld/%ld %s: %s%s\n",
@@ -341,8 +344,28 @@ int orb_explore_run(orb_explore_t x, const orb_explore_opts_struct * o,
             snprintf(xb->reason, sizeof(xb->reason), "%s", cl->reason);
             orb_class_clear(cl);
         }
-        snprintf(xb->cert, sizeof(xb->cert), "no certificate: the"
-                 " certificate is for branches of the generic system");
+        if (xb->cls != ORB_CLASS_GENUINE)
+            snprintf(xb->cert, sizeof(xb->cert), "no certificate: not"
+                     " genuine");
+        else if (circle)
+            snprintf(xb->cert, sizeof(xb->cert), "no certificate: the"
+                     " circulating case of the circle (the S form) has none"
+                     " yet");
+        else
+        {
+            /* a motion one way (certify --circulating): d about the
+               circulating system for the call, then back */
+            orb_rand_t rb;
+            orb_rand_init(rb, (ulong) strtoull(xb->id, NULL, 16) ^ o->seed);
+            orb_derived_use_circulating(d);
+            certify_branch(xb, rc->b + i, d, m, o, rb, 1);
+            orb_derived_use_circulating(d);
+        }
+        if (o->progress)
+            fprintf(stderr, "explore: circulating branch %ld/%ld %s: %s%s\n",
+                    (long) rs->len + i + 1, (long) x->nb, xb->id, xb->cls
+                    == ORB_CLASS_GENUINE ? "genuine" : "classified",
+                    xb->cert_motion ? ", certified" : "");
     }
     st = _orb_explore_known(x, o, m, a, d, rs, x->has_circ ? rc : NULL,
                             err);

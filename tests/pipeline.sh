@@ -705,10 +705,44 @@ expect_text "| circulating ((5) squared) | 27 | 5 |" \
     "explore: the size of (5) squared"
 expect_text "motion proven, 6 of 6 statements" \
     "explore: the Bobylev-Steklov certificate: period and direct route proven too"
+if [ "$(grep -c "motion proven, 6 of 6 statements" "$tmp/out")" -ge 2 ]
+then pass "explore: the circulating Bobylev-Steklov family (a0 != 0) certified too"
+else fail "explore: no certificate of the circulating Bobylev-Steklov branch"; fi
 if [ "$(grep -c "direct route from (1) for a motion one way ((R0 + R2 G)^2 = R1^2 G): every equation vanishes on the whole branch" "$tmp/out")" = 2 ] \
    && [ "$(grep -c "direct route from (1): every equation vanishes on the whole branch" "$tmp/out")" = 2 ]
 then pass "explore: every Bobylev-Steklov branch on the direct route (one way where circulating)"
 else fail "explore: the direct route on the Bobylev-Steklov branches"; fi
+# certify --circulating: a Bobylev-Steklov motion with a0 != 0, one way
+expect_status 0 "certify --circulating (Bobylev-Steklov, a0 != 0)" \
+    "$tool" certify --circulating --model data/models/heavy-gyrostat.model \
+    --fix A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0 \
+    --ansatz 'gamma3^2 = a0 + a1*gamma1' --branch adca71928888333b \
+    --set f=1,a0=1/2,a1=1/4 --digits 30 -o "$tmp/circ.json"
+expect_text "the motion one way has gamma1dot > 0 there" \
+    "certify --circulating: the direction of the motion, from (1)"
+expect_text "T = [4.72604714502407206894558554299375" \
+    "certify --circulating: the period to 30 digits"
+expect_status 0 "recheck a circulating certificate" "$tool" recheck "$tmp/circ.json"
+rm -f "$tmp/circ.c"
+expect_status 1 "emit refuses a circulating certificate" \
+    "$tool" emit "$tmp/circ.json" -o "$tmp/circ.c"
+expect_text "emit does not take these yet" "emit: why a circulating certificate is refused"
+expect_no_file "$tmp/circ.c" "emit: no file for a circulating certificate"
+sed 's/"case": "circulating"/"case": "generic"/' "$tmp/circ.json" >"$tmp/circ-bad.json"
+expect_status 2 "recheck: an unknown case" "$tool" recheck "$tmp/circ-bad.json"
+expect_text "case must be" "recheck: the case named"
+grep -v '"case": "circulating"' "$tmp/circ.json" | sed 's/"prec": null,/"prec": null/' \
+    >"$tmp/circ-gen.json"
+expect_status 2 "recheck: a circulating certificate read as generic fails" \
+    "$tool" recheck "$tmp/circ-gen.json"
+rm -f "$tmp/circ-x.json"
+expect_status 2 "certify --circulating refuses the circle" \
+    "$tool" certify --circulating --model data/models/heavy-gyrostat.model \
+    --fix A=1,B=1,C=17/10,s1=0,s2=0,k1=0,k2=0 --branch 0 --set c=1/2 \
+    --digits 30 -o "$tmp/circ-x.json"
+expect_text "on the circle gamma3 = c the circulating case has unknowns" \
+    "certify --circulating on the circle: the reason"
+expect_no_file "$tmp/circ-x.json" "certify --circulating on the circle: no file"
 expect_status 2 "explore refuses --normalise without A = B" \
     "$tool" explore --ansatz 'gamma3 = c' --normalise
 expect_status 2 "explore without --ansatz" "$tool" explore

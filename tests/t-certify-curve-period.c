@@ -234,8 +234,12 @@ static void synthetic(const char * lc, const char * den0, int nr,
 }
 
 /* The time (1) takes, from statement 4's state of r (gamma1 = q, gamma2
-   > 0, gamma1dot > 0), for gamma1 to come back to q moving upwards. */
-static double return_time(const cert_run_struct * r, double T)
+   > 0, gamma1dot > 0; on the circulating system statement 4's signs),
+   for gamma1 to come back to q moving the same way; with drift not NULL
+   instead *drift, the largest distance from the orbit over [0, 20] from
+   that state with gamma1dot of sign sv (and 0 is returned). */
+static double return_time(const cert_run_struct * r, double T, int sv,
+                          double * drift)
 {
     orb_model_t m2;
     vfy_system_t sys;
@@ -250,11 +254,29 @@ static double return_time(const cert_run_struct * r, double T)
     TEST_ASSERT(orb_model_get_system(sys, m2, err) == 0, "%s", err->msg);
     TEST_ASSERT(orb_orbit_coeffs_at(gc, gq, &cv, r->d, r->c->point) == 0,
                 "g at the point");
-    t = test_orbit_return_time(sys, &cv, fmpq_get_d(r->c->curve_q),
-                               r->d->square,
-                               fmpq_get_d(m2->value + ORB_P_F),
-                               fmpq_get_d(m2->value + ORB_P_H), T);
-    TEST_ASSERT(t > 0, "gamma1 does not come back");
+    if (drift != NULL)
+    {
+        TEST_ASSERT(r->c->curve_s2 == 1, "statement 4 chose gamma2 < 0");
+        *drift = test_orbit_drift(sys, &cv, fmpq_get_d(r->c->curve_q),
+                                  r->d->square, r->c->curve_s3, sv,
+                                  fmpq_get_d(m2->value + ORB_P_F),
+                                  fmpq_get_d(m2->value + ORB_P_H));
+        TEST_ASSERT(*drift >= 0, "no motion from statement 4's state");
+        t = 0;
+    }
+    else if (r->c->in.circulating)
+        t = test_orbit_return_time_signs(sys, &cv,
+                                         fmpq_get_d(r->c->curve_q),
+                                         r->d->square, r->c->curve_s2,
+                                         r->c->curve_s3, r->c->curve_dir,
+                                         fmpq_get_d(m2->value + ORB_P_F),
+                                         fmpq_get_d(m2->value + ORB_P_H), T);
+    else
+        t = test_orbit_return_time(sys, &cv, fmpq_get_d(r->c->curve_q),
+                                   r->d->square,
+                                   fmpq_get_d(m2->value + ORB_P_F),
+                                   fmpq_get_d(m2->value + ORB_P_H), T);
+    TEST_ASSERT(t > 0 || drift != NULL, "gamma1 does not come back");
     free(gc);
     _fmpq_vec_clear(gq, ORB_ORBIT_NCOEFFS(r->d));
     vfy_system_clear(sys);
@@ -271,7 +293,7 @@ static void against_ode(cert_run_struct * r, const char * path)
     TEST_ASSERT(r->c->st[4].status == ORB_CERT_PROVEN && Tb != NULL,
                 "statement 5: %s", r->c->st[4].reason);
     T = arf_get_d(arb_midref(Tb), ARF_RND_NEAR);
-    t = return_time(r, T);
+    t = return_time(r, T, 1, NULL);
     printf("t-certify-curve-period: T = %.16f (radius %.1e, %ld bits),"
            " return time of gamma1 in (1) %.16f, difference %.1e\n", T,
            mag_get_d(arb_radref(Tb)), (long) arb_rel_accuracy_bits(Tb), t,
@@ -286,6 +308,60 @@ static void against_ode(cert_run_struct * r, const char * path)
         TEST_ASSERT(vfy_recheck_file(path, stdout) == 0, "recheck");
         remove(path);
     }
+}
+
+/* A Bobylev-Steklov motion with a0 != 0, a branch of the circulating
+   system (heavy body, A = 2, B = 3/2, C = 1): all six statements proven;
+   (1) from statement 4's state with gamma1dot of the certified sign keeps
+   to the orbit, with the other sign it leaves it; T against the return
+   time and the independent period; the certificate goes through recheck. */
+static void circulating(const char * set, const char * path)
+{
+    cert_run_struct r;
+    double keep, rev;
+    int k;
+    test_certify_run_sys(&r, heavy, "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,"
+                         "s3=0", "gamma3^2 = a0 + a1*gamma1",
+                         "adca71928888333b", set, NULL, 1);
+    for (k = 0; k < ORB_CERT_NSTMT; k++)
+        TEST_ASSERT(r.c->st[k].status == ORB_CERT_PROVEN, "circulating %s:"
+                    " statement %d: %s", set, k + 1, r.c->st[k].reason);
+    TEST_ASSERT(r.c->curve_dir == 1 || r.c->curve_dir == -1, "no direction");
+    return_time(&r, 1.0, r.c->curve_dir, &keep);
+    return_time(&r, 1.0, -r.c->curve_dir, &rev);
+    printf("t-certify-curve-period: circulating %s: gamma1dot %s 0 at"
+           " gamma1 = %g; (1) over [0, 20] stays within %.1e of the orbit,"
+           " reversed %.1e\n", set, r.c->curve_dir > 0 ? ">" : "<",
+           fmpq_get_d(r.c->curve_q), keep, rev);
+    TEST_ASSERT(keep <= 1e-12, "the certified direction leaves the orbit");
+    TEST_ASSERT(rev >= 1e-4, "the reversed direction keeps to the orbit");
+    against_ode(&r, path);
+    TEST_ASSERT(independent(&r) == 3, "circulating: G not cubic");
+    test_cert_release(&r);
+}
+
+/* Statement 5 of the great circle at h, decided again as for a motion one
+   way: proven when the motion turns where gamma2 = 0 (h = 2), not proven
+   when it turns back at a root of 2D(U + h) (h = 1/4, b = 3/4). */
+static void one_way_turns(const char * set, int turns_at_gamma2)
+{
+    cert_run_struct r;
+    certify(&r, heavy, "A=1,B=1,C=17/10", "gamma3 = c0 + c1*gamma1",
+            "fb1a962589a1d3a7", set, NULL);
+    TEST_ASSERT(r.c->st[4].status == ORB_CERT_PROVEN, "statement 5: %s",
+                r.c->st[4].reason);
+    r.c->in.circulating = 1;
+    r.c->curve_dir = 1;
+    orb_cert_curve_period(r.c, r.d);
+    printf("t-certify-curve-period: %s as a motion one way: %s\n", set,
+           r.c->st[4].reason);
+    TEST_ASSERT(turns_at_gamma2 ? r.c->st[4].status == ORB_CERT_PROVEN
+                : r.c->st[4].status == ORB_CERT_NOTPROVEN
+                  && strstr(r.c->st[4].reason, "the turning point b is not"
+                            " shown to be a root of gamma2^2") != NULL,
+                "a motion one way turning at %s", turns_at_gamma2
+                ? "gamma2 = 0" : "a root of 2D(U + h)");
+    test_cert_release(&r);
 }
 
 /* Statement 5 of (model, fix, ansatz, id, set, perturb) not proven, with
@@ -308,6 +384,7 @@ int main(void)
 {
     cert_run_struct r, o;
     char path[64], fix[256];
+    int k;
     snprintf(path, sizeof(path), "/tmp/t-certify-curve-period-%ld.json",
              (long) getpid());
 
@@ -333,6 +410,28 @@ int main(void)
                 " (gamma1 = 0)");
     TEST_ASSERT(independent(&r) == 3, "Bobylev-Steklov: G not cubic");
     test_cert_release(&r);
+
+    /* Bobylev-Steklov with a0 != 0, one way round: P > 0 on the whole
+       orbit (it keeps to one sheet), and P = 0 inside it (it passes to
+       the other sheet there) */
+    circulating("f=1,a0=1/2,a1=1/4", path);
+    circulating("f=1,a0=1/4,a1=-1/2", path);
+    /* the a0 = 0 members in the circulating system: both ways */
+    test_certify_run_sys(&r, heavy, "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,"
+                         "s3=0", "gamma3^2 = a0 + a1*gamma1",
+                         "7d45656c8f902a06", "s1=1,a1=-1/2", NULL, 1);
+    for (k = 0; k < ORB_CERT_NSTMT; k++)
+        TEST_ASSERT(r.c->st[k].status == ORB_CERT_PROVEN, "a0 = 0 in the"
+                    " circulating system: statement %d: %s", k + 1,
+                    r.c->st[k].reason);
+    TEST_ASSERT(r.c->curve_dir == 0 && strstr(r.c->st[3].reason, "both"
+                " directions") != NULL, "a0 = 0: %s", r.c->st[3].reason);
+    printf("t-certify-curve-period: a0 = 0 in the circulating system: T ="
+           " %.16f, both directions\n", arf_get_d(arb_midref(
+               orb_cert_find_ball(r.c, 4, "T")), ARF_RND_NEAR));
+    test_cert_release(&r);
+    one_way_turns("s1=1/3,s2=0,k3=1/7,h=2", 1);
+    one_way_turns("s1=1/3,s2=0,k3=1/7,h=1/4", 0);
 
     /* the plane of the heavy gyrostat, G quadratic */
     certify(&r, heavy, "A=1,B=1,C=1", "gamma3 = c0 + c1*gamma1",

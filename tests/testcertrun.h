@@ -22,16 +22,20 @@ typedef struct
 cert_run_struct;
 
 /* Certifies branch id of (model, fix, ansatz) at set (perturbed when
-   perturb is not NULL) at 30 digits into r. */
-static inline void test_certify_run(cert_run_struct * r,
-                                    const char * model, const char * fix,
-                                    const char * ansatz, const char * id,
-                                    const char * set, const char * perturb)
+   perturb is not NULL) at 30 digits into r, a branch of the circulating
+   system when circulating = 1. */
+static inline void test_certify_run_sys(cert_run_struct * r,
+                                        const char * model, const char * fix,
+                                        const char * ansatz, const char * id,
+                                        const char * set,
+                                        const char * perturb, int circulating)
 {
     const orb_branch_struct * b;
-    TEST_ASSERT(orb_branch_find(r->m, r->d, r->res, &b, model, fix, ansatz,
-                                id, "t") == 0, "branch %s", id);
+    TEST_ASSERT(orb_branch_find_sys(r->m, r->d, r->res, &b, model, fix,
+                                    ansatz, id, circulating, "t") == 0,
+                "branch %s", id);
     orb_cert_init(r->c);
+    r->c->in.circulating = circulating;
     r->c->in.branch = id;
     r->c->in.fix = fix;
     r->c->in.ansatz = ansatz;
@@ -42,6 +46,15 @@ static inline void test_certify_run(cert_run_struct * r,
     TEST_ASSERT(orb_cert_point_from_inputs(r->c, b, r->d, "t") == 0,
                 "point %s", set);
     orb_certify(r->c, r->m, r->d, b);
+}
+
+/* test_certify_run_sys of the generic system. */
+static inline void test_certify_run(cert_run_struct * r,
+                                    const char * model, const char * fix,
+                                    const char * ansatz, const char * id,
+                                    const char * set, const char * perturb)
+{
+    test_certify_run_sys(r, model, fix, ansatz, id, set, perturb, 0);
 }
 
 /* Frees what test_certify_run set. */

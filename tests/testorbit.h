@@ -44,22 +44,24 @@ static inline double test_orbit_drift(const vfy_system_t sys,
 }
 
 /* The time (1) takes from the state on the orbit c at gamma1 = q (gamma2
-   > 0, gamma1dot > 0, constants f and h; gamma3 = +sqrt(g) when sq, the
-   orbit gamma3^2 = g) for gamma1 to come back to q moving upwards:
-   sampled on 4000 steps over [0, 1.5 T] (T an estimate of the period),
-   then three Newton steps on gamma1(t) = q.  Returns -1 if there is no
-   state, the integration fails or gamma1 does not come back. */
-static inline double test_orbit_return_time(const vfy_system_t sys,
-                                            const orb_curve_struct * c,
-                                            double q, int sq, double f,
-                                            double h, double T)
+   of sign s2, gamma1dot of sign sv, constants f and h; gamma3 = s3
+   sqrt(g) when sq, the orbit gamma3^2 = g) for gamma1 to come back to q
+   moving the same way: sampled on 4000 steps over [0, 1.5 T] (T an
+   estimate of the period), then three Newton steps on gamma1(t) = q.
+   Returns -1 if there is no state, the integration fails or gamma1 does
+   not come back. */
+static inline double test_orbit_return_time_signs(const vfy_system_t sys,
+                                                  const orb_curve_struct * c,
+                                                  double q, int sq, int s2,
+                                                  int s3, int sv, double f,
+                                                  double h, double T)
 {
     enum { NS = 4000 };
     double y0[6], y[6], dy[6], t = -1.0, prev, g, * ts, * ys;
     vfy_stats_t stats;
     int i, it;
-    if (sq ? orb_orbit_state_sq(y0, sys, c, q, 1, 1, 1, f, h)
-           : orb_orbit_state(y0, sys, c, q, 1, 1, f, h))
+    if (sq ? orb_orbit_state_sq(y0, sys, c, q, s2, s3, sv, f, h)
+           : orb_orbit_state(y0, sys, c, q, s2, sv, f, h))
         return -1.0;
     ts = malloc(sizeof(double) * NS);
     ys = malloc(sizeof(double) * 6 * NS);
@@ -71,7 +73,7 @@ static inline double test_orbit_return_time(const vfy_system_t sys,
         for (i = 1; i < NS && t < 0; i++)
         {
             g = ys[6 * i];
-            if (prev < q && g >= q)
+            if (sv > 0 ? prev < q && g >= q : prev > q && g <= q)
                 t = ts[i - 1] + (ts[i] - ts[i - 1]) * (q - prev) / (g - prev);
             prev = g;
         }
@@ -89,6 +91,15 @@ static inline double test_orbit_return_time(const vfy_system_t sys,
     free(ts);
     free(ys);
     return t;
+}
+
+/* test_orbit_return_time_signs with gamma2, gamma3 and gamma1dot > 0. */
+static inline double test_orbit_return_time(const vfy_system_t sys,
+                                            const orb_curve_struct * c,
+                                            double q, int sq, double f,
+                                            double h, double T)
+{
+    return test_orbit_return_time_signs(sys, c, q, sq, 1, 1, 1, f, h, T);
 }
 
 #endif

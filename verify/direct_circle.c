@@ -133,12 +133,17 @@ static void add_parts_sq(orb_polysys_t S, const fmpq_mpoly_t p,
 
 /* The direct route on gamma3 = g (square = 0) or gamma3^2 = g (square =
    1, gamma3 then a variable of the fractions, reduced at the end), for
-   both signs of gamma1dot (oneway = 0) or for one (oneway = 1). */
+   both signs of gamma1dot (oneway = 0) or for one (oneway = 1).  When vel
+   is not NULL, vel[2i] and vel[2i + 1] (in octx, whose variables are
+   those of the fractions: unknowns, gamma1, gamma2, gamma3) are set to
+   the even and odd parts E, O of Euler equation i + 1 before any
+   reduction: times a denominator free of v it reads E + O v = 0. */
 static int direct(orb_polysys_t S, slong nu, const char * const * names,
                   const char * V, const char * const * l, const char * gtext,
                   int square, int oneway, slong nknown,
                   const char * const * known, const fmpq * values,
-                  char * msg, size_t msglen)
+                  char * msg, size_t msglen, fmpq_mpoly_struct * vel,
+                  const fmpq_mpoly_ctx_struct * octx)
 {
     xb_t b;
     sym_expr * kv = malloc(sizeof(sym_expr) * (nknown + 1));
@@ -328,6 +333,14 @@ static int direct(orb_polysys_t S, slong nu, const char * const * names,
             fmpq_mpoly_mul(r + 2, r + 2, Gn, vctx);
             fmpq_mpoly_add(r, r, r + 2, vctx);
         }
+        if (!bad && vel != NULL)
+        {
+            fmpq_mpoly_compose_fmpq_mpoly_gen(vel + 2 * i, r, map, vctx,
+                                              octx);
+            fmpq_mpoly_mul(r + 2, r + 1, Gd, vctx);
+            fmpq_mpoly_compose_fmpq_mpoly_gen(vel + 2 * i + 1, r + 2, map,
+                                              vctx, octx);
+        }
         if (!bad && oneway)
         {
             /* one sign of v: (r0 Gd + r2 Gn)^2 - r1^2 Gn Gd */
@@ -395,7 +408,7 @@ int vfy_direct_orbit(orb_polysys_t S, slong nu, const char * const * names,
                      char * msg, size_t msglen)
 {
     return direct(S, nu, names, V, l, gtext, 0, 0, nknown, known, values,
-                  msg, msglen);
+                  msg, msglen, NULL, NULL);
 }
 
 int vfy_direct_orbit_sq(orb_polysys_t S, slong nu,
@@ -405,7 +418,7 @@ int vfy_direct_orbit_sq(orb_polysys_t S, slong nu,
                         const fmpq * values, char * msg, size_t msglen)
 {
     return direct(S, nu, names, V, l, ptext, 1, 0, nknown, known, values,
-                  msg, msglen);
+                  msg, msglen, NULL, NULL);
 }
 
 int vfy_direct_oneway(orb_polysys_t S, slong nu, const char * const * names,
@@ -415,22 +428,53 @@ int vfy_direct_oneway(orb_polysys_t S, slong nu, const char * const * names,
                       char * msg, size_t msglen)
 {
     return direct(S, nu, names, V, l, gtext, square, 1, nknown, known,
-                  values, msg, msglen);
+                  values, msg, msglen, NULL, NULL);
 }
 
-int vfy_direct_ansatz(orb_polysys_t S, slong nu, const char * const * names,
-                      const orb_model_t m, const orb_ansatz_t a, int oneway,
-                      char * msg, size_t msglen)
+/* direct() for the ansatz a on the model m, the values known to both
+   put in. */
+static int direct_ansatz(orb_polysys_t S, slong nu,
+                         const char * const * names, const orb_model_t m,
+                         const orb_ansatz_t a, int oneway, char * msg,
+                         size_t msglen, fmpq_mpoly_struct * vel,
+                         const fmpq_mpoly_ctx_struct * octx)
 {
     const char ** kn = malloc(sizeof(char *)
                               * (ORB_NPARAMS_MAX + a->nconst + 1));
     fmpq * kv = malloc(sizeof(fmpq) * (ORB_NPARAMS_MAX + a->nconst + 1));
     slong nk = orb_ansatz_known_list(kn, kv, m, a);
     int bad = direct(S, nu, names, m->V, (const char * const *) m->l,
-                     a->rhs, a->square, oneway, nk, kn, kv, msg, msglen);
+                     a->rhs, a->square, oneway, nk, kn, kv, msg, msglen,
+                     vel, octx);
     free(kn);
     free(kv);
     return bad;
+}
+
+int vfy_direct_ansatz(orb_polysys_t S, slong nu, const char * const * names,
+                      const orb_model_t m, const orb_ansatz_t a, int oneway,
+                      char * msg, size_t msglen)
+{
+    return direct_ansatz(S, nu, names, m, a, oneway, msg, msglen, NULL,
+                         NULL);
+}
+
+int vfy_direct_velocity(fmpq_mpoly_struct * EO, const fmpq_mpoly_ctx_t ctx,
+                        slong nu, const char * const * names,
+                        const orb_model_t m, const orb_ansatz_t a,
+                        char * msg, size_t msglen)
+{
+    orb_polysys_t S;
+    if (fmpq_mpoly_ctx_nvars(ctx) != nu + 2 + (a->square != 0))
+    {
+        snprintf(msg, msglen, "the context has %ld variables, not the"
+                 " unknowns and gamma", (long) fmpq_mpoly_ctx_nvars(ctx));
+        return 1;
+    }
+    if (direct_ansatz(S, nu, names, m, a, 1, msg, msglen, EO, ctx))
+        return 1;
+    orb_polysys_clear(S);
+    return 0;
 }
 
 int vfy_direct_on_circ(const orb_branch_t b, const orb_polysys_t D1,

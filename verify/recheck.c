@@ -197,8 +197,9 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
     }
     c->in.prec = 2 * stated_prec;
     c->sel_prec = stated_prec;      /* a box's samples as certify chose */
-    if ((bad = orb_branch_find(m, d, res, &b, c->in.model, c->in.fix,
-                               c->in.ansatz, c->in.branch, "recheck")) != 0)
+    if ((bad = orb_branch_find_sys(m, d, res, &b, c->in.model, c->in.fix,
+                                   c->in.ansatz, c->in.branch,
+                                   c->in.circulating, "recheck")) != 0)
     {
         orb_cert_clear(c);
         return 2;

@@ -103,6 +103,12 @@ int vfy_cert_inputs(orb_cert_input_struct * in, const vfy_json_struct * j,
     in->digits = s ? strtol(s, NULL, 10) : 0;
     s = str_of(o, "prec", path, job, &bad);
     in->prec = s ? strtol(s, NULL, 10) : 0;
+    s = str_of(o, "case", path, job, &bad);
+    in->circulating = s != NULL && strcmp(s, "circulating") == 0;
+    if (s != NULL && !in->circulating)
+        return vfy_cert_problem(job, path, o->line, "inputs: case must be"
+                                " \"circulating\" or absent (the generic"
+                                " system)") + 1;
     if (bad)
         return 2;
     if (in->branch == NULL || in->set == NULL || in->ansatz == NULL
