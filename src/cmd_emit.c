@@ -40,11 +40,6 @@ static int read_cert(orb_cert_t c, const char ** hash,
         return problem(path, v->line, "refused: a certificate of a box of"
                        " points has no single motion to emit (certify one"
                        " point)", 1);
-    if (c->in.circulating)
-        return problem(path, vfy_json_get(j, "inputs")->line, "refused: a"
-                       " certificate of the circulating system (a motion one"
-                       " way round the orbit): emit does not take these yet",
-                       1);
     v = vfy_json_get(vfy_json_get(j, "system"), "hash");
     if (v == NULL || v->type != VFY_JSON_STRING
         || strncmp(v->str, "fnv1a64:", 8) != 0)
@@ -65,7 +60,8 @@ static int read_cert(orb_cert_t c, const char ** hash,
             return problem(path, e->line, "a statement without a status", 2);
         if (ti != NULL && ti->type == VFY_JSON_STRING
             && strcmp(ti->str, orb_cert_titles[k]) != 0
-            && strcmp(ti->str, orb_cert_curve_titles[k - 3]) != 0)
+            && strcmp(ti->str, orb_cert_curve_titles[k - 3]) != 0
+            && strcmp(ti->str, orb_cert_circ_titles[k - 3]) != 0)
         {
             snprintf(msg, sizeof(msg), "statement %d has the title"
                      " '%.200s', of neither the circle nor another orbit",
@@ -103,8 +99,9 @@ int orb_emit_load(orb_timesol_t ts, orb_emit_info_t info, const char * path,
     orb_cert_init(c);
     if ((bad = read_cert(c, &hash, &j, path)) != 0)
         goto out;
-    if (orb_branch_find(m, d, res, &b, c->in.model, c->in.fix, c->in.ansatz,
-                        c->in.branch, "emit") != 0)
+    if (orb_branch_find_sys(m, d, res, &b, c->in.model, c->in.fix,
+                            c->in.ansatz, c->in.branch, c->in.circulating,
+                            "emit") != 0)
     {
         bad = 2;
         goto out;
@@ -151,6 +148,8 @@ int orb_emit_load(orb_timesol_t ts, orb_emit_info_t info, const char * path,
         info->set = dup_str(c->in.set);
         info->digits = c->in.digits;
         info->prec = c->prec;
+        info->oneway = c->curve_dir == 0 ? 0 : c->curve_s2 * c->curve_s3
+                                               * c->curve_dir;
     }
     _fmpq_vec_clear(vals, d->sys->nvars + 1);
     free(given);

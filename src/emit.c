@@ -388,8 +388,13 @@ void orb_emit_header(FILE * fp, const orb_timesol_t ts,
     comment_str(fp, info->model);
     fputs("\n    set:          ", fp);
     comment_str(fp, info->set);
-    fprintf(fp, "\n    certified at  %ld digits (%ld bits)\n\n",
+    fprintf(fp, "\n    certified at  %ld digits (%ld bits)\n",
             (long) info->digits, (long) info->prec);
+    if (info->oneway != 0)
+        fprintf(fp, "    case:         circulating: a motion one way round the"
+                " orbit, with\n                  sign(gamma2 gamma3 gamma1dot)"
+                " = %+d throughout\n", info->oneway);
+    fputs("\n", fp);
     fputs("    The system (1) at the point (exact):\n     ", fp);
     comment_fmpq(fp, "A", S->I + 0);
     comment_fmpq(fp, "B", S->I + 1);

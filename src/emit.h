@@ -30,6 +30,9 @@ typedef struct
     char * branch, * hash, * fix, * ansatz, * model, * set;
     slong digits;           /* digits of the certificate */
     slong prec;             /* its precision in bits */
+    int oneway;             /* a motion one way round the orbit (of the
+                               circulating system): its sigma3 = sign(gamma2
+                               gamma3 gamma1dot), +-1; else 0 */
 }
 orb_emit_info_struct;
 typedef orb_emit_info_struct orb_emit_info_t[1];

@@ -195,6 +195,14 @@ int orb_timesol_set_curve(orb_timesol_t ts, const orb_cert_t c,
         ok = !orb_timesol_set_sq(ts, c, m, d, prec, why, len);
         goto done;
     }
+    if (c->curve_dir != 0)
+    {
+        /* the form has gamma2 > 0 while gamma1 increases, which a motion
+           one way with sign(gamma2 gamma1dot) = -1 never has */
+        snprintf(why, len, "a motion one way on gamma3 = g(gamma1): not"
+                 " implemented (only on gamma3^2 = P)");
+        goto done;
+    }
     if (curve_of(g, c, d, why, len) != NULL
         || !speed_of(num, den, r, g, c, d, why, len)
         || orb_timesol_set_system(ts, c, m, d, why, len))

@@ -723,11 +723,27 @@ expect_text "the motion one way has gamma1dot > 0 there" \
 expect_text "T = [4.72604714502407206894558554299375" \
     "certify --circulating: the period to 30 digits"
 expect_status 0 "recheck a circulating certificate" "$tool" recheck "$tmp/circ.json"
-rm -f "$tmp/circ.c"
-expect_status 1 "emit refuses a circulating certificate" \
+expect_status 0 "emit a circulating certificate (a motion one way)" \
     "$tool" emit "$tmp/circ.json" -o "$tmp/circ.c"
-expect_text "emit does not take these yet" "emit: why a circulating certificate is refused"
-expect_no_file "$tmp/circ.c" "emit: no file for a circulating certificate"
+if grep -q "sign(gamma2 gamma3 gamma1dot) = +1 throughout" "$tmp/circ.c"
+then pass "the emitted file says the motion runs one way, and which"
+else fail "the emitted circulating file does not state its direction"; fi
+expect_status 0 "the emitted one-way program compiles clean (C99, pedantic)" \
+    ${CC:-cc} -std=c99 -Wall -Wextra -Werror -pedantic -O2 -DSOLUTION_MAIN \
+    "$tmp/circ.c" -o "$tmp/circ" -lm
+# over 2T (T = 4.7260471450240721): gamma3^2 = 1/2 + gamma1/4, gamma3 > 0
+# (one sheet), omega1 = -1/4 and omega2 = 0 (Bobylev-Steklov), gamma2 of
+# both signs
+expect_status 0 "the emitted one-way program runs over 2T" \
+    "$tmp/circ" 0 9.452094290048144 24
+if awk '{ d = $4 * $4 - 0.5 - $2 / 4; if (d < 0) d = -d; if (d > w) w = d
+          e = $5 + 0.25; if (e < 0) e = -e; if (e > w) w = e
+          e = $6; if (e < 0) e = -e; if (e > w) w = e
+          if ($4 <= 0) z = 1; if ($3 > 0.1) p = 1; if ($3 < -0.1) n = 1 }
+        END { exit !(NR == 25 && w < 1e-14 && !z && p && n) }' "$tmp/out"; then
+    pass "the emitted one-way state: gamma3^2 = P, gamma3 > 0, omega = (-1/4, 0, .)"
+else fail "the emitted one-way state"
+    head -n 3 "$tmp/out" | sed 's/^/    /'; fi
 sed 's/"case": "circulating"/"case": "generic"/' "$tmp/circ.json" >"$tmp/circ-bad.json"
 expect_status 2 "recheck: an unknown case" "$tool" recheck "$tmp/circ-bad.json"
 expect_text "case must be" "recheck: the case named"

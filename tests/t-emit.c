@@ -100,6 +100,13 @@ static int run(const char * cmd)
     return rc;
 }
 
+/* 1 while the motions checked have a component that vanishes identically
+   only through cancellation in the emitted formula (psidot = 0 on the
+   one-way Bobylev-Steklov motions, so omega2 = psidot gamma2): such a
+   component must be within 8 units of the largest component of omega
+   (ulp in double, relative in mpfr) instead of exactly 0. */
+static int zero_by_cancellation = 0;
+
 /* Emits ts (kind), compiles, runs it on the times; sets worst[6] to the
    errors in ulp of max |y_i| (double) or relative to max |y_i| (mpfr). */
 static void check(double * worst, const orb_timesol_t ts,
@@ -164,6 +171,16 @@ static void check(double * worst, const orb_timesol_t ts,
             double e, unit;
             TEST_ASSERT(arb_set_str(x, s[k + 1], rp) == 0, "%s: '%s'",
                         tag, s[k + 1]);
+            if (zero[k] && zero_by_cancellation && k >= 3)
+            {
+                double big = FLINT_MAX(mx[3], FLINT_MAX(mx[4], mx[5]));
+                double u = kind == ORB_EMIT_MPFR ? big
+                           : ldexp(1.0, ilogb(big) - 52);
+                e = fabs(arf_get_d(arb_midref(x), ARF_RND_NEAR));
+                TEST_ASSERT(e <= 8 * u, "%s: component %ld is %g, not 0",
+                            tag, (long) k, e);
+                continue;
+            }
             if (zero[k])
             {
                 TEST_ASSERT(arb_is_zero(x), "%s: component %ld is not 0",
@@ -394,6 +411,25 @@ int main(void)
                              : "gamma3^2 = -gamma1/2", ORB_TS_SN2, 1);
         remove(cert);
     }
+    /* motions one way (certify --circulating): Bobylev-Steklov with a0 !=
+       0, gamma3 > 0 throughout, and with f reversed gamma3 < 0 */
+    zero_by_cancellation = 1;
+    for (i = 0; i < 2; i++)
+    {
+        cert_run_struct r;
+        test_certify_run_sys(&r, "data/models/heavy-gyrostat.model",
+                             "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0",
+                             "gamma3^2 = a0 + a1*gamma1", "adca71928888333b",
+                             i ? "f=-1,a0=1/2,a1=1/4" : "f=1,a0=1/2,a1=1/4",
+                             NULL, 1);
+        path_of(cert, sizeof(cert), "oneway", ".json");
+        TEST_ASSERT(orb_cert_write(r.c, cert) == 0, "write %s", cert);
+        test_cert_release(&r);
+        checks += check_cert(cert, i ? "one way, f = -1" : "one way, f = 1",
+                             ORB_TS_SN2, 1);
+        remove(cert);
+    }
+    zero_by_cancellation = 0;
     /* 300 digits, MPFR */
     path_of(cert, sizeof(cert), "cert300", ".json");
     certify(cert, hs[0], 300, m, d, b);

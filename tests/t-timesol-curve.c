@@ -71,8 +71,17 @@ static double time_at(const orb_timesol_t ts, double q)
     return (lo + hi) / 2;
 }
 
+/* sigma3 = sign(gamma2 gamma3 gamma1dot) of statement 4's state on a
+   branch of the circulating system (a motion one way keeps it), else 1. */
+static int sigma3(const cert_run_struct * r)
+{
+    return r->c->curve_dir != 0 ? r->c->curve_s2 * r->c->curve_s3
+                                  * r->c->curve_dir : 1;
+}
+
 /* Integrates (1) in double from the state on the curve at statement 4's
-   gamma1 = q (orb_orbit_state: gamma2 > 0, gamma1dot > 0) and returns
+   gamma1 = q (orb_orbit_state: gamma2 > 0, gamma1dot > 0; gamma3 of the
+   sign sigma3 on gamma3^2 = P, as in the closed form) and returns
    the largest difference from the closed form at t_q + t, t_q the time
    the closed form reaches q, over t = 0 and 60 times in (0, 1.5 T]. */
 static double against_orbit_state(const cert_run_struct * r,
@@ -89,7 +98,7 @@ static double against_orbit_state(const cert_run_struct * r,
     TEST_ASSERT(orb_orbit_coeffs_at(gc, gq, &cv, r->d, r->c->point) == 0,
                 "g at the point");
     if (ts->square)
-        TEST_ASSERT(orb_orbit_state_sq(y0, ts->sys, &cv, q, 1, 1, 1,
+        TEST_ASSERT(orb_orbit_state_sq(y0, ts->sys, &cv, q, 1, sigma3(r), 1,
                                        fmpq_get_d(ts->f),
                                        fmpq_get_d(ts->h)) == 0,
                     "no state at gamma1 = %g", q);
@@ -166,6 +175,30 @@ static int sign_change(const orb_timesol_t ts)
     return checks + 1;
 }
 
+/* On gamma3^2 = P with P > 0 on the whole orbit (J4 is 1 or dn): gamma3
+   has the sign s at 80 times over [0, 2T] (balls); returns the number of
+   checks. */
+static int one_sheet(const orb_timesol_t ts, int s)
+{
+    arb_ptr y = _arb_vec_init(6);
+    arb_t t;
+    int k;
+    arb_init(t);
+    for (k = 0; k <= 80; k++)
+    {
+        arb_mul_ui(t, ts->T, k, PREC);
+        arb_div_ui(t, t, 40, PREC);
+        orb_timesol_state(y, ts, t, PREC);
+        TEST_ASSERT(s > 0 ? arb_is_positive(y + 2) : arb_is_negative(y + 2),
+                    "gamma3 not of the sign %d at %d T/40", s, k);
+    }
+    printf("  gamma3 %s 0 at 81 times over [0, 2T] (balls): one sheet\n",
+           s > 0 ? ">" : "<");
+    arb_clear(t);
+    _arb_vec_clear(y, 6);
+    return 81;
+}
+
 /* The closed form of r (kind, state period), checked. */
 static int check_curve(const cert_run_struct * r, const char * tag,
                        int kind, slong period, flint_rand_t st)
@@ -197,7 +230,9 @@ static int check_curve(const cert_run_struct * r, const char * tag,
            dev);
     TEST_ASSERT(dev < 1e-10, "%s: the closed form and (1) from the curve's"
                 " state differ by %.3g", tag, dev);
-    if (ts->square)
+    if (ts->square && ts->e4[0] + ts->e4[1] == 0)
+        checks += one_sheet(ts, sigma3(r));
+    else if (ts->square)
         checks += sign_change(ts);
     orb_timesol_clear(ts);
     return checks + 1;
@@ -245,6 +280,7 @@ typedef struct
     const char * model, * fix, * ansatz, * id, * set, * tag;
     int kind;
     slong period;
+    int circulating;        /* a branch of the circulating system */
 }
 curve_case;
 
@@ -252,38 +288,53 @@ static const curve_case cases[] = {
     { "data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10",
       "gamma3 = c0 + c1*gamma1", "fb1a962589a1d3a7",
       "s1=1/3,s2=0,k3=1/7,h=2", "great circle as a plane (cubic)",
-      ORB_TS_SN2, 1 },
+      ORB_TS_SN2, 1, 0 },
     /* the motion [0, 1], the root at infinity after it, gamma2 through 0
        at gamma1 = 1 only */
     { "data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10",
       "gamma3 = c0 + c1*gamma1", "fb1a962589a1d3a7",
       "s1=-1/3,s2=0,k3=1/7,h=0", "the same, s1 = -1/3, h = 0 (cubic)",
-      ORB_TS_SN2, 2 },
+      ORB_TS_SN2, 2, 0 },
     { NULL, "A=1,B=1,C=17/10,K11=1/2,K13=1/3,K23=0,K33=1/5,J11=1/7,J13=0,"
       "J23=0,J33=1/3,k1=4030/21429", "gamma3 = c0 + c1*gamma1",
       "419b61e3a6a6a648", "s1=458528797/2642581422,h=2",
-      "fluid circle point as a plane (quartic)", ORB_TS_CN, 1 },
+      "fluid circle point as a plane (quartic)", ORB_TS_CN, 1, 0 },
     { "data/models/heavy-gyrostat.model", "A=1,B=1,C=1",
       "gamma3 = c0 + c1*gamma1", "8754135cb9cd5298",
       "s3=-1/2,k3=1/3,c0=1/4,c1=1/5",
-      "the plane 1/4 + gamma1/5 (quadratic)", ORB_TS_SN2, 1 },
+      "the plane 1/4 + gamma1/5 (quadratic)", ORB_TS_SN2, 1, 0 },
     /* the quotient on its branch d = 0 (M constant) */
     { "data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10",
       "gamma3 = c0/(1 + d*gamma1)", "40ce11057b92e3c8",
       "s3=-1/2,f=1/3,c0=1/4", "the quotient at d = 0 (quadratic)",
-      ORB_TS_SN2, 1 },
+      ORB_TS_SN2, 1, 0 },
     /* gamma3^2 = P: Bobylev-Steklov (gamma2 and gamma3 change sign,
        state period 2T) */
     { "data/models/heavy-gyrostat.model",
       "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0", "gamma3^2 = a0 + a1*gamma1",
       "c09f51a529d7fb2b", "s1=1,a1=-1/2",
-      "Bobylev-Steklov, gamma3^2 = -gamma1/2 (cubic)", ORB_TS_SN2, 2 },
+      "Bobylev-Steklov, gamma3^2 = -gamma1/2 (cubic)", ORB_TS_SN2, 2, 0 },
     /* its mirror image s1 = -1: the motion [e2, e3], the root at infinity
        last, den = [13] dn^2, gamma3 = kap3 sn dn/den */
     { "data/models/heavy-gyrostat.model",
       "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0", "gamma3^2 = a0 + a1*gamma1",
       "c09f51a529d7fb2b", "s1=-1,a1=1/2",
-      "the mirror, gamma3^2 = gamma1/2 (cubic)", ORB_TS_SN2, 2 }
+      "the mirror, gamma3^2 = gamma1/2 (cubic)", ORB_TS_SN2, 2, 0 },
+    /* Bobylev-Steklov with a0 != 0, motions one way (certify
+       --circulating): P > 0 on the whole orbit, sigma3 = 1 and, with f
+       reversed, -1; and P = 0 inside the orbit, gamma3 through 0 */
+    { "data/models/heavy-gyrostat.model",
+      "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0", "gamma3^2 = a0 + a1*gamma1",
+      "adca71928888333b", "f=1,a0=1/2,a1=1/4",
+      "one way, gamma3^2 = 1/2 + gamma1/4 (cubic)", ORB_TS_SN2, 1, 1 },
+    { "data/models/heavy-gyrostat.model",
+      "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0", "gamma3^2 = a0 + a1*gamma1",
+      "adca71928888333b", "f=-1,a0=1/2,a1=1/4",
+      "one way the other way round, f = -1 (cubic)", ORB_TS_SN2, 1, 1 },
+    { "data/models/heavy-gyrostat.model",
+      "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0", "gamma3^2 = a0 + a1*gamma1",
+      "adca71928888333b", "f=1,a0=1/4,a1=-1/2",
+      "one way, gamma3^2 = 1/4 - gamma1/2 (cubic)", ORB_TS_SN2, 2, 1 }
 };
 
 int main(void)
@@ -298,8 +349,8 @@ int main(void)
     for (k = 0; k < sizeof(cases) / sizeof(cases[0]); k++)
     {
         const curve_case * e = cases + k;
-        test_certify_run(&r, e->model, e->fix, e->ansatz, e->id, e->set,
-                         NULL);
+        test_certify_run_sys(&r, e->model, e->fix, e->ansatz, e->id, e->set,
+                             NULL, e->circulating);
         checks += check_curve(&r, e->tag, e->kind, e->period, st);
         if (e->model == NULL)
         {
