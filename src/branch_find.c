@@ -59,11 +59,8 @@ int orb_branch_find_sys(orb_model_t m, orb_derived_t d,
     orb_ansatz_clear(a);
     if (circulating && orb_derived_use_circulating(d))
     {
-        fprintf(stderr, "orbital: %s: --circulating: %s\n", job,
-                d->circ->neqs == 0 ? "the circulating system has no"
-                " equations" : "on the circle gamma3 = c the circulating"
-                " case has unknowns of its own (the square root S) and no"
-                " certificate yet; it covers the other orbits");
+        fprintf(stderr, "orbital: %s: --circulating: the circulating system"
+                " has no equations\n", job);
         orb_derived_clear(d);
         orb_model_clear(m);
         return 2;

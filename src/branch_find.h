@@ -29,9 +29,8 @@ int orb_branch_find(orb_model_t m, orb_derived_t d, orb_solve_result_t res,
                     const char * job);
 
 /* orb_branch_find, for circulating = 1 a branch of the circulating
-   system ((5) squared, orb_derived_use_circulating: d->sys is then that
-   system); refused (exit code 2, message printed) on the circle, whose
-   circulating system has unknowns of its own. */
+   system ((5) squared, on the circle the S form; d->sys is then that
+   system, orb_derived_use_circulating). */
 int orb_branch_find_sys(orb_model_t m, orb_derived_t d,
                         orb_solve_result_t res, const orb_branch_struct ** b,
                         const char * file, const char * fix,

@@ -563,7 +563,7 @@ int orb_certify(orb_cert_t c, const orb_model_t m, const orb_derived_t d,
     double t0 = now_ms();
     c->prec = c->in.prec > 0 ? c->in.prec : orb_cert_prec(c->in.digits);
     orb_cert_stmt_system(c, d, b);
-    if (!orb_derived_is_circle(d))
+    if (!orb_derived_is_circle(d) || c->in.circulating)
     {
         /* another orbit: statements 2 and 3 as on the circle, then those
            of certify_curve.c; boxes are for the circle only */

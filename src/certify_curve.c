@@ -39,11 +39,12 @@ const char * const orb_cert_circ_titles[3] =
 static void at_q(fmpq_t r, const fmpq_mpoly_t p, const orb_cert_t c,
                  const orb_derived_t d, const fmpq_t q)
 {
-    slong nf = fmpq_mpoly_ctx_nvars(d->full_ctx), i;
+    slong nf = fmpq_mpoly_ctx_nvars(d->full_ctx), nu = orb_derived_nunknowns(d);
+    slong i;
     fmpq * v = _fmpq_vec_init(nf);
-    for (i = 0; i < c->nvars; i++)
+    for (i = 0; i < nu; i++)
         fmpq_set(v + i, c->point + i);
-    fmpq_set(v + c->nvars, q);
+    fmpq_set(v + nu, q);
     orb_cert_eval_exact(r, p, v, nf, d->full_ctx);
     _fmpq_vec_clear(v, nf);
 }
@@ -101,12 +102,12 @@ static void speed(arb_t G, arb_t rho, arb_srcptr x, const orb_derived_t d,
     arb_clear(w); arb_clear(wd); arb_clear(l); arb_clear(ld);
 }
 
-/* Returns 1 if every equation of S (in the unknowns of c) vanishes
+/* Returns 1 if every equation of S (in the first unknowns of c) vanishes
    exactly at the point of c. */
 static int solves(const orb_polysys_t S, const orb_cert_t c)
 {
     slong k;
-    int ok = S->nvars == c->nvars;
+    int ok = S->nvars <= c->nvars;
     fmpq_t v;
     fmpq_init(v);
     for (k = 0; k < S->neqs && ok; k++)
@@ -125,6 +126,7 @@ static void curve_motion(orb_cert_t c, const orb_model_t m,
 {
     orb_cert_stmt_struct * st = c->st + 3;
     slong nf = fmpq_mpoly_ctx_nvars(d->full_ctx), i, j, k, prec;
+    slong nu = orb_derived_nunknowns(d);
     arb_ptr x = _arb_vec_init(nf);
     arb_t G, rho, r2b;
     fmpq_t q, r2, P;
@@ -133,7 +135,7 @@ static void curve_motion(orb_cert_t c, const orb_model_t m,
     prec = c->prec + 64;
     arb_init(G); arb_init(rho); arb_init(r2b);
     fmpq_init(q); fmpq_init(r2); fmpq_init(P);
-    for (i = 0; i < c->nvars; i++)
+    for (i = 0; i < nu; i++)
         arb_set_fmpq(x + i, c->point + i, prec + 256);
     /* dyadic gamma1 = k/2^j, coarse to fine */
     for (j = 2; j <= 10 && !found; j++)
@@ -144,21 +146,21 @@ static void curve_motion(orb_cert_t c, const orb_model_t m,
             if (!orbit_at(r2, P, c, d, q))
                 continue;
             arc = 1;
-            arb_set_fmpq(x + c->nvars, q, prec);
+            arb_set_fmpq(x + nu, q, prec);
             arb_set_fmpq(r2b, r2, prec);
             for (sgn = 0; sgn < (d->square ? 4 : 2) && !found; sgn++)
             {
                 s2 = (sgn & 1) ? -1 : 1;
                 s3 = (sgn & 2) ? -1 : 1;
-                arb_sqrt(x + c->nvars + 1, r2b, prec);
+                arb_sqrt(x + nu + 1, r2b, prec);
                 if (s2 < 0)
-                    arb_neg(x + c->nvars + 1, x + c->nvars + 1);
+                    arb_neg(x + nu + 1, x + nu + 1);
                 if (d->square)
                 {
-                    arb_set_fmpq(x + c->nvars + 2, P, prec);
-                    arb_sqrt(x + c->nvars + 2, x + c->nvars + 2, prec);
+                    arb_set_fmpq(x + nu + 2, P, prec);
+                    arb_sqrt(x + nu + 2, x + nu + 2, prec);
                     if (s3 < 0)
-                        arb_neg(x + c->nvars + 2, x + c->nvars + 2);
+                        arb_neg(x + nu + 2, x + nu + 2);
                 }
                 speed(G, rho, x, d, r2b, prec);
                 found = arb_is_positive(G) && arb_is_positive(rho);
@@ -174,7 +176,7 @@ static void curve_motion(orb_cert_t c, const orb_model_t m,
         c->curve_s2 = s2;
         c->curve_s3 = s3;
         c->curve_dir = 0;
-        orb_cert_add_ball(st, "gamma1", x + c->nvars, q);
+        orb_cert_add_ball(st, "gamma1", x + nu, q);
         orb_cert_add_ball(st, "gamma2^2", r2b, r2);
         if (d->square)
         {

@@ -55,7 +55,7 @@ int orb_cert_curve_direction(orb_cert_stmt_struct * st, char * why,
     }
     for (i = 0; i < 6; i++)
         fmpq_mpoly_init(EO + i, d->full_ctx);
-    if (vfy_direct_velocity(EO, d->full_ctx, d->sys->nvars,
+    if (vfy_direct_velocity(EO, d->full_ctx, orb_derived_nunknowns(d),
                             (const char * const *) d->sys->names, m, a, msg,
                             sizeof(msg)))
     {

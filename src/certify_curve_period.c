@@ -83,7 +83,7 @@ static int on_orbit(fmpq_poly_t n, slong * J, const fmpq_mpoly_t p,
                     const fmpq_poly_t R, const fmpq_poly_t M,
                     const orb_cert_t c, const orb_derived_t d)
 {
-    slong v2 = c->nvars + 1, e = fmpq_mpoly_degree_si(p, v2, d->full_ctx);
+    slong v2 = orb_derived_nunknowns(d) + 1, e = fmpq_mpoly_degree_si(p, v2, d->full_ctx);
     slong j;
     ulong ex;
     int even;

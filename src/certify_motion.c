@@ -14,7 +14,8 @@
 void orb_cert_univ(fmpq_poly_t r, const fmpq_mpoly_t p, const orb_cert_t c,
                    const orb_derived_t d)
 {
-    slong nu = c->nvars, nf = fmpq_mpoly_ctx_nvars(d->full_ctx), i;
+    slong nu = orb_derived_nunknowns(d), i;
+    slong nf = fmpq_mpoly_ctx_nvars(d->full_ctx);
     fmpq_poly_struct * v = malloc(sizeof(fmpq_poly_struct) * nf);
     fmpq_poly_struct ** pv = malloc(sizeof(fmpq_poly_struct *) * nf);
     for (i = 0; i < nf; i++)

@@ -15,7 +15,7 @@ static void at_point(fmpq_mpoly_t r, const fmpq_mpoly_t p, const orb_cert_t c,
 {
     slong i;
     fmpq_mpoly_set(r, p, d->full_ctx);
-    for (i = 0; i < c->nvars; i++)
+    for (i = 0; i < orb_derived_nunknowns(d); i++)
         fmpq_mpoly_evaluate_one_fmpq(r, r, i, c->point + i, d->full_ctx);
 }
 

@@ -166,7 +166,7 @@ static int zero_on_orbit(const fmpq_mpoly_t p, const orb_branch_t b,
 int orb_orbit_coeffs_at(double * gc, fmpq * gq, orb_curve_struct * c,
                         const orb_derived_t d, const fmpq * vals)
 {
-    slong nu = d->sys->nvars, g1 = nu, k, n = d->g_deg + 1,
+    slong nu = orb_derived_nunknowns(d), g1 = nu, k, n = d->g_deg + 1,
           nall = fmpq_mpoly_ctx_nvars(d->full_ctx);  /* with gamma1, ... */
     fmpq * pt = _fmpq_vec_init(nall);
     fmpq_mpoly_t co;

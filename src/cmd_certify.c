@@ -27,8 +27,8 @@ static void usage(FILE * fp)
 "disproven, nothing written); 3: written, some statement not proven or\n"
 "disproven; 2: bad input.\n"
 "--circulating takes branch ID of the circulating system (solve\n"
-"--circulating lists it; orbits other than the circle): motions that run\n"
-"one way round the orbit, with their direction in statement 4.\n"
+"--circulating lists it; on the circle its S form): motions that run one\n"
+"way round the orbit, with their direction in statement 4.\n"
 "The second form is a sweep: one certificate per point, as JSON lines;\n"
 "--shard i/n takes points i, i + n, ... (1-based), so that GNU parallel or\n"
 "a job array spreads a sweep over machines.  Exit 0: every point proven,\n"
@@ -156,10 +156,12 @@ int orb_cmd_certify(int argc, char ** argv)
     }
     if (orb_cert_point_from_inputs(c, b, d, "certify"))
         bad = 2;
-    else if (c->box != NULL && !orb_derived_is_circle(d))
+    else if (c->box != NULL && (!orb_derived_is_circle(d)
+                                || c->in.circulating))
     {
         fprintf(stderr, "orbital: certify: --set: a box (intervals) is"
-                " certified on the circle gamma3 = c only; give numbers\n");
+                " certified on the circle gamma3 = c of the generic system"
+                " only; give numbers\n");
         bad = 2;
     }
     if (!bad)

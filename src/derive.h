@@ -199,11 +199,16 @@ int orb_derived_rational(const orb_derived_t d);
 int orb_derived_is_circle(const orb_derived_t d);
 /* Makes the circulating system the one d is about, for jobs that take a
    branch of it (certify --circulating): exchanges d->sys and d->circ, so
-   that d->sys holds (5) squared on the orbit and d->circ the generic
-   system (neq_from then describes d->circ; a second call exchanges them
-   back).  Returns 0; 1, changing nothing, when d->circ has no equations
-   or other unknowns than d->sys (the circle's S form). */
+   that d->sys holds (5) squared on the orbit (on the circle the S form,
+   with the unknowns of S after those of the generic system) and d->circ
+   the generic system (neq_from then describes d->circ; a second call
+   exchanges them back).  full_ctx keeps the generic unknowns
+   (orb_derived_nunknowns).  Returns 0; 1, changing nothing, when
+   d->circ has no equations. */
 int orb_derived_use_circulating(orb_derived_t d);
+/* The number of unknowns of d->full_ctx (its variables before gamma1):
+   those of the generic system, also when d->sys is the circle's S form. */
+slong orb_derived_nunknowns(const orb_derived_t d);
 
 /* The derivation of gamma3^2 = g (doc/ansatz.md), called by orb_derive
    for a square ansatz.  Returns 0, or 1 with err set. */

@@ -288,10 +288,15 @@ void _orb_derive_circulating(orb_derived_t d, int flags)
     copy_conditions(d);
 }
 
+slong orb_derived_nunknowns(const orb_derived_t d)
+{
+    return fmpq_mpoly_ctx_nvars(d->full_ctx) - 2 - (d->square != 0);
+}
+
 int orb_derived_use_circulating(orb_derived_t d)
 {
     orb_polysys_struct t;
-    if (d->circ->neqs == 0 || d->circ->nvars != d->sys->nvars)
+    if (d->circ->neqs == 0)
         return 1;
     t = *d->sys;
     *d->sys = *d->circ;

@@ -392,8 +392,8 @@ void orb_emit_header(FILE * fp, const orb_timesol_t ts,
             (long) info->digits, (long) info->prec);
     if (info->oneway != 0)
         fprintf(fp, "    case:         circulating: a motion one way round the"
-                " orbit, with\n                  sign(gamma2 gamma3 gamma1dot)"
-                " = %+d throughout\n", info->oneway);
+                " orbit, with\n                  sign(gamma2%s gamma1dot) = %+d"
+                " throughout\n", ts->square ? " gamma3" : "", info->oneway);
     fputs("\n", fp);
     fputs("    The system (1) at the point (exact):\n     ", fp);
     comment_fmpq(fp, "A", S->I + 0);

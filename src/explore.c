@@ -347,10 +347,6 @@ int orb_explore_run(orb_explore_t x, const orb_explore_opts_struct * o,
         if (xb->cls != ORB_CLASS_GENUINE)
             snprintf(xb->cert, sizeof(xb->cert), "no certificate: not"
                      " genuine");
-        else if (circle)
-            snprintf(xb->cert, sizeof(xb->cert), "no certificate: the"
-                     " circulating case of the circle (the S form) has none"
-                     " yet");
         else
         {
             /* a motion one way (certify --circulating): d about the

@@ -452,7 +452,9 @@ int orb_timesol_set_cert(orb_timesol_t ts, const orb_cert_t c,
                  " both proven");
         return 1;
     }
-    if (!orb_derived_is_circle(d))
+    /* a motion one way on the circle (Lagrange's precession) is a curve
+       certificate: gamma1dot^2 quadratic, its direction stated */
+    if (!orb_derived_is_circle(d) || c->in.circulating)
         return orb_timesol_set_curve(ts, c, m, d, prec, why, len);
     if (fmpq_poly_degree(c->Gnum) != 4 || fmpq_poly_degree(c->Gden) != 0)
     {

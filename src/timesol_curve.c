@@ -195,14 +195,6 @@ int orb_timesol_set_curve(orb_timesol_t ts, const orb_cert_t c,
         ok = !orb_timesol_set_sq(ts, c, m, d, prec, why, len);
         goto done;
     }
-    if (c->curve_dir != 0)
-    {
-        /* the form has gamma2 > 0 while gamma1 increases, which a motion
-           one way with sign(gamma2 gamma1dot) = -1 never has */
-        snprintf(why, len, "a motion one way on gamma3 = g(gamma1): not"
-                 " implemented (only on gamma3^2 = P)");
-        goto done;
-    }
     if (curve_of(g, c, d, why, len) != NULL
         || !speed_of(num, den, r, g, c, d, why, len)
         || orb_timesol_set_system(ts, c, m, d, why, len))
@@ -263,6 +255,15 @@ int orb_timesol_set_curve(orb_timesol_t ts, const orb_cert_t c,
     ts->prec = prec;
     fmpq_poly_get_coeff_fmpq(ts->c, g, 0);
     fmpq_poly_get_coeff_fmpq(ts->c1, g, 1);
+    /* a motion one way keeps sigma = sign(gamma2 gamma1dot), which
+       statement 4 gives; the form has gamma1dot > 0 for small t > 0, so
+       there gamma2 has the sign sigma: for sigma = -1 kap and rho (of
+       v/gamma2) change sign together, v unchanged */
+    if (ok && c->curve_dir * c->curve_s2 < 0)
+    {
+        arb_neg(ts->kap, ts->kap);
+        arb_neg(ts->rho, ts->rho);
+    }
     if (ok)
         ok = orb_timesol_finish(ts, num, den, prec, why, len);
 done:

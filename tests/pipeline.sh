@@ -455,7 +455,7 @@ expect_status 2 "certify refuses a box on a plane" \
     --fix A=1,B=1,C=1 --ansatz 'gamma3 = c0 + c1*gamma1' \
     --branch 8754135cb9cd5298 --set 's3=[-1/2,-1/4],k3=1/3,c0=1/4,c1=1/5' \
     --digits 30 -o "$tmp/planebox.json"
-expect_text "a box (intervals) is certified on the circle gamma3 = c only" "box on a plane: refused"
+expect_text "a box (intervals) is certified on the circle gamma3 = c of the generic system only" "box on a plane: refused"
 # one digit changed: the period's midpoint, then an input
 sed '/"name": "T"/s/"mid": "3\.15/"mid": "3.16/' "$tmp/c30.json" >"$tmp/t1.json"
 expect_status 1 "recheck fails a certificate with one digit of T changed" \
@@ -751,14 +751,30 @@ grep -v '"case": "circulating"' "$tmp/circ.json" | sed 's/"prec": null,/"prec": 
     >"$tmp/circ-gen.json"
 expect_status 2 "recheck: a circulating certificate read as generic fails" \
     "$tool" recheck "$tmp/circ-gen.json"
-rm -f "$tmp/circ-x.json"
-expect_status 2 "certify --circulating refuses the circle" \
+# Lagrange's regular precession: the circle's circulating case (S form)
+expect_status 0 "certify --circulating: Lagrange's precession (the circle)" \
     "$tool" certify --circulating --model data/models/heavy-gyrostat.model \
-    --fix A=1,B=1,C=17/10,s1=0,s2=0,k1=0,k2=0 --branch 0 --set c=1/2 \
-    --digits 30 -o "$tmp/circ-x.json"
-expect_text "on the circle gamma3 = c the circulating case has unknowns" \
-    "certify --circulating on the circle: the reason"
-expect_no_file "$tmp/circ-x.json" "certify --circulating on the circle: no file"
+    --fix A=1,B=1,C=17/10,s1=0,s2=0,k1=0,k2=0 --branch 56b2e3d880d27690 \
+    --set k3=1/2,f=1,c=1/3,r0=1 --digits 30 -o "$tmp/lag.json"
+expect_text "T = [9.49459113084915289846487778057" \
+    "Lagrange's precession: the period to 30 digits"
+expect_status 0 "recheck the certificate of Lagrange's precession" \
+    "$tool" recheck "$tmp/lag.json"
+expect_status 0 "emit Lagrange's precession" "$tool" emit "$tmp/lag.json" -o "$tmp/lag.c"
+expect_status 0 "the emitted precession compiles clean (C99, pedantic)" \
+    ${CC:-cc} -std=c99 -Wall -Wextra -Werror -pedantic -O2 -DSOLUTION_MAIN \
+    "$tmp/lag.c" -o "$tmp/lag" -lm
+expect_status 0 "the emitted precession runs over 2T" \
+    "$tmp/lag" 0 18.989182261698306 24
+# gamma3 = 1/3 and omega3 constant, gamma1^2 + gamma2^2 = 8/9
+if awk 'NR == 1 { r = $7 }
+        { d = $4 - 1 / 3; if (d < 0) d = -d; if (d > w) w = d
+          d = $7 - r; if (d < 0) d = -d; if (d > w) w = d
+          d = $2 * $2 + $3 * $3 - 8 / 9; if (d < 0) d = -d; if (d > w) w = d }
+        END { exit !(NR == 25 && w < 1e-15) }' "$tmp/out"; then
+    pass "the emitted precession: gamma3 = 1/3, omega3 constant, on the circle"
+else fail "the emitted precession"
+    head -n 3 "$tmp/out" | sed 's/^/    /'; fi
 expect_status 2 "explore refuses --normalise without A = B" \
     "$tool" explore --ansatz 'gamma3 = c' --normalise
 expect_status 2 "explore without --ansatz" "$tool" explore

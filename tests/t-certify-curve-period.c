@@ -51,6 +51,7 @@
 #include "testcertrun.h"
 
 static const char * heavy = "data/models/heavy-gyrostat.model";
+static const char * bs_fix = "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0";
 static const char * fluid_fix = "A=1,B=1,C=17/10,K11=1/2,K13=1/3,K23=0,"
                                 "K33=1/5,J11=1/7,J13=0,J23=0,J33=1/3";
 
@@ -310,19 +311,19 @@ static void against_ode(cert_run_struct * r, const char * path)
     }
 }
 
-/* A Bobylev-Steklov motion with a0 != 0, a branch of the circulating
-   system (heavy body, A = 2, B = 3/2, C = 1): all six statements proven;
-   (1) from statement 4's state with gamma1dot of the certified sign keeps
-   to the orbit, with the other sign it leaves it; T against the return
-   time and the independent period; the certificate goes through recheck. */
-static void circulating(const char * set, const char * path)
+/* A motion one way, a branch of the circulating system: all six
+   statements proven; (1) from statement 4's state with gamma1dot of the
+   certified sign keeps to the orbit, with the other sign it leaves it; T
+   against the return time and the independent period (G of degree deg);
+   the certificate goes through recheck. */
+static void circulating(const char * fix, const char * ansatz,
+                        const char * id, const char * set, slong deg,
+                        const char * path)
 {
     cert_run_struct r;
     double keep, rev;
     int k;
-    test_certify_run_sys(&r, heavy, "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,"
-                         "s3=0", "gamma3^2 = a0 + a1*gamma1",
-                         "adca71928888333b", set, NULL, 1);
+    test_certify_run_sys(&r, heavy, fix, ansatz, id, set, NULL, 1);
     for (k = 0; k < ORB_CERT_NSTMT; k++)
         TEST_ASSERT(r.c->st[k].status == ORB_CERT_PROVEN, "circulating %s:"
                     " statement %d: %s", set, k + 1, r.c->st[k].reason);
@@ -336,7 +337,8 @@ static void circulating(const char * set, const char * path)
     TEST_ASSERT(keep <= 1e-12, "the certified direction leaves the orbit");
     TEST_ASSERT(rev >= 1e-4, "the reversed direction keeps to the orbit");
     against_ode(&r, path);
-    TEST_ASSERT(independent(&r) == 3, "circulating: G not cubic");
+    TEST_ASSERT(independent(&r) == deg, "circulating: G not of degree %ld",
+                (long) deg);
     test_cert_release(&r);
 }
 
@@ -414,8 +416,16 @@ int main(void)
     /* Bobylev-Steklov with a0 != 0, one way round: P > 0 on the whole
        orbit (it keeps to one sheet), and P = 0 inside it (it passes to
        the other sheet there) */
-    circulating("f=1,a0=1/2,a1=1/4", path);
-    circulating("f=1,a0=1/4,a1=-1/2", path);
+    circulating(bs_fix, "gamma3^2 = a0 + a1*gamma1", "adca71928888333b",
+                "f=1,a0=1/2,a1=1/4", 3, path);
+    circulating(bs_fix, "gamma3^2 = a0 + a1*gamma1", "adca71928888333b",
+                "f=1,a0=1/4,a1=-1/2", 3, path);
+    /* Lagrange's regular precession (the circle's S form, A = B = 1, C =
+       17/10, s1 = s2 = k1 = k2 = 0), both directions: G quadratic */
+    circulating("A=1,B=1,C=17/10,s1=0,s2=0,k1=0,k2=0", "gamma3 = c",
+                "56b2e3d880d27690", "k3=1/2,f=1,c=1/3,r0=1", 2, path);
+    circulating("A=1,B=1,C=17/10,s1=0,s2=0,k1=0,k2=0", "gamma3 = c",
+                "56b2e3d880d27690", "k3=1/2,f=1,c=1/3,r0=-1", 2, path);
     /* the a0 = 0 members in the circulating system: both ways */
     test_certify_run_sys(&r, heavy, "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,"
                          "s3=0", "gamma3^2 = a0 + a1*gamma1",

@@ -412,21 +412,28 @@ int main(void)
         remove(cert);
     }
     /* motions one way (certify --circulating): Bobylev-Steklov with a0 !=
-       0, gamma3 > 0 throughout, and with f reversed gamma3 < 0 */
-    zero_by_cancellation = 1;
-    for (i = 0; i < 2; i++)
+       0, gamma3 > 0 throughout, and with f reversed gamma3 < 0; Lagrange's
+       precession, sign(gamma2 gamma1dot) = 1 and -1 */
+    for (i = 0; i < 4; i++)
     {
+        static const char * const set[4] = {
+            "f=1,a0=1/2,a1=1/4", "f=-1,a0=1/2,a1=1/4",
+            "k3=1/2,f=1,c=1/3,r0=1", "k3=1/2,f=1,c=1/3,r0=-1" };
+        static const char * const tag[4] = {
+            "one way, f = 1", "one way, f = -1", "Lagrange's precession",
+            "Lagrange's precession, the other way" };
         cert_run_struct r;
-        test_certify_run_sys(&r, "data/models/heavy-gyrostat.model",
-                             "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0",
-                             "gamma3^2 = a0 + a1*gamma1", "adca71928888333b",
-                             i ? "f=-1,a0=1/2,a1=1/4" : "f=1,a0=1/2,a1=1/4",
-                             NULL, 1);
+        zero_by_cancellation = i < 2;
+        test_certify_run_sys(&r, "data/models/heavy-gyrostat.model", i < 2
+                             ? "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0"
+                             : "A=1,B=1,C=17/10,s1=0,s2=0,k1=0,k2=0", i < 2
+                             ? "gamma3^2 = a0 + a1*gamma1" : "gamma3 = c",
+                             i < 2 ? "adca71928888333b" : "56b2e3d880d27690",
+                             set[i], NULL, 1);
         path_of(cert, sizeof(cert), "oneway", ".json");
         TEST_ASSERT(orb_cert_write(r.c, cert) == 0, "write %s", cert);
         test_cert_release(&r);
-        checks += check_cert(cert, i ? "one way, f = -1" : "one way, f = 1",
-                             ORB_TS_SN2, 1);
+        checks += check_cert(cert, tag[i], ORB_TS_SN2, 1);
         remove(cert);
     }
     zero_by_cancellation = 0;

@@ -72,7 +72,8 @@ static double time_at(const orb_timesol_t ts, double q)
 }
 
 /* sigma3 = sign(gamma2 gamma3 gamma1dot) of statement 4's state on a
-   branch of the circulating system (a motion one way keeps it), else 1. */
+   branch of the circulating system (a motion one way keeps it; on
+   gamma3 = g, gamma3 is left out), else 1. */
 static int sigma3(const cert_run_struct * r)
 {
     return r->c->curve_dir != 0 ? r->c->curve_s2 * r->c->curve_s3
@@ -81,7 +82,8 @@ static int sigma3(const cert_run_struct * r)
 
 /* Integrates (1) in double from the state on the curve at statement 4's
    gamma1 = q (orb_orbit_state: gamma2 > 0, gamma1dot > 0; gamma3 of the
-   sign sigma3 on gamma3^2 = P, as in the closed form) and returns
+   sign sigma3 on gamma3^2 = P, gamma2 of the sign sigma on gamma3 = g, as
+   in the closed form) and returns
    the largest difference from the closed form at t_q + t, t_q the time
    the closed form reaches q, over t = 0 and 60 times in (0, 1.5 T]. */
 static double against_orbit_state(const cert_run_struct * r,
@@ -103,7 +105,7 @@ static double against_orbit_state(const cert_run_struct * r,
                                        fmpq_get_d(ts->h)) == 0,
                     "no state at gamma1 = %g", q);
     else
-        TEST_ASSERT(orb_orbit_state(y0, ts->sys, &cv, q, 1, 1,
+        TEST_ASSERT(orb_orbit_state(y0, ts->sys, &cv, q, sigma3(r), 1,
                                     fmpq_get_d(ts->f), fmpq_get_d(ts->h))
                     == 0, "no state at gamma1 = %g", q);
     tq = time_at(ts, q);
@@ -334,7 +336,15 @@ static const curve_case cases[] = {
     { "data/models/heavy-gyrostat.model",
       "A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0", "gamma3^2 = a0 + a1*gamma1",
       "adca71928888333b", "f=1,a0=1/4,a1=-1/2",
-      "one way, gamma3^2 = 1/4 - gamma1/2 (cubic)", ORB_TS_SN2, 2, 1 }
+      "one way, gamma3^2 = 1/4 - gamma1/2 (cubic)", ORB_TS_SN2, 2, 1 },
+    /* Lagrange's regular precession (the circle's S form): G quadratic,
+       sign(gamma2 gamma1dot) = 1 and -1 */
+    { "data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10,s1=0,s2=0,k1=0,"
+      "k2=0", "gamma3 = c", "56b2e3d880d27690", "k3=1/2,f=1,c=1/3,r0=1",
+      "Lagrange's precession (quadratic)", ORB_TS_SN2, 1, 1 },
+    { "data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10,s1=0,s2=0,k1=0,"
+      "k2=0", "gamma3 = c", "56b2e3d880d27690", "k3=1/2,f=1,c=1/3,r0=-1",
+      "Lagrange's precession the other way round", ORB_TS_SN2, 1, 1 }
 };
 
 int main(void)
