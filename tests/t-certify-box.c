@@ -5,7 +5,9 @@
    straddling a degenerate value are not proven; a degenerate point and
    a box whose midpoint is degenerate are refused on statement 3 (the
    gamma3 = 0 branch, K13 != 0); malformed intervals are refused; a
-   tampered box certificate fails recheck. */
+   tampered box certificate fails recheck; a box on which a relation's
+   denominator may vanish leaves statement 2 not proven, and with it
+   statements 4 and 5 (the gate). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,8 +27,8 @@ typedef struct
 }
 branch_t;
 
-static void find(branch_t * B, const char * fix, const char * ansatz,
-                 const char * id)
+static void find_in(branch_t * B, const char * model, const char * fix,
+                    const char * ansatz, const char * id)
 {
     B->m = malloc(sizeof(orb_model_struct));
     B->d = malloc(sizeof(orb_derived_struct));
@@ -34,8 +36,16 @@ static void find(branch_t * B, const char * fix, const char * ansatz,
     B->fix = fix;
     B->ansatz = ansatz;
     B->id = id;
-    TEST_ASSERT(orb_branch_find(B->m, B->d, B->res, &B->b, NULL, fix, ansatz,
-                                id, "t") == 0, "branch %s not found", id);
+    TEST_ASSERT(orb_branch_find(B->m, B->d, B->res, &B->b, model, fix,
+                                ansatz, id, "t") == 0, "branch %s not found",
+                id);
+}
+
+/* find_in on the paper's model. */
+static void find(branch_t * B, const char * fix, const char * ansatz,
+                 const char * id)
+{
+    find_in(B, NULL, fix, ansatz, id);
 }
 
 static void unfind(branch_t * B)
@@ -283,9 +293,37 @@ int main(void)
         }
     }
     unfind(&Z);
+
+    /* the gate: on the heavy gyrostat's branch with k3 = (...)/c, a box
+       in c about 0 leaves statement 2 not proven (a denominator's ball
+       contains 0), so statements 4 and 5 are not proven, for that reason;
+       the box beside it proves statement 2 */
+    find_in(&Z, "data/models/heavy-gyrostat.model", "A=1,B=1,C=17/10",
+            "gamma3 = c", "5a01b8e1266e15b2");
+    for (k = 0; k < 2; k++)
+    {
+        run(c, st, &Z, k ? "s3=1/2,f=1,c=[1/10,1/5]"
+                         : "s3=1/2,f=1,c=[-1/10,1/5]", 0);
+        printf("t-certify-box: c in %s: statuses %s; statement 4: %s\n",
+               k ? "[1/10, 1/5]" : "[-1/10, 1/5]", st, c->st[3].reason);
+        if (k == 0)
+            TEST_ASSERT(st[0] == '0' && st[1] == '2' && st[3] == '2'
+                        && st[4] == '2' && strstr(c->st[3].reason,
+                        "statements 1 and 2") != NULL && strstr(
+                        c->st[4].reason, "statements 1 and 2") != NULL,
+                        "a box across c = 0: statuses %s, %s", st,
+                        c->st[3].reason);
+        else
+            TEST_ASSERT(st[0] == '0' && st[1] == '0', "a box beside c = 0:"
+                        " statuses %s", st);
+        orb_cert_clear(c);
+        checks++;
+    }
+    unfind(&Z);
     remove(path);
     remove(path2);
     printf("t-certify-box: %d checks pass (narrow box, recheck, tampering,"
-           " points inside, [q,q], wide, malformed, statement 3)\n", checks);
+           " points inside, [q,q], wide, malformed, statement 3, the gate"
+           " of statements 4 and 5)\n", checks);
     return 0;
 }
