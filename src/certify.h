@@ -246,6 +246,33 @@ int orb_cert_curve_direction(orb_cert_stmt_struct * st, char * why,
                              size_t len, arb_srcptr x, const arb_t G,
                              const orb_cert_t c, const orb_model_t m,
                              const orb_derived_t d, slong prec);
+/* Sets R to the numerator of gamma2^2 on the orbit at the point of c,
+   and M (when not NULL) to M at the point: gamma2^2 = R/M^2 with R = M^2
+   (1 - x^2) - N^2 on gamma3 = N/M (M = 1 for a polynomial), R = 1 - x^2 -
+   P on gamma3^2 = P. */
+void orb_cert_gamma2_sq(fmpq_poly_t R, fmpq_poly_t M, const orb_cert_t c,
+                        const orb_derived_t d);
+/* Sets n, odd, *J with p = (n + gamma2 odd)/M^J on the orbit gamma3 =
+   N/M at the point of c (gamma2^2 = R/M^2, exact); returns 1 if odd is
+   0. */
+int orb_cert_orbit_parts(fmpq_poly_t n, fmpq_poly_t odd, slong * J,
+                         const fmpq_mpoly_t p, const fmpq_poly_t R,
+                         const fmpq_poly_t M, const orb_cert_t c,
+                         const orb_derived_t d);
+/* Adds the ball "T" to st and decides it as a period: proven (returns 1,
+   the reason left to the caller) when the integration reported success
+   (status ARB_CALC_SUCCESS) and T is finite, > 0 and known to the digits
+   of c; else not proven with the reason set (returns 0). */
+int orb_cert_period_verdict(orb_cert_stmt_struct * st, const arb_t T,
+                            int status, const orb_cert_t c, slong prec);
+/* Statement 5 on a plane gamma3 = c0 + c1*gamma1 when 2D(U + h) is odd
+   in gamma2 at the point (certify_curve_odd.c): gamma1dot^2 = G+ on
+   gamma2 > 0 and G- on gamma2 < 0, the motion round the orbit between
+   the roots a < b of gamma2^2, T = int_a^b dgamma1 (G+^(-1/2) + G-^(-1/2)).
+   Returns 0 when it does not apply (st untouched), else 1 with st set:
+   proven only with the ball "T" containing that period. */
+int orb_cert_curve_period_odd(orb_cert_stmt_struct * st, orb_cert_t c,
+                              const orb_derived_t d);
 /* Sets r to the univariate polynomial in gamma1 of p (full_ctx, free of
    gamma2) at the point of c (certify_motion.c). */
 void orb_cert_univ(fmpq_poly_t r, const fmpq_mpoly_t p, const orb_cert_t c,

@@ -76,24 +76,23 @@ static int period_fn(acb_ptr out, const acb_t u, void * param, slong order,
     return 0;
 }
 
-/* Sets n, *J with p = n/M^J on the orbit at the point of c (gamma2^2 =
-   R/M^2); returns 1 if the gamma2-odd part of p vanishes there (exact),
-   0 if not. */
-static int on_orbit(fmpq_poly_t n, slong * J, const fmpq_mpoly_t p,
-                    const fmpq_poly_t R, const fmpq_poly_t M,
-                    const orb_cert_t c, const orb_derived_t d)
+/* on_orbit, the odd part kept (certify.h). */
+int orb_cert_orbit_parts(fmpq_poly_t n, fmpq_poly_t odd, slong * J,
+                         const fmpq_mpoly_t p, const fmpq_poly_t R,
+                         const fmpq_poly_t M, const orb_cert_t c,
+                         const orb_derived_t d)
 {
     slong v2 = orb_derived_nunknowns(d) + 1, e = fmpq_mpoly_degree_si(p, v2, d->full_ctx);
     slong j;
     ulong ex;
     int even;
     fmpq_mpoly_t cj;
-    fmpq_poly_t pj, t, odd;
+    fmpq_poly_t pj, t;
     fmpq_mpoly_init(cj, d->full_ctx);
     fmpq_poly_init(pj);
     fmpq_poly_init(t);
-    fmpq_poly_init(odd);
     fmpq_poly_zero(n);
+    fmpq_poly_zero(odd);
     *J = e < 0 ? 0 : 2 * (e / 2);
     for (j = 0; j <= e; j++)
     {
@@ -111,6 +110,20 @@ static int on_orbit(fmpq_poly_t n, slong * J, const fmpq_mpoly_t p,
     fmpq_mpoly_clear(cj, d->full_ctx);
     fmpq_poly_clear(pj);
     fmpq_poly_clear(t);
+    return even;
+}
+
+/* Sets n, *J with p = n/M^J on the orbit at the point of c (gamma2^2 =
+   R/M^2); returns 1 if the gamma2-odd part of p vanishes there (exact),
+   0 if not. */
+static int on_orbit(fmpq_poly_t n, slong * J, const fmpq_mpoly_t p,
+                    const fmpq_poly_t R, const fmpq_poly_t M,
+                    const orb_cert_t c, const orb_derived_t d)
+{
+    fmpq_poly_t odd;
+    int even;
+    fmpq_poly_init(odd);
+    even = orb_cert_orbit_parts(n, odd, J, p, R, M, c, d);
     fmpq_poly_clear(odd);
     return even;
 }
@@ -139,12 +152,9 @@ static int on_orbit_sq(fmpq_poly_t n, const fmpq_mpoly_t p,
     return even;
 }
 
-/* Sets R to the numerator of gamma2^2 on the orbit at the point of c,
-   and M (when not NULL) to M at the point: gamma2^2 = R/M^2 with R = M^2
-   (1 - x^2) - N^2 on gamma3 = N/M (M = 1 for a polynomial), R = 1 - x^2 -
-   P on gamma3^2 = P. */
-static void gamma2_sq(fmpq_poly_t R, fmpq_poly_t M, const orb_cert_t c,
-                      const orb_derived_t d)
+/* gamma2^2 on the orbit (certify.h). */
+void orb_cert_gamma2_sq(fmpq_poly_t R, fmpq_poly_t M, const orb_cert_t c,
+                        const orb_derived_t d)
 {
     fmpq_poly_t N, m, t;
     fmpq_poly_init(N);
@@ -184,7 +194,7 @@ static const char * speed_sq(fmpq_poly_t num, fmpq_poly_t den,
     const char * bad = NULL;
     slong k;
     fmpq_poly_init(r);
-    gamma2_sq(r, NULL, c, d);               /* r = 1 - x^2 - g */
+    orb_cert_gamma2_sq(r, NULL, c, d);               /* r = 1 - x^2 - g */
     for (k = 0; k < 4; k++)
     {
         fmpq_poly_init(u[k]);
@@ -231,7 +241,7 @@ const char * orb_cert_curve_speed(fmpq_poly_t num, fmpq_poly_t den,
     fmpq_poly_init(R);
     fmpq_poly_init(t);
     fmpq_init(v);
-    gamma2_sq(R, M, c, d);              /* R = M^2 (1 - x^2) - N^2 */
+    orb_cert_gamma2_sq(R, M, c, d);              /* R = M^2 (1 - x^2) - N^2 */
     for (k = 0; k < 4; k++)
     {
         fmpq_poly_init(u[k]);
@@ -426,7 +436,7 @@ static int orbit_turns(const fmpq_poly_t num, const arb_t x,
     fmpq_poly_init(R);
     fmpq_poly_init(t);
     arb_init(v);
-    gamma2_sq(R, NULL, c, d);
+    orb_cert_gamma2_sq(R, NULL, c, d);
     if (d->square)
     {
         orb_cert_univ(t, d->g, c, d);
@@ -450,12 +460,32 @@ static int orbit_turns(const fmpq_poly_t num, const arb_t x,
     return ok;
 }
 
+int orb_cert_period_verdict(orb_cert_stmt_struct * st, const arb_t T,
+                            int status, const orb_cert_t c, slong prec)
+{
+    slong need = (slong) (c->in.digits * 3.3219280948873623);
+    orb_cert_add_ball(st, "T", T, NULL);
+    st->status = ORB_CERT_NOTPROVEN;
+    if (status != ARB_CALC_SUCCESS || !arb_is_finite(T)
+        || !arb_is_positive(T))
+        snprintf(st->reason, sizeof(st->reason), "not proven: the"
+                 " integration of the period did not converge at %ld bits"
+                 " (acb_calc_integrate status %d)", (long) prec, status);
+    else if (arb_rel_accuracy_bits(T) < need)
+        snprintf(st->reason, sizeof(st->reason), "not proven: T is known to"
+                 " %ld bits only, %ld digits need %ld (precision too low)",
+                 (long) arb_rel_accuracy_bits(T), (long) c->in.digits,
+                 (long) need);
+    else
+        st->status = ORB_CERT_PROVEN;
+    return st->status == ORB_CERT_PROVEN;
+}
+
 /* Statement 5 on a curve: "proven" only with the ball T containing the
    period of gamma1(t) (certify.h). */
 void orb_cert_curve_period(orb_cert_t c, const orb_derived_t d)
 {
     orb_cert_stmt_struct * st = c->st + 4;
-    slong need = (slong) (c->in.digits * 3.3219280948873623);
     slong prec = c->prec + 32, ia = -1, ib = -1, k, try;
     fmpq_poly_t num, den;
     period_fn_struct p;
@@ -476,6 +506,8 @@ void orb_cert_curve_period(orb_cert_t c, const orb_derived_t d)
     arb_init(a);
     arb_init(b);
     odd = orb_cert_curve_speed(num, den, c, d);
+    if (odd != NULL && orb_cert_curve_period_odd(st, c, d))
+        goto done;
     if (odd != NULL)
     {
         snprintf(st->reason, sizeof(st->reason), "not proven:"
@@ -579,19 +611,8 @@ void orb_cert_curve_period(orb_cert_t c, const orb_derived_t d)
     p.nr -= 2;
     k = period_integral(T, &p, prec);
     p.nr += 2;
-    orb_cert_add_ball(st, "T", T, NULL);
-    if (k != ARB_CALC_SUCCESS || !arb_is_finite(T) || !arb_is_positive(T))
-        snprintf(st->reason, sizeof(st->reason), "not proven: the"
-                 " integration of the period did not converge at %ld bits"
-                 " (acb_calc_integrate status %ld)", (long) prec, (long) k);
-    else if (arb_rel_accuracy_bits(T) < need)
-        snprintf(st->reason, sizeof(st->reason), "not proven: T is known to"
-                 " %ld bits only, %ld digits need %ld (precision too low)",
-                 (long) arb_rel_accuracy_bits(T), (long) c->in.digits,
-                 (long) need);
-    else
+    if (orb_cert_period_verdict(st, T, (int) k, c, prec))
     {
-        st->status = ORB_CERT_PROVEN;
         proven_reason(st, num, den, T, prec);
         if (c->curve_dir != 0)
         {

@@ -95,9 +95,24 @@ static void set_open(orb_xbranch_struct * xb, const orb_branch_t b)
     snprintf(xb->cert, sizeof(xb->cert), "no certificate: not solved");
 }
 
+/* Returns 1 if the certificate c is better than the one xb holds: a
+   motion where xb has none, or more statements proven with a motion. */
+static int better(const orb_cert_t c, const orb_xbranch_struct * xb)
+{
+    int k, n = 0, motion = c->st[3].status == ORB_CERT_PROVEN;
+    for (k = 0; k < ORB_CERT_NSTMT; k++)
+        n += c->st[k].status == ORB_CERT_PROVEN;
+    if (xb->cert[0] == '\0')
+        return 1;
+    if (motion != xb->cert_motion)
+        return motion;
+    return n > xb->cert_proven;
+}
+
 /* Tries points of the genuine branch b of d->sys (of the circulating
-   system when circulating = 1: certify --circulating) until statement 4
-   proves a motion; fills xb->cert. */
+   system when circulating = 1: certify --circulating) until all six
+   statements are proven, at most o->cert_tries; fills xb->cert with the
+   point that proved the most (the first of those), a motion first. */
 static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
                            const orb_derived_t d, const orb_model_t m,
                            const orb_explore_opts_struct * o, orb_rand_t r,
@@ -112,7 +127,7 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
     static const char * const odd[] = {"s2", "k2", "K12", "K23", "J12",
                                        "J23"};
     int * fixed = calloc(d->sys->nvars, sizeof(int));
-    for (t = 0; t < o->cert_tries && !xb->cert_motion; t++)
+    for (t = 0; t < o->cert_tries && xb->cert_proven < ORB_CERT_NSTMT; t++)
     {
         orb_cert_t c;
         /* every second try: the free unknowns odd in gamma2 set to 0 (W
@@ -138,9 +153,9 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
         c->in.ansatz = o->ansatz;   /* statement 6 of another orbit */
         c->in.fix = o->set;
         c->in.circulating = circulating;
-        if (orb_cert_point(c, b, d, vals, "explore") == 0)
+        if (orb_cert_point(c, b, d, vals, "explore") == 0
+            && (orb_certify(c, m, d, b), better(c, xb)))
         {
-            orb_certify(c, m, d, b);
             xb->cert_motion = c->st[3].status == ORB_CERT_PROVEN;
             xb->cert_proven = 0;
             for (k = 0; k < ORB_CERT_NSTMT; k++)

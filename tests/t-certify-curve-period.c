@@ -33,8 +33,12 @@
       from statement 4's state with gamma3 > 0, whose motion turns at
       gamma2 = 0 below and at gamma3 = 0 above, where it passes to
       gamma3 < 0 (b = 0 checked); the certificate goes through recheck.
-    - Refusals, with their reasons: gamma1dot^2 odd in
-      gamma2 (s2 != 0); no motion (a free value moved off the branch).
+    - gamma1dot^2 odd in gamma2 (the great circle with s2 = 1/5, h = 2):
+      G+ on gamma2 > 0 and G- on gamma2 < 0, T = the sum of both halves'
+      times, against the return time in (1) and through recheck.
+    - Refusals, with their reasons: odd in gamma2 with the motion turning
+      back on one half (h = 1/4); no motion (a free value moved off the
+      branch).
 */
 #include <math.h>
 #include <stdio.h>
@@ -527,10 +531,19 @@ int main(void)
         arb_clear(T);
     }
 
-    /* refusals */
+    /* 2D(U + h) odd in gamma2 (s2 != 0): G+ on gamma2 > 0, G- on gamma2 <
+       0, the motion round the great circle; T against (1) */
+    certify(&r, heavy, "A=1,B=1,C=17/10", "gamma3 = c0 + c1*gamma1",
+            "fb1a962589a1d3a7", "s1=1/3,s2=1/5,k3=1/7,h=2", NULL);
+    TEST_ASSERT(strstr(r.c->st[4].reason, "G+ on gamma2 > 0") != NULL,
+                "odd in gamma2: %s", r.c->st[4].reason);
+    against_ode(&r, path);
+    test_cert_release(&r);
+
+    /* refusals: at h = 1/4 the motion turns back on one half */
     refused(heavy, "A=1,B=1,C=17/10", "gamma3 = c0 + c1*gamma1",
-            "fb1a962589a1d3a7", "s1=1/3,s2=1/5,k3=1/7,h=2", NULL,
-            "depends on the sign of gamma2");
+            "fb1a962589a1d3a7", "s1=1/3,s2=1/5,k3=1/7,h=1/4", NULL,
+            "the motion may turn back on one half");
     refused(heavy, "A=1,B=1,C=1", "gamma3 = c0 + c1*gamma1",
             "8754135cb9cd5298", "s3=-1/2,k3=1/3,c0=1/4,c1=1/5",
             "k3=1/1000", "no real motion (statement 4)");
