@@ -39,8 +39,8 @@ const char * const orb_cert_circ_titles[3] =
 static void at_q(fmpq_t r, const fmpq_mpoly_t p, const orb_cert_t c,
                  const orb_derived_t d, const fmpq_t q)
 {
-    slong nf = fmpq_mpoly_ctx_nvars(d->full_ctx), nu = orb_derived_nunknowns(d);
-    slong i;
+    slong nf = fmpq_mpoly_ctx_nvars(d->full_ctx);
+    slong nu = orb_derived_nunknowns(d), i;
     fmpq * v = _fmpq_vec_init(nf);
     for (i = 0; i < nu; i++)
         fmpq_set(v + i, c->point + i);

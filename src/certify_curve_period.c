@@ -82,7 +82,8 @@ int orb_cert_orbit_parts(fmpq_poly_t n, fmpq_poly_t odd, slong * J,
                          const fmpq_poly_t M, const orb_cert_t c,
                          const orb_derived_t d)
 {
-    slong v2 = orb_derived_nunknowns(d) + 1, e = fmpq_mpoly_degree_si(p, v2, d->full_ctx);
+    slong v2 = orb_derived_nunknowns(d) + 1;
+    slong e = fmpq_mpoly_degree_si(p, v2, d->full_ctx);
     slong j;
     ulong ex;
     int even;

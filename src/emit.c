@@ -392,8 +392,9 @@ void orb_emit_header(FILE * fp, const orb_timesol_t ts,
             (long) info->digits, (long) info->prec);
     if (info->oneway != 0)
         fprintf(fp, "    case:         circulating: a motion one way round the"
-                " orbit, with\n                  sign(gamma2%s gamma1dot) = %+d"
-                " throughout\n", ts->square ? " gamma3" : "", info->oneway);
+                " orbit, with\n                  sign(gamma2%s gamma1dot) ="
+                " %+d throughout\n", ts->square ? " gamma3" : "",
+                info->oneway);
     fputs("\n", fp);
     fputs("    The system (1) at the point (exact):\n     ", fp);
     comment_fmpq(fp, "A", S->I + 0);
@@ -476,11 +477,14 @@ void orb_emit_header(FILE * fp, const orb_timesol_t ts,
         comment_arb(fp, "rho4", ts->rho4);
     }
     fprintf(fp, "\n    Time origin: t = 0 at the lower turning point gamma1 ="
-            " g_lo, gamma1\n    increasing for small t > 0, gamma2 > 0 for"
+            " g_lo, gamma1\n    increasing for small t > 0, gamma2 %s 0 for"
             " small t > 0.  gamma1 has\n    period T; the state has period"
-            " %s.\n%s\n", ts->state_period == 2 ? "2T" : "T", ts->square
-            ? "    gamma3 has the sign of statement 4's state for small t > 0"
-              " and changes\n    sign through its zeros.\n" : "");
+            " %s.\n", ts->s2 > 0 ? ">" : "<", ts->state_period == 2 ? "2T"
+            : "T");
+    if (ts->square)
+        fprintf(fp, "    gamma3 %s 0 for small t > 0; it changes sign only"
+                " through its zeros.\n", ts->s3 > 0 ? ">" : "<");
+    fputs("\n", fp);
     fputs("    Accuracy: ", fp);
     fputs(accuracy, fp);
     fputs("\n*/\n", fp);

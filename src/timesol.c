@@ -49,6 +49,7 @@
 void orb_timesol_init(orb_timesol_t ts)
 {
     memset(ts, 0, sizeof(orb_timesol_struct));
+    ts->s2 = ts->s3 = 1;
     arb_init(ts->m);
     arb_init(ts->K);
     arb_init(ts->T);

@@ -82,6 +82,9 @@ typedef struct
     int e4[3], e5[3];       /* exponents of sn, cn, dn in J4, J5 */
     vfy_system_t sys;       /* the numeric system (1) at the point, exact */
     slong state_period;     /* 1 or 2: the state's period in units of T */
+    int s2, s3;             /* the signs of gamma2 and (on gamma3^2 = P)
+                               gamma3 for small t > 0: +1, or -1 for a
+                               motion one way that has them so */
 }
 orb_timesol_struct;
 typedef orb_timesol_struct orb_timesol_t[1];

@@ -263,6 +263,7 @@ int orb_timesol_set_curve(orb_timesol_t ts, const orb_cert_t c,
     {
         arb_neg(ts->kap, ts->kap);
         arb_neg(ts->rho, ts->rho);
+        ts->s2 = -1;
     }
     if (ok)
         ok = orb_timesol_finish(ts, num, den, prec, why, len);

@@ -229,8 +229,9 @@ void orb_timesol_fprint(FILE * fp, const orb_timesol_t ts, slong digits)
         fprintf(fp, " / (b0 + b1 Z)\n");
     }
     fprintf(fp, "  %s\n"
-            "  t = 0 at gamma1 = g_lo, gamma1 increasing, gamma2 > 0 just"
-            " after; gamma2 %s; the state has period %s\n", ts->square
+            "  t = 0 at gamma1 = g_lo, gamma1 increasing, gamma2 %s 0 just"
+            " after; gamma2 %s; the state has period %s\n", ts->s2 > 0
+            ? ">" : "<", ts->square
             ? "omega = psidot gamma + (-(p1/2) W, 0, gamma1dot/gamma2),"
               " psidot = (f - l.gamma - C gamma3 gamma1dot/gamma2 + A (p1/2)"
               " gamma1 W)/D" : ts->curve

@@ -26,7 +26,8 @@
     rho4 = rho b0/kap3, J5 = (sn cn dn/(J2 J)) (times dn in the second
     case, 1/dn = [13] dn/den): analytic since r P divides G.  A motion one
     way round the orbit (certify --circulating) keeps sigma3 = sign(gamma2
-    gamma3 gamma1dot): gamma3 then has the sign sigma3 for small t > 0.  Refused: a
+    gamma3 gamma1dot): gamma3 then has the sign sigma3 for small t > 0.
+    Refused: a
     quartic G (den = [13] - [23] sn^2 with [23]/[13] != m is no square:
     sqrt(den) branches), the cn form (two real roots: x - r1 is 1 - cn
     over den).
@@ -224,6 +225,7 @@ int orb_timesol_set_sq(orb_timesol_t ts, const orb_cert_t c,
        statement 4 gives; for small t > 0 gamma2 > 0 and gamma1dot > 0,
        so gamma3 has the sign sigma3 there. */
     s3 = c->curve_dir != 0 ? c->curve_s2 * c->curve_s3 * c->curve_dir : 1;
+    ts->s3 = s3;
     arb_sqrt(ts->kap3, t, prec);
     arb_mul(ts->kap3, ts->kap3, ts->b0, prec);
     if (s3 < 0)

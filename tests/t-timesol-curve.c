@@ -129,7 +129,7 @@ static double against_orbit_state(const cert_run_struct * r,
 
 /* On gamma3^2 = P: gamma3 vanishes at t0 = T/2 (J4 has cn: at the upper
    turning point) or t0 = T (J4 has sn: at the lower one), and is > 0
-   (statement 4's sign) on (t0 - T, t0), < 0 on (t0, t0 + T), 0 at t0
+   (the form's sign) on (t0 - T, t0), < 0 on (t0, t0 + T), 0 at t0
    where gamma1 is the root of P (balls); returns the number of checks. */
 static int sign_change(const orb_timesol_t ts)
 {
@@ -225,6 +225,15 @@ static int check_curve(const cert_run_struct * r, const char * tag,
                 " %ld", tag, ts->kind, (long) ts->state_period);
     if (getenv("T_TIMESOL_PRINT"))
         orb_timesol_fprint(stdout, ts, 20);
+    {
+        /* the signs the form states for small t > 0 (emit's header) */
+        double y[6];
+        state_d(y, ts, arf_get_d(arb_midref(ts->T), ARF_RND_NEAR) / 8);
+        TEST_ASSERT(y[1] * ts->s2 > 0 && (!ts->square || y[2] * ts->s3 > 0)
+                    && (ts->square ? ts->s3 : ts->s2) == sigma3(r), "%s:"
+                    " gamma2 = %g, gamma3 = %g at T/8, stated signs %d, %d",
+                    tag, y[1], y[2], ts->s2, ts->s3);
+    }
     checks = test_timesol_check(ts, r->c, tag, st);
     dev = against_orbit_state(r, ts);
     printf("  %s: (1) in double from orb_orbit_state at gamma1 = %g,"
