@@ -228,8 +228,9 @@ int orb_certify_sweep(const orb_cert_input_struct * in, const char * points,
         clear(&L);
         return 2;
     }
-    if ((bad = orb_branch_find(m, d, res, &b, in->model, in->fix,
-                               in->ansatz, in->branch, "certify")) != 0)
+    if ((bad = orb_branch_find_sys(m, d, res, &b, in->model, in->fix,
+                                   in->ansatz, in->branch, in->circulating,
+                                   "certify")) != 0)
     {
         clear(&L);
         return bad;

@@ -760,6 +760,13 @@ expect_text "T = [9.49459113084915289846487778057" \
     "Lagrange's precession: the period to 30 digits"
 expect_status 0 "recheck the certificate of Lagrange's precession" \
     "$tool" recheck "$tmp/lag.json"
+expect_status 0 "a sweep of Lagrange's precession (--circulating --grid)" \
+    "$tool" certify --circulating --model data/models/heavy-gyrostat.model \
+    --fix A=1,B=1,C=17/10,s1=0,s2=0,k1=0,k2=0 --branch 56b2e3d880d27690 \
+    --set k3=1/2,c=1/3 --grid f=1:2:2,r0=-1:1:2 --digits 20 -o "$tmp/lag.jsonl"
+if [ "$(grep -c '"case": "circulating"' "$tmp/lag.jsonl")" = 4 ]
+then pass "the sweep's 4 certificates are of the circulating system"
+else fail "the circulating sweep's certificates"; fi
 expect_status 0 "emit Lagrange's precession" "$tool" emit "$tmp/lag.json" -o "$tmp/lag.c"
 expect_status 0 "the emitted precession compiles clean (C99, pedantic)" \
     ${CC:-cc} -std=c99 -Wall -Wextra -Werror -pedantic -O2 -DSOLUTION_MAIN \
