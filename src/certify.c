@@ -225,10 +225,11 @@ int orb_cert_point(orb_cert_t c, const orb_branch_t b, const orb_derived_t d,
         c->names[i] = strdup(S->names[i]);
     c->point = _fmpq_vec_init(S->nvars);
     c->point_ok = 1;
-    if (b->tri->len > 0)
+    if (b->tri->len > 0 && c->box != NULL)
     {
         fprintf(stderr, "orbital: %s: branch %s has triangular relations;"
-                " no rational point is constructed for it\n", job, b->id);
+                " a box is not certified on it (give numbers that solve"
+                " them)\n", job, b->id);
         return 1;
     }
     for (i = 0; i < S->nvars; i++)
@@ -252,8 +253,26 @@ int orb_cert_point(orb_cert_t c, const orb_branch_t b, const orb_derived_t d,
         }
         fmpq_div(c->point + b->rel_var[k], num, den);
     }
+    /* the values given must solve the triangular relations exactly:
+       the branch has no other rational points */
+    for (k = 0; k < b->tri->len && c->point_ok && !bad; k++)
+    {
+        orb_cert_eval_exact(num, b->tri->p + k, c->point, S->nvars, S->ctx);
+        if (!fmpq_is_zero(num))
+        {
+            char * s = fmpq_get_str(NULL, 10, num);
+            fprintf(stderr, "orbital: %s: the values are not on branch %s:"
+                    " its triangular relation in %s is %.60s%s there, not 0"
+                    " (give values that solve it exactly)\n", job, b->id,
+                    S->names[b->tri_var[k]], s, strlen(s) > 60 ? "..." : "");
+            flint_free(s);
+            bad = 1;
+        }
+    }
     fmpq_clear(num);
     fmpq_clear(den);
+    if (bad)
+        return 1;
     if (c->in.perturb != NULL || c->in.force != NULL)
     {
         int pass;

@@ -142,9 +142,16 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
                     fmpq_zero(vals + i);
                 }
         }
-        if (orb_branch_point(vals, fixed, b,
+        k = orb_branch_point(vals, fixed, b,
                              (const char * const *) d->sys->names,
-                             d->sys->ctx, r))
+                             d->sys->ctx, r);
+        /* triangular relations: only a point where each has a rational
+           root, which is on the branch exactly */
+        if (k == 2)
+            k = orb_branch_point_near(vals, b,
+                                      (const char * const *) d->sys->names,
+                                      d->sys->ctx, r);
+        if (k != 0)
             continue;
         xb->cert_tried++;
         orb_cert_init(c);

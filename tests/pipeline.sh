@@ -751,6 +751,23 @@ grep -v '"case": "circulating"' "$tmp/circ.json" | sed 's/"prec": null,/"prec": 
     >"$tmp/circ-gen.json"
 expect_status 2 "recheck: a circulating certificate read as generic fails" \
     "$tool" recheck "$tmp/circ-gen.json"
+# a branch with a triangular relation (s1 = 1 given: f^2 = -(a1/2)(2h +
+# a1)^2): certified where the values solve it, refused where they do not
+expect_status 0 "certify a point of a triangular branch (f = 3/4, h = 1, a1 = -1/2)" \
+    "$tool" certify --circulating --model data/models/heavy-gyrostat.model \
+    --fix A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0,s1=1 \
+    --ansatz 'gamma3^2 = a0 + a1*gamma1' --branch 263562351b579a8c \
+    --set f=3/4,h=1,a1=-1/2 --digits 30 -o "$tmp/tri.json"
+expect_status 0 "recheck the triangular branch's certificate" "$tool" recheck "$tmp/tri.json"
+rm -f "$tmp/tri2.json"
+expect_status 2 "certify refuses values off the triangular relation" \
+    "$tool" certify --circulating --model data/models/heavy-gyrostat.model \
+    --fix A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0,s1=1 \
+    --ansatz 'gamma3^2 = a0 + a1*gamma1' --branch 263562351b579a8c \
+    --set f=1,h=1,a1=-1/2 --digits 30 -o "$tmp/tri2.json"
+expect_text "its triangular relation in f is 7/16 there, not 0" \
+    "certify: the triangular relation named, with its value"
+expect_no_file "$tmp/tri2.json" "certify: no file for values off the branch"
 # Lagrange's regular precession: the circle's circulating case (S form)
 expect_status 0 "certify --circulating: Lagrange's precession (the circle)" \
     "$tool" certify --circulating --model data/models/heavy-gyrostat.model \
