@@ -141,6 +141,14 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
                     fixed[i] = 1;
                     fmpq_zero(vals + i);
                 }
+            /* from the third try on, a free energy h = 2^t: a motion
+               that turns back at low energy goes round the orbit at a
+               high one */
+            if (t >= 2 && strcmp(d->sys->names[i], "h") == 0)
+            {
+                fixed[i] = 1;
+                fmpq_set_si(vals + i, WORD(1) << t, 1);
+            }
         }
         k = orb_branch_point(vals, fixed, b,
                              (const char * const *) d->sys->names,
@@ -168,9 +176,10 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
             for (k = 0; k < ORB_CERT_NSTMT; k++)
                 xb->cert_proven += c->st[k].status == ORB_CERT_PROVEN;
             n = 0;
-            n += snprintf(cert + n, cap - n, "point %ld of seed %lu%s, free",
-                          (long) t + 1, (unsigned long) o->seed, t % 2
-                          ? " (s2, k2, K12, K23, J12, J23 set to 0 where"
+            n += snprintf(cert + n, cap - n, "point %ld of seed %lu%s%s,"
+                          " free", (long) t + 1, (unsigned long) o->seed,
+                          t % 2 ? " (s2, k2, K12, K23, J12, J23 set to 0"
+                          " where free)" : "", t >= 2 ? " (h = 2^t where"
                           " free)" : "");
             for (i = 0; i < d->sys->nvars && n < cap; i++)
                 if (!orb_branch_is_dependent(b, i))
