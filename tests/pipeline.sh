@@ -690,6 +690,25 @@ expect_status 2 "explore refuses a bad model file" \
     "$tool" explore --ansatz 'gamma3 = c' \
     --model tests/data/bad/zero-denominator.model -o "$tmp/never.md"
 expect_text "zero-denominator.model:3:7:" "explore: file, line and column"
+# the degree-1 ansatz on the paper's fluid model with A, B, C fixed: the
+# whole run (about 30 s; not repeated under the sanitizers)
+case "$tool" in
+*build-san*) ;;
+*)
+expect_status 0 "explore: the degree-1 fluid ansatz, A = 1, B = 5/4, C = 17/10" \
+    "$tool" explore --ansatz 'gamma3 = c0 + c1*gamma1' --set A=1,B=5/4,C=17/10 \
+    -o "$tmp/d1c.md"
+cp "$tmp/d1c.md" "$tmp/out"
+expect_text "| generic | 30 | 22 | 15 | 441 | 5877 |" "explore d1c: the size of the system"
+expect_text "| 18 | complete |" "explore d1c: 18 branches, complete"
+expect_text "| 63cb3ef63b138af0 | generic | genuine | 12 | new | motion proven, 6 of 6 statements |" \
+    "explore d1c: the branch with 2D(U + h) odd in gamma2 certified (6 of 6)"
+if [ "$(grep -c "| genuine |" "$tmp/out")" = 8 ] \
+   && [ "$(grep -c "direct route from (1): every equation vanishes on the whole branch" "$tmp/out")" = 18 ]
+then pass "explore d1c: 8 genuine branches, all 18 on the direct route"
+else fail "explore d1c: the genuine branches or the direct route"; fi
+;;
+esac
 expect_status 0 "explore: gamma3^2 = a0 + a1*gamma1, circulating, A = 2C" \
     "$tool" explore --ansatz 'gamma3^2 = a0 + a1*gamma1' --model heavy-gyrostat \
     --set A=2,B=3/2,C=1,k1=0,k2=0,k3=0,s2=0,s3=0 --circulating \
