@@ -259,6 +259,17 @@ int orb_cert_orbit_parts(fmpq_poly_t n, fmpq_poly_t odd, slong * J,
                          const fmpq_mpoly_t p, const fmpq_poly_t R,
                          const fmpq_poly_t M, const orb_cert_t c,
                          const orb_derived_t d);
+/* Statement 5 of certify_curve_odd.c when gamma1dot^2 vanishes on the
+   orbit (certify_curve_back.c): P0, P1, DD, Q, R as there, a < b the
+   roots of R.  The motion turns back at the zeros of G+- (simple roots
+   of Q in (a, b)) nearest statement 4's state along the orbit; st is set,
+   proven (returns 1) only with the ball "T" containing the period of
+   gamma1(t). */
+int orb_cert_curve_period_back(orb_cert_stmt_struct * st,
+                               const orb_cert_t c, const fmpq_poly_t P0,
+                               const fmpq_poly_t P1, const fmpq_poly_t DD,
+                               const fmpq_poly_t Q, const fmpq_poly_t R,
+                               const arb_t a, const arb_t b, slong prec);
 /* Adds the ball "T" to st and decides it as a period: proven (returns 1,
    the reason left to the caller) when the integration reported success
    (status ARB_CALC_SUCCESS) and T is finite, > 0 and known to the digits

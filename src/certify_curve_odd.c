@@ -154,9 +154,11 @@ int orb_cert_curve_period_odd(orb_cert_stmt_struct * st, orb_cert_t c,
               " [a, b]";
     else if (fmpq_sgn(v) <= 0
              || !orb_cert_poly_positive(Q, a, b, c->curve_q, prec))
-        why = "gamma1dot^2 is not shown > 0 on both halves gamma2 > 0 and"
-              " gamma2 < 0 of [a, b] (Q = P0^2 - gamma2^2 P1^2 may vanish"
-              " there: the motion may turn back on one half)";
+    {
+        /* G vanishes on the orbit: the motion turns back */
+        orb_cert_curve_period_back(st, c, W0, W1, Wd, Q, R, a, b, prec);
+        goto done;
+    }
     if (why != NULL)
     {
         st->status = ORB_CERT_NOTPROVEN;

@@ -35,9 +35,10 @@
       gamma3 < 0 (b = 0 checked); the certificate goes through recheck.
     - gamma1dot^2 odd in gamma2 (the great circle with s2 = 1/5, h = 2):
       G+ on gamma2 > 0 and G- on gamma2 < 0, T = the sum of both halves'
-      times, against the return time in (1) and through recheck.
-    - Refusals, with their reasons: odd in gamma2 with the motion turning
-      back on one half (h = 1/4); no motion (a free value moved off the
+      times, against the return time in (1) and through recheck; at h =
+      1/4 and h = 0 the motion turns back at zeros of 2D(U + h), T twice
+      the time along the arc between them, against (1) too.
+    - Refusals, with their reasons: no motion (a free value moved off the
       branch).
 */
 #include <math.h>
@@ -243,6 +244,11 @@ static void synthetic(const char * lc, const char * den0, int nr,
    for gamma1 to come back to q moving the same way; with drift not NULL
    instead *drift, the largest distance from the orbit over [0, 20] from
    that state with gamma1dot of sign sv (and 0 is returned). */
+/* 1 while the motions checked turn back with 2D(U + h) odd in gamma2:
+   gamma1 then passes q upwards on both halves, and only the crossing on
+   statement 4's half closes a period. */
+static int keep_half = 0;
+
 static double return_time(const cert_run_struct * r, double T, int sv,
                           double * drift)
 {
@@ -269,11 +275,12 @@ static double return_time(const cert_run_struct * r, double T, int sv,
         TEST_ASSERT(*drift >= 0, "no motion from statement 4's state");
         t = 0;
     }
-    else if (r->c->in.circulating)
+    else if (r->c->in.circulating || keep_half)
         t = test_orbit_return_time_signs(sys, &cv,
                                          fmpq_get_d(r->c->curve_q),
                                          r->d->square, r->c->curve_s2,
-                                         r->c->curve_s3, r->c->curve_dir,
+                                         r->c->curve_s3, r->c->curve_dir
+                                         ? r->c->curve_dir : 1, keep_half,
                                          fmpq_get_d(m2->value + ORB_P_F),
                                          fmpq_get_d(m2->value + ORB_P_H), T);
     else
@@ -540,10 +547,20 @@ int main(void)
     against_ode(&r, path);
     test_cert_release(&r);
 
-    /* refusals: at h = 1/4 the motion turns back on one half */
-    refused(heavy, "A=1,B=1,C=17/10", "gamma3 = c0 + c1*gamma1",
-            "fb1a962589a1d3a7", "s1=1/3,s2=1/5,k3=1/7,h=1/4", NULL,
-            "the motion may turn back on one half");
+    /* at h = 1/4 and h = 0 the motion turns back where 2D(U + h) = 0,
+       the arc passing gamma2 = 0 (h = 1/4) or not; T against (1) */
+    keep_half = 1;
+    for (k = 0; k < 2; k++)
+    {
+        certify(&r, heavy, "A=1,B=1,C=17/10", "gamma3 = c0 + c1*gamma1",
+                "fb1a962589a1d3a7", k ? "s1=1/3,s2=1/5,k3=1/7,h=0"
+                : "s1=1/3,s2=1/5,k3=1/7,h=1/4", NULL);
+        TEST_ASSERT(strstr(r.c->st[4].reason, "turns back at the nearest")
+                    != NULL, "turning back: %s", r.c->st[4].reason);
+        against_ode(&r, path);
+        test_cert_release(&r);
+    }
+    keep_half = 0;
     refused(heavy, "A=1,B=1,C=1", "gamma3 = c0 + c1*gamma1",
             "8754135cb9cd5298", "s3=-1/2,k3=1/3,c0=1/4,c1=1/5",
             "k3=1/1000", "no real motion (statement 4)");

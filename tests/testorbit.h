@@ -46,15 +46,16 @@ static inline double test_orbit_drift(const vfy_system_t sys,
 /* The time (1) takes from the state on the orbit c at gamma1 = q (gamma2
    of sign s2, gamma1dot of sign sv, constants f and h; gamma3 = s3
    sqrt(g) when sq, the orbit gamma3^2 = g) for gamma1 to come back to q
-   moving the same way: sampled on 4000 steps over [0, 1.5 T] (T an
-   estimate of the period), then three Newton steps on gamma1(t) = q.
-   Returns -1 if there is no state, the integration fails or gamma1 does
-   not come back. */
+   moving the same way (with keep2 also with gamma2 of the sign s2):
+   sampled on 4000 steps over [0, 1.5 T] (T an estimate of the period),
+   then three Newton steps on gamma1(t) = q.  Returns -1 if there is no
+   state, the integration fails or gamma1 does not come back. */
 static inline double test_orbit_return_time_signs(const vfy_system_t sys,
                                                   const orb_curve_struct * c,
                                                   double q, int sq, int s2,
-                                                  int s3, int sv, double f,
-                                                  double h, double T)
+                                                  int s3, int sv, int keep2,
+                                                  double f, double h,
+                                                  double T)
 {
     enum { NS = 4000 };
     double y0[6], y[6], dy[6], t = -1.0, prev, g, * ts, * ys;
@@ -73,7 +74,8 @@ static inline double test_orbit_return_time_signs(const vfy_system_t sys,
         for (i = 1; i < NS && t < 0; i++)
         {
             g = ys[6 * i];
-            if (sv > 0 ? prev < q && g >= q : prev > q && g <= q)
+            if ((sv > 0 ? prev < q && g >= q : prev > q && g <= q)
+                && (!keep2 || ys[6 * i + 1] * s2 > 0))
                 t = ts[i - 1] + (ts[i] - ts[i - 1]) * (q - prev) / (g - prev);
             prev = g;
         }
@@ -99,7 +101,8 @@ static inline double test_orbit_return_time(const vfy_system_t sys,
                                             double q, int sq, double f,
                                             double h, double T)
 {
-    return test_orbit_return_time_signs(sys, c, q, sq, 1, 1, 1, f, h, T);
+    return test_orbit_return_time_signs(sys, c, q, sq, 1, 1, 1, 0, f, h,
+                                        T);
 }
 
 #endif
