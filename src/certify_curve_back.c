@@ -318,8 +318,11 @@ int orb_cert_curve_period_back(orb_cert_stmt_struct * st,
     arb_poly_set_fmpq_poly(p0, P0, prec);
     arb_poly_set_fmpq_poly(p1, P1, prec);
     arb_poly_set_fmpq_poly(dd, DD, prec);
-    fmpq_poly_get_coeff_fmpq(x, Q, nq);
-    arb_set_fmpq(lcq, x, prec);
+    if (nq > 0)
+    {
+        fmpq_poly_get_coeff_fmpq(x, Q, nq);
+        arb_set_fmpq(lcq, x, prec);
+    }
     if (nq <= 0 || fmpz_poly_degree(g) > 0)
         why = "Q = P0^2 - gamma2^2 P1^2 has a repeated root";
     else
