@@ -236,7 +236,8 @@ int orb_cert_ansatz(orb_ansatz_t a, const orb_cert_t c, char * msg,
                     size_t len);
 /* The direction of a motion one way round the orbit at the state x (the
    point, gamma1, gamma2, and gamma3 on gamma3^2 = P, as balls; G the
-   ball of its gamma1dot^2), read off (1) (certify_curve_dir.c): returns
+   ball of its gamma1dot^2), read off (1) by the parts EO of
+   vfy_direct_velocity (certify_curve_dir.c): returns
    +1 or -1 when each Euler equation that fixes the sign of gamma1dot
    there (E + O gamma1dot = 0 on the orbit with O's ball excluding 0)
    gives gamma1dot = -E/O of that sign with its square overlapping G, and
@@ -244,7 +245,7 @@ int orb_cert_ansatz(orb_ansatz_t a, const orb_cert_t c, char * msg,
    0 with why saying what was not shown. */
 int orb_cert_curve_direction(orb_cert_stmt_struct * st, char * why,
                              size_t len, arb_srcptr x, const arb_t G,
-                             const orb_cert_t c, const orb_model_t m,
+                             const fmpq_mpoly_struct * EO,
                              const orb_derived_t d, slong prec);
 /* Sets R to the numerator of gamma2^2 on the orbit at the point of c,
    and M (when not NULL) to M at the point: gamma2^2 = R/M^2 with R = M^2

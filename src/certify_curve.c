@@ -119,10 +119,11 @@ static int solves(const orb_polysys_t S, const orb_cert_t c)
     return ok;
 }
 
-/* Statement 4 on a curve (and the direction of the motion on a branch of
-   the circulating system). */
-static void curve_motion(orb_cert_t c, const orb_model_t m,
-                         const orb_derived_t d)
+/* Statement 4 on a curve (and on a branch of the circulating system the
+   direction of the motion, from the velocity parts EO of the direct
+   route; NULL when that failed, with the reason nomsg). */
+static void curve_motion(orb_cert_t c, const orb_derived_t d,
+                         const fmpq_mpoly_struct * EO, const char * nomsg)
 {
     orb_cert_stmt_struct * st = c->st + 3;
     slong nf = fmpq_mpoly_ctx_nvars(d->full_ctx), i, j, k, prec;
@@ -188,9 +189,11 @@ static void curve_motion(orb_cert_t c, const orb_model_t m,
         /* d->circ is the generic system here (orb_derived_use_circulating):
            a point that solves it moves both ways */
         both = c->in.circulating && solves(d->circ, c);
-        if (c->in.circulating && !both)
+        if (c->in.circulating && !both && EO == NULL)
+            snprintf(why, sizeof(why), "%.300s", nomsg);
+        else if (c->in.circulating && !both)
             c->curve_dir = orb_cert_curve_direction(st, why, sizeof(why), x,
-                                                    G, c, m, d, prec);
+                                                    G, EO, d, prec);
         if (both)
             snprintf(st->reason, sizeof(st->reason), "proven: at gamma1 ="
                      " %s, gamma2 %s 0%s (gamma2^2 > 0%s exact),"
@@ -248,72 +251,90 @@ static void curve_motion(orb_cert_t c, const orb_model_t m,
     _arb_vec_clear(x, nf);
 }
 
-/* Statement 6 on gamma3 = g(gamma1): the direct route at the point. */
-static void curve_direct(orb_cert_t c, const orb_model_t m,
-                         const orb_derived_t d)
+/* The direct route from (1) of the certificate, derived once for
+   statements 4 and 6: D (for a motion one way also the velocity parts EO
+   of vfy_direct_velocity).  Returns 0 (clear D, and EO when
+   circulating), or 1 with msg set. */
+static int route_of(orb_polysys_t D, fmpq_mpoly_struct * EO,
+                    const orb_cert_t c, const orb_model_t m,
+                    const orb_derived_t d, char * msg, size_t len)
+{
+    slong nu = orb_derived_nunknowns(d), i;
+    const char * const * names = (const char * const *) d->sys->names;
+    orb_ansatz_t a;
+    char why[256];
+    int bad;
+    if (orb_cert_ansatz(a, c, msg, len))
+        return 1;
+    if (c->in.circulating)
+    {
+        for (i = 0; i < 6; i++)
+            fmpq_mpoly_init(EO + i, d->full_ctx);
+        bad = vfy_direct_velocity(D, EO, d->full_ctx, nu, names, m, a, why,
+                                  sizeof(why));
+        if (bad)
+            for (i = 0; i < 6; i++)
+                fmpq_mpoly_clear(EO + i, d->full_ctx);
+    }
+    else
+        bad = vfy_direct_ansatz(D, nu, names, m, a, 0, why, sizeof(why));
+    if (bad)
+        snprintf(msg, len, "the direct route failed: %.200s", why);
+    orb_ansatz_clear(a);
+    return bad;
+}
+
+/* Statement 6 on another orbit: the direct route D at the point. */
+static void curve_direct(orb_cert_t c, const orb_polysys_t D)
 {
     orb_cert_stmt_struct * st = c->st + 5;
-    orb_ansatz_t a;
-    orb_polysys_t D;
-    char msg[256];
     slong k, nz = 0, first = -1;
     fmpq_t v;
 
-    st->status = ORB_CERT_NOTPROVEN;
-    if (orb_cert_ansatz(a, c, msg, sizeof(msg)))
+    fmpq_init(v);
+    for (k = 0; k < D->neqs; k++)
     {
-        snprintf(st->reason, sizeof(st->reason), "not proven: %s", msg);
-        return;
+        orb_cert_eval_exact(v, D->eqs + k, c->point, D->nvars, D->ctx);
+        if (!fmpq_is_zero(v) && nz++ == 0)
+            first = k;
     }
-    if (vfy_direct_ansatz(D, d->sys->nvars,
-                          (const char * const *) d->sys->names, m, a,
-                          c->in.circulating, msg, sizeof(msg)))
-        snprintf(st->reason, sizeof(st->reason), "not proven: the direct"
-                 " route failed: %.400s", msg);
+    fmpq_clear(v);
+    if (nz == 0)
+    {
+        st->status = ORB_CERT_PROVEN;
+        snprintf(st->reason, sizeof(st->reason), "proven: the %ld"
+                 " equations of the direct route from (1) (omega ="
+                 " psidot gamma + gamma1dot (T x gamma) on the orbit,"
+                 " the Euler equations reduced modulo it; (5) is not"
+                 " used) vanish exactly at the point: %s",
+                 (long) D->neqs, c->in.circulating ? "each Euler"
+                 " equation R0 + R1 v + R2 v^2 holds along the orbit for"
+                 " v = gamma1dot of one sign, (R0 + R2 G)^2 = R1^2 G"
+                 " identically" : "(1) holds identically along the"
+                 " orbit");
+    }
     else
     {
-        fmpq_init(v);
-        for (k = 0; k < D->neqs; k++)
-        {
-            orb_cert_eval_exact(v, D->eqs + k, c->point, D->nvars, D->ctx);
-            if (!fmpq_is_zero(v) && nz++ == 0)
-                first = k;
-        }
-        fmpq_clear(v);
-        if (nz == 0)
-        {
-            st->status = ORB_CERT_PROVEN;
-            snprintf(st->reason, sizeof(st->reason), "proven: the %ld"
-                     " equations of the direct route from (1) (omega ="
-                     " psidot gamma + gamma1dot (T x gamma) on the orbit,"
-                     " the Euler equations reduced modulo it; (5) is not"
-                     " used) vanish exactly at the point: %s",
-                     (long) D->neqs, c->in.circulating ? "each Euler"
-                     " equation R0 + R1 v + R2 v^2 holds along the orbit for"
-                     " v = gamma1dot of one sign, (R0 + R2 G)^2 = R1^2 G"
-                     " identically" : "(1) holds identically along the"
-                     " orbit");
-        }
-        else
-        {
-            st->status = ORB_CERT_DISPROVEN;
-            snprintf(st->reason, sizeof(st->reason), "disproven: %ld of the"
-                     " %ld equations of the direct route from (1) do not"
-                     " vanish at the point (the first: %s)", (long) nz,
-                     (long) D->neqs, D->eq_origin[first]);
-        }
-        orb_polysys_clear(D);
+        st->status = ORB_CERT_DISPROVEN;
+        snprintf(st->reason, sizeof(st->reason), "disproven: %ld of the"
+                 " %ld equations of the direct route from (1) do not"
+                 " vanish at the point (the first: %s)", (long) nz,
+                 (long) D->neqs, D->eq_origin[first]);
     }
-    orb_ansatz_clear(a);
 }
 
 void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
                                const orb_derived_t d)
 {
-    int k;
+    orb_polysys_t D;
+    fmpq_mpoly_struct EO[6];
+    char msg[300] = "";
+    int k, route = 1;
     for (k = 0; k < 3; k++)
         c->title[3 + k] = c->in.circulating ? orb_cert_circ_titles[k]
                                             : orb_cert_curve_titles[k];
+    if (c->point_ok)
+        route = route_of(D, EO, c, m, d, msg, sizeof(msg)) == 0;
     /* the motion keeps to the orbit only on the branch */
     if (!c->point_ok)
         snprintf(c->st[3].reason, sizeof(c->st[3].reason), "not proven:"
@@ -324,11 +345,21 @@ void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
                  " statements 1 and 2 (the point on the branch) are not"
                  " both proven, so the orbit need not be invariant there");
     else
-        curve_motion(c, m, d);
+        curve_motion(c, d, route && c->in.circulating ? EO : NULL, msg);
     orb_cert_curve_period(c, d);
-    if (c->point_ok)
-        curve_direct(c, m, d);
-    else
+    c->st[5].status = ORB_CERT_NOTPROVEN;
+    if (!c->point_ok)
         snprintf(c->st[5].reason, sizeof(c->st[5].reason), "not proven:"
                  " the point is not defined (statement 3)");
+    else if (!route)
+        snprintf(c->st[5].reason, sizeof(c->st[5].reason), "not proven:"
+                 " %s", msg);
+    else
+        curve_direct(c, D);
+    if (route)
+    {
+        orb_polysys_clear(D);
+        for (k = 0; k < 6 && c->in.circulating; k++)
+            fmpq_mpoly_clear(EO + k, d->full_ctx);
+    }
 }

@@ -38,30 +38,14 @@ int orb_cert_ansatz(orb_ansatz_t a, const orb_cert_t c, char * msg,
 
 int orb_cert_curve_direction(orb_cert_stmt_struct * st, char * why,
                              size_t len, arb_srcptr x, const arb_t G,
-                             const orb_cert_t c, const orb_model_t m,
+                             const fmpq_mpoly_struct * EO,
                              const orb_derived_t d, slong prec)
 {
     slong i, n = 0;
-    fmpq_mpoly_struct EO[6];
-    orb_ansatz_t a;
     arb_t e, o, v, v2;
-    char msg[256], name[64];
+    char name[64];
     int dir = 0, bad = 0;
 
-    if (orb_cert_ansatz(a, c, msg, sizeof(msg)))
-    {
-        snprintf(why, len, "%s", msg);
-        return 0;
-    }
-    for (i = 0; i < 6; i++)
-        fmpq_mpoly_init(EO + i, d->full_ctx);
-    if (vfy_direct_velocity(EO, d->full_ctx, orb_derived_nunknowns(d),
-                            (const char * const *) d->sys->names, m, a, msg,
-                            sizeof(msg)))
-    {
-        snprintf(why, len, "the direct route failed: %.400s", msg);
-        bad = 1;
-    }
     arb_init(e); arb_init(o); arb_init(v); arb_init(v2);
     for (i = 0; i < 3 && !bad; i++)
     {
@@ -112,8 +96,5 @@ int orb_cert_curve_direction(orb_cert_stmt_struct * st, char * why,
                  " gamma1dot = -E/O of that sign, its square in the ball"
                  " of the energy's (Arb, %ld bits)", (long) n, (long) prec);
     arb_clear(e); arb_clear(o); arb_clear(v); arb_clear(v2);
-    for (i = 0; i < 6; i++)
-        fmpq_mpoly_clear(EO + i, d->full_ctx);
-    orb_ansatz_clear(a);
     return bad ? 0 : dir;
 }

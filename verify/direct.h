@@ -77,18 +77,20 @@ int vfy_direct_ansatz(orb_polysys_t S, slong nu, const char * const * names,
                       const orb_model_t m, const orb_ansatz_t a, int oneway,
                       char * msg, size_t msglen);
 
-/* The velocity of a motion by the direct route: EO[2i] + EO[2i + 1] v = 0
-   is Euler equation i + 1 of (1) on the orbit of the ansatz a (m and a's
-   known values put in), times a denominator free of v = gamma1dot, with
-   v^2 = G from the energy; EO (6 polynomials, initialised by the caller)
-   in ctx, whose variables are the nu unknowns names[], gamma1, gamma2,
-   and gamma3 for gamma3^2 = P, as in d->full_ctx.  So on a motion one way
-   round the orbit gamma1dot = -EO[2i]/EO[2i + 1] wherever the odd part
-   EO[2i + 1] is nonzero.  Returns 0, or 1 with msg set. */
-int vfy_direct_velocity(fmpq_mpoly_struct * EO, const fmpq_mpoly_ctx_t ctx,
-                        slong nu, const char * const * names,
-                        const orb_model_t m, const orb_ansatz_t a,
-                        char * msg, size_t msglen);
+/* The direct route for a motion one way (S, as vfy_direct_ansatz with
+   oneway = 1) and the velocity it reads off, in one derivation:
+   EO[2i] + EO[2i + 1] v = 0 is Euler equation i + 1 of (1) on the orbit
+   of the ansatz a (m and a's known values put in), times a denominator
+   free of v = gamma1dot, with v^2 = G from the energy; EO (6 polynomials,
+   initialised by the caller) in ctx, whose variables are the nu unknowns
+   names[], gamma1, gamma2, and gamma3 for gamma3^2 = P, as in
+   d->full_ctx.  So on a motion one way round the orbit gamma1dot =
+   -EO[2i]/EO[2i + 1] wherever the odd part EO[2i + 1] is nonzero.
+   Returns 0 (clear S), or 1 with msg set. */
+int vfy_direct_velocity(orb_polysys_t S, fmpq_mpoly_struct * EO,
+                        const fmpq_mpoly_ctx_t ctx, slong nu,
+                        const char * const * names, const orb_model_t m,
+                        const orb_ansatz_t a, char * msg, size_t msglen);
 
 /* The circulating branch b of d against D1 (vfy_direct_oneway, in the
    unknowns of the generic system): 1 if every equation vanishes on b

@@ -459,22 +459,18 @@ int vfy_direct_ansatz(orb_polysys_t S, slong nu, const char * const * names,
                          NULL);
 }
 
-int vfy_direct_velocity(fmpq_mpoly_struct * EO, const fmpq_mpoly_ctx_t ctx,
-                        slong nu, const char * const * names,
-                        const orb_model_t m, const orb_ansatz_t a,
-                        char * msg, size_t msglen)
+int vfy_direct_velocity(orb_polysys_t S, fmpq_mpoly_struct * EO,
+                        const fmpq_mpoly_ctx_t ctx, slong nu,
+                        const char * const * names, const orb_model_t m,
+                        const orb_ansatz_t a, char * msg, size_t msglen)
 {
-    orb_polysys_t S;
     if (fmpq_mpoly_ctx_nvars(ctx) != nu + 2 + (a->square != 0))
     {
         snprintf(msg, msglen, "the context has %ld variables, not the"
                  " unknowns and gamma", (long) fmpq_mpoly_ctx_nvars(ctx));
         return 1;
     }
-    if (direct_ansatz(S, nu, names, m, a, 1, msg, msglen, EO, ctx))
-        return 1;
-    orb_polysys_clear(S);
-    return 0;
+    return direct_ansatz(S, nu, names, m, a, 1, msg, msglen, EO, ctx);
 }
 
 int vfy_direct_on_circ(const orb_branch_t b, const orb_polysys_t D1,
