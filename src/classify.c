@@ -191,6 +191,68 @@ int orb_orbit_coeffs_at(double * gc, fmpq * gq, orb_curve_struct * c,
     return bad;
 }
 
+/* Integrates (1) at vals along the orbit of d as orb_classify does (one
+   way round for oneway): returns -2 if A, B, C are not all positive or the
+   orbit is undefined there (or a circle with |c| >= 1), -1 if the model's
+   system fails, else the status of the drift run (0: a motion, with
+   *drift, *g1 and for oneway *sv set; 3: no arc).  gq, gc and curve are
+   the caller's scratch (ORB_ORBIT_NCOEFFS(d) each). */
+static int run_at(double * drift, double * g1, int * sv,
+                  const orb_derived_t d, const orb_model_t m,
+                  const fmpq * vals, fmpq * gq, double * gc,
+                  orb_curve_struct * curve, int oneway)
+{
+    orb_model_t m2;
+    vfy_system_t sys;
+    orb_err_t err;
+    double f, h;
+    int st;
+    orb_model_init(m2);
+    orb_model_set_point(m2, m, d, vals);
+    if (fmpq_sgn(m2->value + ORB_P_A) <= 0
+        || fmpq_sgn(m2->value + ORB_P_B) <= 0
+        || fmpq_sgn(m2->value + ORB_P_C) <= 0
+        || orb_orbit_coeffs_at(gc, gq, curve, d, vals)
+        || (d->g_deg == 0 && (fmpq_cmp_si(gq, 1) >= 0
+                              || fmpq_cmp_si(gq, -1) <= 0)))
+    {
+        orb_model_clear(m2);
+        return -2;
+    }
+    vfy_system_init(sys);
+    st = orb_model_get_system(sys, m2, err);
+    f = fmpq_get_d(m2->value + ORB_P_F);
+    h = fmpq_get_d(m2->value + ORB_P_H);
+    if (st == 0 && oneway)
+        st = orb_orbit_drift_oneway(drift, g1, sv, sys, curve, d->square, f,
+                                    h, 30.0);
+    else if (st == 0 && d->square)
+        st = orb_orbit_drift_sq(drift, g1, sys, curve, f, h, 30.0);
+    else if (st == 0 && d->g_deg == 0)
+        st = vfy_circle_drift(drift, g1, sys, gc[0], f, h, 30.0);
+    else if (st == 0)
+        st = orb_orbit_drift(drift, g1, sys, curve, f, h, 30.0);
+    else
+        st = -1;
+    vfy_system_clear(sys);
+    orb_model_clear(m2);
+    return st;
+}
+
+int orb_branch_point_moves(const orb_derived_t d, const orb_model_t m,
+                           const fmpq * vals, int oneway)
+{
+    fmpq * gq = _fmpq_vec_init(ORB_ORBIT_NCOEFFS(d));
+    double * gc = malloc(sizeof(double) * ORB_ORBIT_NCOEFFS(d));
+    orb_curve_struct curve;
+    double drift = 1.0, g1;
+    int sv = 1, st;
+    st = run_at(&drift, &g1, &sv, d, m, vals, gq, gc, &curve, oneway);
+    _fmpq_vec_clear(gq, ORB_ORBIT_NCOEFFS(d));
+    free(gc);
+    return st == 0 && drift <= 1e-8;
+}
+
 static void classify(orb_class_t cl, const orb_branch_t b,
                      const orb_polysys_t Sb, const orb_derived_t d,
                      const orb_model_t m, slong nsamples, orb_rand_t r,
@@ -248,10 +310,7 @@ static void classify(orb_class_t cl, const orb_branch_t b,
     cl->kind = ORB_CLASS_NONPHYSICAL;
     for (s = 0; s < nsamples; s++)
     {
-        orb_model_t m2;
-        vfy_system_t sys;
-        orb_err_t err;
-        double drift, g1, f, h;
+        double drift, g1;
         int st, near = 0;
         if (b->tri->len > 0)
         {
@@ -266,35 +325,11 @@ static void classify(orb_class_t cl, const orb_branch_t b,
                                   (const char * const *) Sb->names,
                                   Sb->ctx, r))
             continue;
-        orb_model_init(m2);
-        orb_model_set_point(m2, m, d, vals);
         cl->samples++;
-        if (fmpq_sgn(m2->value + ORB_P_A) <= 0
-            || fmpq_sgn(m2->value + ORB_P_B) <= 0
-            || fmpq_sgn(m2->value + ORB_P_C) <= 0
-            || orb_orbit_coeffs_at(gc, gq, &curve, d, vals)
-            || (d->g_deg == 0 && (fmpq_cmp_si(gq, 1) >= 0
-                                  || fmpq_cmp_si(gq, -1) <= 0)))
-        {
-            orb_model_clear(m2);
+        st = run_at(&drift, &g1, &sv, d, m, vals, gq, gc, &curve, oneway);
+        if (st == -2)
             continue;
-        }
         positive++;
-        vfy_system_init(sys);
-        st = orb_model_get_system(sys, m2, err);
-        f = fmpq_get_d(m2->value + ORB_P_F);
-        h = fmpq_get_d(m2->value + ORB_P_H);
-        if (st == 0 && oneway)
-            st = orb_orbit_drift_oneway(&drift, &g1, &sv, sys, &curve,
-                                        d->square, f, h, 30.0);
-        else if (st == 0 && d->square)
-            st = orb_orbit_drift_sq(&drift, &g1, sys, &curve, f, h, 30.0);
-        else if (st == 0 && d->g_deg == 0)
-            st = vfy_circle_drift(&drift, &g1, sys, gc[0], f, h, 30.0);
-        else if (st == 0)
-            st = orb_orbit_drift(&drift, &g1, sys, &curve, f, h, 30.0);
-        else
-            st = -1;
         noarc += (st == 3);
         if (st == 0)
         {
@@ -308,13 +343,9 @@ static void classify(orb_class_t cl, const orb_branch_t b,
                 cl->g1 = g1;
                 for (st = 0; st < nu; st++)
                     fmpq_set(cl->point + st, vals + st);
-                vfy_system_clear(sys);
-                orb_model_clear(m2);
                 break;
             }
         }
-        vfy_system_clear(sys);
-        orb_model_clear(m2);
     }
     if (cl->kind == ORB_CLASS_GENUINE)
         snprintf(cl->reason, sizeof(cl->reason), "real motion at a sample"

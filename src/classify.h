@@ -45,6 +45,23 @@ int orb_branch_point_finish(fmpq * vals, const orb_branch_t b,
 int orb_branch_point_near(fmpq * vals, const orb_branch_t b,
                           const char * const * names,
                           const fmpq_mpoly_ctx_t ctx, orb_rand_t r);
+/* An exact point of b when b has triangular relations: as
+   orb_branch_point_near (the free unknowns with fixed[i] nonzero keep
+   their values in vals; fixed may be NULL), but each relation solved by a
+   rational root only; where it has none at the values drawn, one free
+   unknown of it (not fixed, and in no relation solved before it) is
+   searched among the rationals p/q with |p|, q <= 60 for values that
+   give it one (a conic with a rational point has infinitely many).
+   Returns 0 with vals on b exactly, or 1 if no such point was found or a
+   condition or a denominator vanishes. */
+int orb_branch_point_exact(fmpq * vals, const int * fixed,
+                           const orb_branch_t b, const char * const * names,
+                           const fmpq_mpoly_ctx_t ctx, orb_rand_t r);
+/* Returns 1 if (1), integrated at the point vals of d's system over t
+   in [0, 30] as orb_classify does (one way round for oneway), keeps to
+   the orbit within 1e-8: numerical evidence of a motion, no proof. */
+int orb_branch_point_moves(const orb_derived_t d, const orb_model_t m,
+                           const fmpq * vals, int oneway);
 #define ORB_CLASS_GENUINE    0  /* a real motion found and confirmed */
 #define ORB_CLASS_EQUILIBRIA 1  /* U + h vanishes identically on the orbit */
 #define ORB_CLASS_NONPHYSICAL 2 /* no sample with A, B, C > 0 */

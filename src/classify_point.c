@@ -55,16 +55,13 @@ static int specialise(fmpz_poly_t z, const fmpq_mpoly_t T, slong x,
     return ok;
 }
 
-/* Sets y to a real root of z, chosen at random among them: exact if z has
-   a rational root (those are preferred), else the midpoint of an Arb
-   enclosure at ROOT_PREC bits.  Returns 0 exact, 1 rounded, -1 if z has
-   no real root. */
-static int real_root(fmpq_t y, const fmpz_poly_t z, orb_rand_t r)
+/* Sets y to a rational root of z, chosen at random among them; returns 1
+   if z has one, else 0 (y unchanged). */
+static int rational_root(fmpq_t y, const fmpz_poly_t z, orb_rand_t r)
 {
     fmpz_poly_factor_t fac;
-    slong i, j, nrat = 0, nreal = 0, pick;
-    fmpq * real;
-    int res = -1;
+    slong i, nrat = 0, pick;
+    int res = 0;
     fmpz_poly_factor_init(fac);
     fmpz_poly_factor(fac, z);
     for (i = 0; i < fac->num; i++)
@@ -79,12 +76,28 @@ static int real_root(fmpq_t y, const fmpz_poly_t z, orb_rand_t r)
                 fmpq_set_fmpz_frac(y, fac->p[i].coeffs + 0,
                                    fac->p[i].coeffs + 1);
                 fmpq_neg(y, y);
-                res = 0;
+                res = 1;
                 break;
             }
-        fmpz_poly_factor_clear(fac);
-        return res;
     }
+    fmpz_poly_factor_clear(fac);
+    return res;
+}
+
+/* Sets y to a real root of z, chosen at random among them: exact if z has
+   a rational root (those are preferred), else the midpoint of an Arb
+   enclosure at ROOT_PREC bits.  Returns 0 exact, 1 rounded, -1 if z has
+   no real root. */
+static int real_root(fmpq_t y, const fmpz_poly_t z, orb_rand_t r)
+{
+    fmpz_poly_factor_t fac;
+    slong i, j, nreal = 0, pick;
+    fmpq * real;
+    int res = -1;
+    if (rational_root(y, z, r))
+        return 0;
+    fmpz_poly_factor_init(fac);
+    fmpz_poly_factor(fac, z);
     /* the real roots of every factor, once, as rounded midpoints */
     real = _fmpq_vec_init(fmpz_poly_degree(z));
     for (i = 0; i < fac->num; i++)
@@ -109,9 +122,82 @@ static int real_root(fmpq_t y, const fmpz_poly_t z, orb_rand_t r)
     return res;
 }
 
-int orb_branch_point_near(fmpq * vals, const orb_branch_t b,
-                          const char * const * names,
-                          const fmpq_mpoly_ctx_t ctx, orb_rand_t r)
+/* Height bound and number of hits of the search of search_free. */
+#define SEARCH_HEIGHT 60
+#define SEARCH_HITS   32
+
+/* Returns 1 if unknown v occurs in a solved relation of b. */
+static int in_solved(const orb_branch_t b, const int * solved, slong v,
+                     const fmpq_mpoly_ctx_t ctx)
+{
+    slong k;
+    for (k = 0; k < b->tri->len; k++)
+        if (solved[k] && fmpq_mpoly_degree_si(b->tri->p + k, v, ctx) > 0)
+            return 1;
+    return 0;
+}
+
+/* Relation k has no rational root at the values of vals: looks for
+   values p/q (|p|, q <= SEARCH_HEIGHT) of one free unknown y of it, not
+   fixed, triangular or in a solved relation, at which it has one.  Sets
+   vals[y] to one of the first SEARCH_HITS such values (the first y that
+   has any), at random, and z to the relation there; returns 1, or 0 with
+   vals unchanged if there is none. */
+static int search_free(fmpz_poly_t z, fmpq * vals, const int * fixed,
+                       const int * known, const int * solved,
+                       const orb_branch_t b, slong k,
+                       const fmpq_mpoly_ctx_t ctx, orb_rand_t r)
+{
+    slong n = ctx->zctx->minfo->nvars, y, p, q, j, nhit;
+    const fmpq_mpoly_struct * T = b->tri->p + k;
+    fmpq * hit = _fmpq_vec_init(SEARCH_HITS);
+    fmpq_t old, root;
+    int found = 0;
+    fmpq_init(old);
+    fmpq_init(root);
+    for (y = 0; y < n && !found; y++)
+    {
+        if (y == b->tri_var[k] || (fixed && fixed[y]) || !known[y]
+            || orb_branch_is_dependent(b, y)
+            || fmpq_mpoly_degree_si(T, y, ctx) <= 0
+            || in_solved(b, solved, y, ctx))
+            continue;
+        for (j = 0; j < b->tri->len; j++)
+            if (b->tri_var[j] == y)
+                break;
+        if (j < b->tri->len)
+            continue;
+        fmpq_set(old, vals + y);
+        nhit = 0;
+        for (q = 1; q <= SEARCH_HEIGHT && nhit < SEARCH_HITS; q++)
+            for (p = -SEARCH_HEIGHT; p <= SEARCH_HEIGHT
+                 && nhit < SEARCH_HITS; p++)
+            {
+                if (n_gcd(p < 0 ? -p : p, q) != 1)
+                    continue;
+                fmpq_set_si(vals + y, p, q);
+                if (specialise(z, T, b->tri_var[k], vals, known, ctx)
+                    && rational_root(root, z, r))
+                    fmpq_set(hit + nhit++, vals + y);
+            }
+        if (nhit > 0)
+        {
+            fmpq_set(vals + y, hit + orb_rand_u64(r) % (ulong) nhit);
+            found = specialise(z, T, b->tri_var[k], vals, known, ctx);
+        }
+        else
+            fmpq_set(vals + y, old);
+    }
+    _fmpq_vec_clear(hit, SEARCH_HITS);
+    fmpq_clear(old);
+    fmpq_clear(root);
+    return found;
+}
+
+/* orb_branch_point_near (exact = 0) and orb_branch_point_exact. */
+static int point_tri(fmpq * vals, const int * fixed, const orb_branch_t b,
+                     const char * const * names,
+                     const fmpq_mpoly_ctx_t ctx, orb_rand_t r, int exact)
 {
     slong n = ctx->zctx->minfo->nvars, ntri = b->tri->len, i, k, done = 0;
     int * known = malloc(sizeof(int) * (n > 0 ? n : 1));
@@ -122,7 +208,7 @@ int orb_branch_point_near(fmpq * vals, const orb_branch_t b,
     fmpz_poly_init(z);
     /* free values as orb_branch_point draws them; the triangular
        unknowns are then overwritten */
-    orb_branch_draw_free(vals, NULL, b, names, r);
+    orb_branch_draw_free(vals, fixed, b, names, r);
     for (i = 0; i < n; i++)
         known[i] = !orb_branch_is_dependent(b, i);
     for (k = 0; k < ntri; k++)
@@ -136,7 +222,14 @@ int orb_branch_point_near(fmpq * vals, const orb_branch_t b,
             if (solved[k] || !specialise(z, b->tri->p + k, b->tri_var[k],
                                          vals, known, ctx))
                 continue;
-            st = real_root(vals + b->tri_var[k], z, r);
+            if (exact)
+                st = rational_root(vals + b->tri_var[k], z, r)
+                     || (search_free(z, vals, fixed, known, solved, b, k, ctx,
+                                     r)
+                         && rational_root(vals + b->tri_var[k], z, r))
+                     ? 0 : -1;
+            else
+                st = real_root(vals + b->tri_var[k], z, r);
             if (st < 0)
                 bad = 1;
             rounded |= (st == 1);
@@ -155,4 +248,18 @@ int orb_branch_point_near(fmpq * vals, const orb_branch_t b,
     free(known);
     free(solved);
     return bad ? 1 : rounded ? 3 : 0;
+}
+
+int orb_branch_point_near(fmpq * vals, const orb_branch_t b,
+                          const char * const * names,
+                          const fmpq_mpoly_ctx_t ctx, orb_rand_t r)
+{
+    return point_tri(vals, NULL, b, names, ctx, r, 0);
+}
+
+int orb_branch_point_exact(fmpq * vals, const int * fixed,
+                           const orb_branch_t b, const char * const * names,
+                           const fmpq_mpoly_ctx_t ctx, orb_rand_t r)
+{
+    return point_tri(vals, fixed, b, names, ctx, r, 1);
 }

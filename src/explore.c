@@ -154,11 +154,28 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
                              (const char * const *) d->sys->names,
                              d->sys->ctx, r);
         /* triangular relations: only a point where each has a rational
-           root, which is on the branch exactly */
+           root, which is on the branch exactly; of up to 16 such points
+           the first where (1) shows a motion numerically */
         if (k == 2)
-            k = orb_branch_point_near(vals, b,
-                                      (const char * const *) d->sys->names,
-                                      d->sys->ctx, r);
+        {
+            slong nv = d->sys->nvars, j;
+            fmpq * keep = _fmpq_vec_init(nv);
+            for (j = 0; j < 16; j++)
+            {
+                if (orb_branch_point_exact(vals, fixed, b,
+                                           (const char * const *)
+                                           d->sys->names, d->sys->ctx, r))
+                    continue;
+                for (i = 0; i < nv; i++)
+                    fmpq_set(keep + i, vals + i);
+                k = 0;
+                if (orb_branch_point_moves(d, m, vals, circulating))
+                    break;
+            }
+            for (i = 0; i < nv && k == 0; i++)
+                fmpq_set(vals + i, keep + i);
+            _fmpq_vec_clear(keep, nv);
+        }
         if (k != 0)
             continue;
         xb->cert_tried++;

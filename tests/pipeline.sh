@@ -703,6 +703,8 @@ expect_text "| generic | 30 | 22 | 15 | 441 | 5877 |" "explore d1c: the size of 
 expect_text "| 18 | complete |" "explore d1c: 18 branches, complete"
 expect_text "| 63cb3ef63b138af0 | generic | genuine | 12 | new | motion proven, 6 of 6 statements |" \
     "explore d1c: the branch with 2D(U + h) odd in gamma2 certified (6 of 6)"
+expect_text "| 7bccf46000cfd9bf | generic | genuine | 7 | new | motion proven, 6 of 6 statements |" \
+    "explore d1c: the branch on a conic in (c0, c1) certified at a rational point of it (6 of 6)"
 if [ "$(grep -c "| genuine |" "$tmp/out")" = 8 ] \
    && [ "$(grep -c "direct route from (1): every equation vanishes on the whole branch" "$tmp/out")" = 18 ]
 then pass "explore d1c: 8 genuine branches, all 18 on the direct route"

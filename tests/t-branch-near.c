@@ -10,6 +10,13 @@
     - x^2 + y^2 + 1 = 0: never a point;
     - x^2 = 16 t^6, y = 2 t^2 (the solver splits it: no triangular
       relation left): always an exact point.
+    orb_branch_point_exact, on the same kind of systems, must give points
+    exactly on the branch or none:
+    - x^2 + y^2 = 2: every draw (y searched where 2 - y^2 is no square),
+      both signs of x; with y fixed at 1/2 (7/4 no square) none;
+    - x^2 + y^2 = 3: none (3 is no sum of two rational squares);
+    - x^2 y^2 - 289/180 x^2 + 49/36 y^2 = 0, a conic in (x, 1/y) whose
+      smallest rational points have y = +-17/30: every draw.
     The value of each equation at the point is computed exactly.
 */
 #include <string.h>
@@ -64,21 +71,32 @@ static double log2_abs(const fmpq_mpoly_t p, const fmpq * vals,
 /* Draws n points of every branch of eqs; returns how many were points
    (status 0 or 3), counting exact ones in *nexact and the sign changes of
    x in *neg; each equation within 2^-140 at each point. */
-static slong draw(const char * eqs, slong n, slong * nexact, slong * neg,
-                  orb_rand_t r)
+static slong draw_fixed(const char * eqs, slong n, slong * nexact,
+                        slong * neg, int exact, const char * fix,
+                        orb_rand_t r)
 {
     orb_solve_result_t res;
     orb_polysys_t S;
     fmpq * vals = _fmpq_vec_init(NV);
+    int fixed[NV] = {0, 0, 0, 0};
     slong i, k, j, got = 0;
     solve_text(res, S, eqs);
     *nexact = *neg = 0;
     for (i = 0; i < res->len; i++)
         for (k = 0; k < n; k++)
         {
-            int st = orb_branch_point_near(vals, res->b + i, names, S->ctx,
-                                           r);
-            TEST_ASSERT(st == 0 || st == 1 || st == 3, "status %d", st);
+            int st;
+            if (fix != NULL)
+            {
+                fixed[1] = 1;
+                TEST_ASSERT(fmpq_set_str(vals + 1, fix, 10) == 0, "%s", fix);
+            }
+            st = exact ? orb_branch_point_exact(vals, fixed, res->b + i,
+                                                names, S->ctx, r)
+                       : orb_branch_point_near(vals, res->b + i, names,
+                                               S->ctx, r);
+            TEST_ASSERT(st == 0 || st == 1 || (st == 3 && !exact),
+                        "status %d", st);
             if (st == 1)
                 continue;
             got++;
@@ -96,6 +114,12 @@ static slong draw(const char * eqs, slong n, slong * nexact, slong * neg,
     orb_solve_result_clear(res);
     orb_polysys_clear(S);
     return got;
+}
+
+static slong draw(const char * eqs, slong n, slong * nexact, slong * neg,
+                  orb_rand_t r)
+{
+    return draw_fixed(eqs, n, nexact, neg, 0, NULL, r);
 }
 
 int main(void)
@@ -122,6 +146,23 @@ int main(void)
     printf("t-branch-near: x^2 = 16 t^6, y = 2 t^2: %ld points, %ld exact\n",
            (long) got, (long) nexact);
     TEST_ASSERT(got == 60 && nexact == 60, "x = +-4 t^3 is rational");
+
+    got = draw_fixed("x^2 + y^2 - 2", 40, &nexact, &neg, 1, NULL, r);
+    printf("t-branch-near: exact points of x^2 + y^2 = 2: %ld of 40, %ld"
+           " with x < 0\n", (long) got, (long) neg);
+    TEST_ASSERT(got == 40 && nexact == 40, "an exact circle point missing");
+    TEST_ASSERT(neg > 0 && neg < got, "one sign of x only");
+    got = draw_fixed("x^2 + y^2 - 2", 10, &nexact, &neg, 1, "1/2", r);
+    TEST_ASSERT(got == 0, "y = 1/2 was fixed: 2 - 1/4 is no square");
+    got = draw_fixed("x^2 + y^2 - 3", 10, &nexact, &neg, 1, NULL, r);
+    TEST_ASSERT(got == 0, "a rational point of x^2 + y^2 = 3");
+    got = draw_fixed("x^2*y^2 - 289/180*x^2 + 49/36*y^2", 20, &nexact, &neg,
+                     1, NULL, r);
+    printf("t-branch-near: exact points of x^2 y^2 - 289/180 x^2 + 49/36"
+           " y^2 = 0: %ld of 20, %ld with x < 0\n", (long) got, (long) neg);
+    TEST_ASSERT(got >= 20 && nexact == got, "an exact point of the conic"
+                " missing");
+    TEST_ASSERT(neg > 0, "only the point x = y = 0 of the conic");
     printf("t-branch-near: all checks pass\n");
     return 0;
 }
