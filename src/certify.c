@@ -57,6 +57,7 @@ void orb_cert_clear(orb_cert_t c)
     free(c->names);
     if (c->point != NULL)
         _fmpq_vec_clear(c->point, c->nvars);
+    orb_cert_alg_free(c->alg);
     if (c->roots != NULL)
         _acb_vec_clear(c->roots, c->nroots);
     fmpq_clear(c->cval);
@@ -235,6 +236,8 @@ int orb_cert_point(orb_cert_t c, const orb_branch_t b, const orb_derived_t d,
     for (i = 0; i < S->nvars; i++)
         if (!orb_branch_is_dependent(b, i))
             fmpq_set(c->point + i, vals + i);
+    if (c->alg != NULL)
+        return orb_cert_alg_point(c, b, d, job);
     fmpq_init(num);
     fmpq_init(den);
     for (k = 0; k < b->nrel; k++)
@@ -453,6 +456,24 @@ static int one_nonzero(orb_cert_stmt_struct * st, const char * name,
     return r;
 }
 
+const fmpq_mpoly_struct * orb_cert_condition(char * name, size_t len,
+                                              slong i, const orb_branch_t b,
+                                              const orb_polysys_t S)
+{
+    char * s;
+    if (i >= b->nz->len)
+    {
+        snprintf(name, len, "system condition %.100s != 0",
+                 S->nonzero_origin[i - b->nz->len]);
+        return S->nonzero + (i - b->nz->len);
+    }
+    s = fmpq_mpoly_get_str_pretty(b->nz->p + i, (const char **) S->names,
+                                  S->ctx);
+    snprintf(name, len, "branch condition %.100s != 0", s);
+    flint_free(s);
+    return b->nz->p + i;
+}
+
 void orb_cert_stmt_nonzero(orb_cert_t c, const orb_derived_t d,
                            const orb_branch_t b)
 {
@@ -474,22 +495,8 @@ void orb_cert_stmt_nonzero(orb_cert_t c, const orb_derived_t d,
     x = point_balls(c);
     for (i = 0; i < b->nz->len + S->nnonzero; i++)
     {
-        const fmpq_mpoly_struct * p;
-        char * s;
-        if (i < b->nz->len)
-        {
-            p = b->nz->p + i;
-            s = fmpq_mpoly_get_str_pretty(p, (const char **) S->names,
-                                          S->ctx);
-            snprintf(name, sizeof(name), "branch condition %.100s != 0", s);
-            flint_free(s);
-        }
-        else
-        {
-            p = S->nonzero + (i - b->nz->len);
-            snprintf(name, sizeof(name), "system condition %.100s != 0",
-                     S->nonzero_origin[i - b->nz->len]);
-        }
+        const fmpq_mpoly_struct * p = orb_cert_condition(name, sizeof(name),
+                                                         i, b, S);
         r = one_nonzero(st, name, p, c, x, S->ctx);
         n++;
         if (r == 1 && worst != 1)
@@ -596,8 +603,16 @@ int orb_certify(orb_cert_t c, const orb_model_t m, const orb_derived_t d,
             c->ms = now_ms() - t0;
             return 0;
         }
-        orb_cert_stmt_equations(c, d);
-        orb_cert_stmt_nonzero(c, d, b);
+        if (c->alg != NULL)
+        {
+            orb_cert_alg_equations(c, d);
+            orb_cert_alg_nonzero(c, d, b);
+        }
+        else
+        {
+            orb_cert_stmt_equations(c, d);
+            orb_cert_stmt_nonzero(c, d, b);
+        }
         orb_cert_curve_statements(c, m, d);
         c->ms = now_ms() - t0;
         return 0;

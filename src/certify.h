@@ -103,10 +103,37 @@ typedef struct
 }
 orb_cert_box_struct;
 
+/* A real algebraic point (certify_alg*.c): the free unknowns rational,
+   each triangular unknown the real root of its triangular relation (the
+   values before it put in) nearest the value given as NAME=~VALUE, the
+   dependent unknowns from the relations.  Nothing about it is rounded:
+   its balls enclose it, and an equation vanishes at it exactly when it
+   reduces to 0 modulo the branch there (orb_cert_alg_zero). */
+typedef struct
+{
+    slong nu;               /* unknowns of the system */
+    int * approx;           /* approx[i]: unknown i was given as ~VALUE */
+    fmpq * hint;            /* the values given (nu): exact for the free
+                               unknowns, the hints of the triangular ones */
+    int * kind;             /* 0 free, 1 triangular, 2 dependent (nu) */
+    slong prec;             /* of the balls x */
+    arb_ptr x;              /* every unknown as a ball (nu) */
+    /* the branch with the free values put in, in the system's ctx */
+    const fmpq_mpoly_ctx_struct * ctx;
+    slong nrel, ntri;
+    slong * rel_var, * tri_var; /* tri_var in the order solved */
+    fmpq_mpoly_struct * rel_num, * rel_den, * tri;
+    /* the same mapped into the last context asked for */
+    const fmpq_mpoly_ctx_struct * mctx;
+    fmpq_mpoly_struct * mnum, * mden, * mtri;
+}
+orb_cert_alg_struct;
+
 typedef struct
 {
     orb_cert_input_struct in;
     orb_cert_box_struct * box;  /* NULL: a point */
+    orb_cert_alg_struct * alg;  /* NULL: a rational point */
     slong sel_prec;         /* box: precision of the choice of sample
                                points (0: prec; recheck: the stated P) */
     slong prec;             /* working precision in bits */
@@ -293,6 +320,94 @@ void orb_cert_univ(fmpq_poly_t r, const fmpq_mpoly_t p, const orb_cert_t c,
    the hull of the balls a, b (so positive on it), 0 if not shown. */
 int orb_cert_poly_positive(const fmpq_poly_t den, const arb_t a,
                            const arb_t b, const fmpq_t q, slong prec);
+
+/* Algebraic points (certify_alg*.c).  orb_cert_alg_mark records the
+   items NAME=~VALUE of list in c->alg (allocated here when there is one)
+   and blanks their '~' in out (a copy of list) so that the values read
+   as numbers; returns 1 after printing a problem (job, column). */
+int orb_cert_alg_mark(orb_cert_t c, char * out, const char * list,
+                      const orb_polysys_t S, const char * job);
+/* Asks for the algebraic point of b (c->alg, every triangular unknown
+   approximate) before orb_cert_point, whose values are then the hints. */
+void orb_cert_alg_request(orb_cert_t c, const orb_branch_t b,
+                          const orb_polysys_t S);
+/* Builds the point of c->alg on b once c->point holds the free values:
+   each triangular relation solved by Arb root isolation, the root nearest
+   the value given taken when it is proven nearest, the dependents as
+   balls.  Returns 0 (c->point_ok = 0 with point_why if a denominator is
+   not shown nonzero), or 1 after printing why the inputs give no such
+   point (job). */
+int orb_cert_alg_point(orb_cert_t c, const orb_branch_t b,
+                       const orb_derived_t d, const char * job);
+void orb_cert_alg_free(orb_cert_alg_struct * a);
+/* Allocates c->alg for the unknowns of S (nothing approximate yet),
+   unless it is set. */
+void orb_cert_alg_alloc(orb_cert_t c, const orb_polysys_t S);
+/* Isolates the deg roots of the real polynomial P (ball coefficients,
+   every real polynomial in them) into r: returns 0 when the leading
+   coefficient excludes 0 and Arb isolated them all, each disc holding
+   exactly one root, the real ones (a disc meeting the axis whose mirror
+   image meets no other) with imaginary part exactly 0 and the others
+   with one excluding 0; 1 otherwise. */
+int orb_cert_ball_roots(acb_ptr r, const arb_poly_t P, slong prec);
+/* Returns 1 if p (in ctx, whose first unknowns are the system's; other
+   variables such as gamma1 are kept as they are) vanishes at the point
+   of a exactly: the free values put in, the relations x = N/D
+   substituted (times D^deg), and the pseudo-remainder by the triangular
+   relations (last solved first) is 0.  The denominators and initials
+   are nonzero at the point (checked when it was built), so a 0 proves
+   it; a 1 is never returned otherwise.  0 means "not shown zero". */
+int orb_cert_alg_zero(orb_cert_alg_struct * a, const fmpq_mpoly_t p,
+                      const fmpq_mpoly_ctx_t ctx);
+/* Sets r to that reduction of p (r = 0 proves p = 0 at the point; r is p
+   times a nonzero number there otherwise). */
+void orb_cert_alg_reduce(fmpq_mpoly_t r, orb_cert_alg_struct * a,
+                         const fmpq_mpoly_t p, const fmpq_mpoly_ctx_t ctx);
+/* Sets N to the norm of p at the point: the reduction of p, then its
+   resultant with each triangular relation in its unknown (last solved
+   first), free of the unknowns; every root of p at the point (in the
+   variables left, gamma1) is a root of N, with at most N's multiplicity.
+   Returns 1, or 0 if a resultant failed or N is 0. */
+int orb_cert_alg_norm(fmpq_mpoly_t N, orb_cert_alg_struct * a,
+                      const fmpq_mpoly_t p, const fmpq_mpoly_ctx_t ctx);
+/* The text of unknown i of the point of c in a certificate: its exact
+   rational value, or for an algebraic point "the real root of T nearest
+   V" (triangular) and "from the relations" (dependent). */
+char * orb_cert_point_str(const orb_cert_t c, slong i);
+/* Statements 2, 3 and 6 at an algebraic point (certify_alg_stmt.c). */
+void orb_cert_alg_equations(orb_cert_t c, const orb_derived_t d);
+void orb_cert_alg_nonzero(orb_cert_t c, const orb_derived_t d,
+                          const orb_branch_t b);
+void orb_cert_alg_direct(orb_cert_t c, const orb_polysys_t D);
+/* Statement 5 on gamma3 = g(gamma1) at an algebraic point
+   (certify_alg_period.c): gamma1dot^2 = num/den built in the point's
+   unknowns and gamma1, each coefficient an exact zero or a ball
+   excluding 0, the roots of num isolated by Arb; proven as
+   orb_cert_curve_period is. */
+void orb_cert_alg_period(orb_cert_t c, const orb_derived_t d);
+
+/* The integrand of a period T = pi int_{-1}^{1} du/sqrt(H(x(u))), x(u) =
+   m + h sin(pi u/2), H = lc prod (x - r)^mult over the nr roots r / den
+   (certify_curve_period.c). */
+typedef struct
+{
+    arb_t m, h, lc;
+    acb_ptr r;
+    slong * mult;
+    slong nr;
+    arb_poly_t den;
+}
+orb_cert_period_fn_struct;
+/* Sets T to that integral (Arb's rigorous Gauss-Legendre at prec);
+   returns the status of acb_calc_integrate. */
+int orb_cert_period_integral(arb_t T, orb_cert_period_fn_struct * p,
+                             slong prec);
+
+/* Sets name to the name of nonzero condition i of statement 3 (those of
+   b first, then those of S) and returns it. */
+const fmpq_mpoly_struct * orb_cert_condition(char * name, size_t len,
+                                              slong i, const orb_branch_t b,
+                                              const orb_polysys_t S);
 
 /* Statements, each setting c->st[k] (certify*.c). */
 void orb_cert_stmt_system(orb_cert_t c, const orb_derived_t d,

@@ -271,22 +271,8 @@ void orb_cert_box_nonzero(orb_cert_t c, const orb_derived_t d,
     fmpq_init(q);
     for (i = 0; i < n; i++)
     {
-        const fmpq_mpoly_struct * p;
-        if (i < b->nz->len)
-        {
-            char * s;
-            p = b->nz->p + i;
-            s = fmpq_mpoly_get_str_pretty(p, (const char **) S->names,
-                                          S->ctx);
-            snprintf(name, sizeof(name), "branch condition %.100s != 0", s);
-            flint_free(s);
-        }
-        else
-        {
-            p = S->nonzero + (i - b->nz->len);
-            snprintf(name, sizeof(name), "system condition %.100s != 0",
-                     S->nonzero_origin[i - b->nz->len]);
-        }
+        const fmpq_mpoly_struct * p = orb_cert_condition(name, sizeof(name),
+                                                         i, b, S);
         orb_cert_eval_exact(q, p, c->point, c->nvars, S->ctx);
         orb_cert_box_eval(v, p, c, S->ctx, c->prec
                           + orb_cert_guard_bits(p, S->ctx));

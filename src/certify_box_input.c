@@ -1,5 +1,5 @@
 /* certify_box_input.c: values NAME=[lo,hi] in --set, the box of a
-   certificate (certify.h). */
+   certificate, and NAME=~VALUE, an algebraic point (certify.h). */
 #include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
@@ -91,6 +91,25 @@ static int parse_end(fmpq_t x, const char * s, size_t n, size_t col,
     return r;
 }
 
+/* Copies the name of the item starting at p (its '=' at eq), without
+   the spaces around it, into key (at most size - 1 characters); returns
+   the start of the name. */
+static const char * item_key(char * key, size_t size, const char * p,
+                             const char * eq)
+{
+    size_t klen;
+    while (p < eq && isspace((unsigned char) *p))
+        p++;
+    klen = eq - p;
+    while (klen > 0 && isspace((unsigned char) p[klen - 1]))
+        klen--;
+    if (klen >= size)
+        klen = size - 1;
+    memcpy(key, p, klen);
+    key[klen] = '\0';
+    return p;
+}
+
 /* The record of one name: the last item for it wins. */
 typedef struct
 {
@@ -110,7 +129,6 @@ static int read_items(rec_t * rec, char * out, const char * list,
     {
         const char * end = p, * eq, * v, * ve, * comma;
         char key[64];
-        size_t klen;
         int k;
         while (*end != '\0' && *end != ',')
             end += *end == '[' ? strcspn(end, "]") : 1;
@@ -126,15 +144,7 @@ static int read_items(rec_t * rec, char * out, const char * list,
         ve = end;
         while (ve > v && isspace((unsigned char) ve[-1]))
             ve--;
-        while (p < eq && isspace((unsigned char) *p))
-            p++;
-        klen = eq - p;
-        while (klen > 0 && isspace((unsigned char) p[klen - 1]))
-            klen--;
-        if (klen >= sizeof(key))
-            klen = sizeof(key) - 1;
-        memcpy(key, p, klen);
-        key[klen] = '\0';
+        p = item_key(key, sizeof(key), p, eq);
         k = orb_param_index(key);
         if (memchr(v, '[', ve - v) == NULL)
         {
@@ -181,6 +191,44 @@ static int read_items(rec_t * rec, char * out, const char * list,
     return 0;
 }
 
+int orb_cert_alg_mark(orb_cert_t c, char * out, const char * list,
+                      const orb_polysys_t S, const char * job)
+{
+    const char * p = list;
+    while (*p != '\0')
+    {
+        const char * end = p, * eq, * v;
+        char key[64];
+        slong i;
+        while (*end != '\0' && *end != ',')
+            end += *end == '[' ? strcspn(end, "]") : 1;
+        eq = memchr(p, '=', end - p);
+        v = eq == NULL ? end : eq + 1;
+        while (v < end && isspace((unsigned char) *v))
+            v++;
+        if (eq == NULL || v == end || *v != '~')
+        {
+            p = *end ? end + 1 : end;
+            continue;
+        }
+        p = item_key(key, sizeof(key), p, eq);
+        i = orb_polysys_var(S, key);
+        if (i < 0)
+        {
+            fprintf(stderr, "orbital: %s: --set, column %zu: '%s' is not"
+                    " an unknown of the system (only an unknown of a"
+                    " triangular relation is given as ~VALUE)\n", job,
+                    (size_t) (p - list) + 1, key);
+            return 1;
+        }
+        orb_cert_alg_alloc(c, S);
+        c->alg->approx[i] = 1;
+        out[v - list] = ' ';
+        p = *end ? end + 1 : end;
+    }
+    return 0;
+}
+
 int orb_cert_values(orb_cert_t c, fmpq * vals, int * given,
                     const char * list, const orb_polysys_t S,
                     const orb_branch_t b, const char * job)
@@ -199,7 +247,8 @@ int orb_cert_values(orb_cert_t c, fmpq * vals, int * given,
         fmpq_init(rec[k].hi);
     }
     out = strdup(list);
-    bad = read_items(rec, out, list, job);
+    bad = read_items(rec, out, list, job)
+          || orb_cert_alg_mark(c, out, list, S, job);
     if (!bad)
         bad = orb_branch_values(vals, given, out, S, b, job);
     for (k = 0; k < ORB_NPARAMS && !bad; k++)

@@ -82,6 +82,36 @@ static int orbit_at(fmpq_t r2, fmpq_t P, const orb_cert_t c,
     return ok;
 }
 
+/* orbit_at at an algebraic point: r2 = gamma2^2 at gamma1 = q as a ball
+   (x holds the point's balls); returns 1 if it is shown > 0 and M(q) !=
+   0 (gamma3 = N/M). */
+static int orbit_at_alg(arb_t r2, arb_ptr x, const orb_derived_t d,
+                        const fmpq_t q, slong prec)
+{
+    slong nu = orb_derived_nunknowns(d);
+    arb_t n, m;
+    int ok;
+    arb_init(n);
+    arb_init(m);
+    arb_set_fmpq(x + nu, q, prec);
+    orb_cert_mpoly_arb(n, d->g, x, d->full_ctx, prec);
+    orb_cert_mpoly_arb(m, d->g_den, x, d->full_ctx, prec);
+    ok = !arb_contains_zero(m);
+    if (ok)
+    {
+        arb_div(n, n, m, prec);
+        arb_sqr(n, n, prec);
+        arb_sqr(r2, x + nu, prec);
+        arb_add(r2, r2, n, prec);
+        arb_sub_si(r2, r2, 1, prec);
+        arb_neg(r2, r2);
+        ok = arb_is_positive(r2);
+    }
+    arb_clear(n);
+    arb_clear(m);
+    return ok;
+}
+
 /* gamma1dot^2 and rho at the state x (the point, gamma1, gamma2, gamma3)
    as balls. */
 static void speed(arb_t G, arb_t rho, arb_srcptr x, const orb_derived_t d,
@@ -137,18 +167,23 @@ static void curve_motion(orb_cert_t c, const orb_derived_t d,
     arb_init(G); arb_init(rho); arb_init(r2b);
     fmpq_init(q); fmpq_init(r2); fmpq_init(P);
     for (i = 0; i < nu; i++)
-        arb_set_fmpq(x + i, c->point + i, prec + 256);
+        if (c->alg != NULL)
+            arb_set(x + i, c->alg->x + i);
+        else
+            arb_set_fmpq(x + i, c->point + i, prec + 256);
     /* dyadic gamma1 = k/2^j, coarse to fine */
     for (j = 2; j <= 10 && !found; j++)
         for (k = 1 - (WORD(1) << j); k < (WORD(1) << j) && !found; k += 2)
         {
             fmpq_set_si(q, k, 1);
             fmpq_div_2exp(q, q, j);
-            if (!orbit_at(r2, P, c, d, q))
+            if (c->alg != NULL ? !orbit_at_alg(r2b, x, d, q, prec)
+                               : !orbit_at(r2, P, c, d, q))
                 continue;
             arc = 1;
             arb_set_fmpq(x + nu, q, prec);
-            arb_set_fmpq(r2b, r2, prec);
+            if (c->alg == NULL)
+                arb_set_fmpq(r2b, r2, prec);
             for (sgn = 0; sgn < (d->square ? 4 : 2) && !found; sgn++)
             {
                 s2 = (sgn & 1) ? -1 : 1;
@@ -178,7 +213,7 @@ static void curve_motion(orb_cert_t c, const orb_derived_t d,
         c->curve_s3 = s3;
         c->curve_dir = 0;
         orb_cert_add_ball(st, "gamma1", x + nu, q);
-        orb_cert_add_ball(st, "gamma2^2", r2b, r2);
+        orb_cert_add_ball(st, "gamma2^2", r2b, c->alg != NULL ? NULL : r2);
         if (d->square)
         {
             arb_set_fmpq(r2b, P, prec);
@@ -207,12 +242,14 @@ static void curve_motion(orb_cert_t c, const orb_derived_t d,
                      : "", (long) prec, (long) d->circ->neqs);
         else if (!c->in.circulating)
             snprintf(st->reason, sizeof(st->reason), "proven: at gamma1 ="
-                     " %s the orbit has gamma2^2 > 0 (exact)%s, and with"
+                     " %s the orbit has gamma2^2 > 0 (%s)%s, and with"
                      " gamma2 %s 0%s gamma1dot^2 = 2D(U + h) gamma2^2/rho"
                      " lies in a ball > 0 with rho > 0 (Arb, %ld bits): a"
                      " real state with the point's f and h, whose motion"
                      " keeps to the orbit by statements 1 and 2"
-                     " (doc/ansatz.md)", sq, d->square ? " and gamma3^2 > 0"
+                     " (doc/ansatz.md)", sq, c->alg != NULL ? "Arb, at the"
+                     " algebraic point" : "exact", d->square
+                     ? " and gamma3^2 > 0"
                      : "", s2 > 0 ? ">" : "<", d->square ? (s3 > 0
                      ? ", gamma3 > 0," : ", gamma3 < 0,") : "", (long) prec);
         else if (c->curve_dir != 0)
@@ -346,7 +383,10 @@ void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
                  " both proven, so the orbit need not be invariant there");
     else
         curve_motion(c, d, route && c->in.circulating ? EO : NULL, msg);
-    orb_cert_curve_period(c, d);
+    if (c->alg != NULL)
+        orb_cert_alg_period(c, d);
+    else
+        orb_cert_curve_period(c, d);
     c->st[5].status = ORB_CERT_NOTPROVEN;
     if (!c->point_ok)
         snprintf(c->st[5].reason, sizeof(c->st[5].reason), "not proven:"
@@ -354,6 +394,8 @@ void orb_cert_curve_statements(orb_cert_t c, const orb_model_t m,
     else if (!route)
         snprintf(c->st[5].reason, sizeof(c->st[5].reason), "not proven:"
                  " %s", msg);
+    else if (c->alg != NULL)
+        orb_cert_alg_direct(c, D);
     else
         curve_direct(c, D);
     if (route)

@@ -30,17 +30,7 @@
 #include <flint/fmpz_poly_factor.h>
 #include "certify.h"
 
-/* The integrand's data: x = m + h sin(pi u/2), H = lc prod (x - r)^mult
-   over the nr roots r / den. */
-typedef struct
-{
-    arb_t m, h, lc;
-    acb_ptr r;
-    slong * mult;
-    slong nr;
-    arb_poly_t den;
-}
-period_fn_struct;
+typedef orb_cert_period_fn_struct period_fn_struct;
 
 /* out = 1/sqrt(H(x(u))) at the ball u; analytic (order 1) where the
    principal square root is: acb_rsqrt_analytic and acb_div make the
@@ -355,9 +345,8 @@ static void to_end(period_fn_struct * p, slong i, slong j)
     p->mult[j] = t;
 }
 
-/* Sets T to pi int_{-1}^{1} du/sqrt(H(x(u))) (the data of p at prec);
-   returns the status of acb_calc_integrate. */
-static int period_integral(arb_t T, period_fn_struct * p, slong prec)
+int orb_cert_period_integral(arb_t T, orb_cert_period_fn_struct * p,
+                             slong prec)
 {
     acb_t s, lo, hi;
     mag_t tol;
@@ -610,7 +599,7 @@ void orb_cert_curve_period(orb_cert_t c, const orb_derived_t d)
     to_end(&p, ia, p.nr - 1);
     to_end(&p, ib == p.nr - 1 ? ia : ib, p.nr - 2);
     p.nr -= 2;
-    k = period_integral(T, &p, prec);
+    k = orb_cert_period_integral(T, &p, prec);
     p.nr += 2;
     if (orb_cert_period_verdict(st, T, (int) k, c, prec))
     {

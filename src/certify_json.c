@@ -80,10 +80,10 @@ void orb_cert_fprint_json(FILE * fp, const orb_cert_t c)
             c->point_ok ? "true" : "false");
     for (i = 0; i < c->nvars; i++)
     {
-        char * s = fmpq_get_str(NULL, 10, c->point + i);
+        char * s = orb_cert_point_str(c, i);
         fprintf(fp, "    \"%s\": \"%s\"%s\n", c->names[i], s,
                 i + 1 < c->nvars ? "," : "");
-        flint_free(s);
+        free(s);
     }
     fprintf(fp, "  },\n  \"box\": ");
     if (c->box == NULL)

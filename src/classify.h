@@ -45,6 +45,12 @@ int orb_branch_point_finish(fmpq * vals, const orb_branch_t b,
 int orb_branch_point_near(fmpq * vals, const orb_branch_t b,
                           const char * const * names,
                           const fmpq_mpoly_ctx_t ctx, orb_rand_t r);
+/* orb_branch_point_near with the free unknowns with fixed[i] nonzero
+   keeping their values in vals (fixed may be NULL). */
+int orb_branch_point_near_fixed(fmpq * vals, const int * fixed,
+                                const orb_branch_t b,
+                                const char * const * names,
+                                const fmpq_mpoly_ctx_t ctx, orb_rand_t r);
 /* An exact point of b when b has triangular relations: as
    orb_branch_point_near (the free unknowns with fixed[i] nonzero keep
    their values in vals; fixed may be NULL), but each relation solved by a

@@ -263,3 +263,11 @@ int orb_branch_point_exact(fmpq * vals, const int * fixed,
 {
     return point_tri(vals, fixed, b, names, ctx, r, 1);
 }
+
+int orb_branch_point_near_fixed(fmpq * vals, const int * fixed,
+                                const orb_branch_t b,
+                                const char * const * names,
+                                const fmpq_mpoly_ctx_t ctx, orb_rand_t r)
+{
+    return point_tri(vals, fixed, b, names, ctx, r, 0);
+}

@@ -109,6 +109,50 @@ static int better(const orb_cert_t c, const orb_xbranch_struct * xb)
     return n > xb->cert_proven;
 }
 
+/* A point of the branch b with triangular relations into vals (the
+   unknowns with fixed[i] keep their values): of up to 16 points exactly on
+   b (orb_branch_point_exact) the first where (1) shows a motion
+   numerically; when there is none and the orbit allows it, of up to 16
+   points rounded from real roots (orb_branch_point_near_fixed) the first
+   where (1) shows one, to be certified as the algebraic point those
+   roots are (*alg = 1).  Returns 0, or 1 if no point was found. */
+static int tri_point(fmpq * vals, int * alg, const int * fixed,
+                     const orb_branch_t b, const orb_derived_t d,
+                     const orb_model_t m, orb_rand_t r, int circulating)
+{
+    const char * const * names = (const char * const *) d->sys->names;
+    slong nv = d->sys->nvars, i, j, pass;
+    fmpq * keep = _fmpq_vec_init(nv);
+    int k = 1;
+    *alg = 0;
+    for (pass = 0; pass < 2 && k != 0; pass++)
+    {
+        if (pass == 1 && (orb_derived_is_circle(d) || d->square
+                          || circulating))
+            break;
+        for (j = 0; j < 16; j++)
+        {
+            int st = pass == 0
+                     ? orb_branch_point_exact(vals, fixed, b, names,
+                                              d->sys->ctx, r)
+                     : orb_branch_point_near_fixed(vals, fixed, b, names,
+                                                   d->sys->ctx, r);
+            if (st != 0 && st != 3)
+                continue;
+            for (i = 0; i < nv; i++)
+                fmpq_set(keep + i, vals + i);
+            k = 0;
+            *alg = pass;
+            if (orb_branch_point_moves(d, m, vals, circulating))
+                break;
+        }
+    }
+    for (i = 0; i < nv && k == 0; i++)
+        fmpq_set(vals + i, keep + i);
+    _fmpq_vec_clear(keep, nv);
+    return k;
+}
+
 /* Tries points of the genuine branch b of d->sys (of the circulating
    system when circulating = 1: certify --circulating) until all six
    statements are proven, at most o->cert_tries; fills xb->cert with the
@@ -126,7 +170,7 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
     cert[0] = '\0';
     static const char * const odd[] = {"s2", "k2", "K12", "K23", "J12",
                                        "J23"};
-    int * fixed = calloc(d->sys->nvars, sizeof(int));
+    int * fixed = calloc(d->sys->nvars, sizeof(int)), alg = 0;
     for (t = 0; t < o->cert_tries && xb->cert_proven < ORB_CERT_NSTMT; t++)
     {
         orb_cert_t c;
@@ -153,29 +197,8 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
         k = orb_branch_point(vals, fixed, b,
                              (const char * const *) d->sys->names,
                              d->sys->ctx, r);
-        /* triangular relations: only a point where each has a rational
-           root, which is on the branch exactly; of up to 16 such points
-           the first where (1) shows a motion numerically */
         if (k == 2)
-        {
-            slong nv = d->sys->nvars, j;
-            fmpq * keep = _fmpq_vec_init(nv);
-            for (j = 0; j < 16; j++)
-            {
-                if (orb_branch_point_exact(vals, fixed, b,
-                                           (const char * const *)
-                                           d->sys->names, d->sys->ctx, r))
-                    continue;
-                for (i = 0; i < nv; i++)
-                    fmpq_set(keep + i, vals + i);
-                k = 0;
-                if (orb_branch_point_moves(d, m, vals, circulating))
-                    break;
-            }
-            for (i = 0; i < nv && k == 0; i++)
-                fmpq_set(vals + i, keep + i);
-            _fmpq_vec_clear(keep, nv);
-        }
+            k = tri_point(vals, &alg, fixed, b, d, m, r, circulating);
         if (k != 0)
             continue;
         xb->cert_tried++;
@@ -185,6 +208,8 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
         c->in.ansatz = o->ansatz;   /* statement 6 of another orbit */
         c->in.fix = o->set;
         c->in.circulating = circulating;
+        if (alg)
+            orb_cert_alg_request(c, b, d->sys);
         if (orb_cert_point(c, b, d, vals, "explore") == 0
             && (orb_certify(c, m, d, b), better(c, xb)))
         {
@@ -199,7 +224,16 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
                           " where free)" : "", t >= 2 ? " (h = 2^t where"
                           " free)" : "");
             for (i = 0; i < d->sys->nvars && n < cap; i++)
-                if (!orb_branch_is_dependent(b, i))
+                if (!orb_branch_is_dependent(b, i) && c->alg != NULL
+                    && c->alg->kind[i] == 1)
+                {
+                    char * s = arb_get_str(c->alg->x + i, 20,
+                                           ARB_STR_NO_RADIUS);
+                    n += snprintf(cert + n, cap - n, " %s=~%s",
+                                  d->sys->names[i], s);
+                    flint_free(s);
+                }
+                else if (!orb_branch_is_dependent(b, i))
                 {
                     char * s = fmpq_get_str(NULL, 10, vals + i);
                     n += snprintf(cert + n, cap - n, " %s=%s",

@@ -692,6 +692,23 @@ expect_status 2 "explore refuses a bad model file" \
 expect_text "zero-denominator.model:3:7:" "explore: file, line and column"
 # the degree-1 ansatz on the paper's fluid model with A, B, C fixed: the
 # whole run (about 30 s; not repeated under the sanitizers)
+# an algebraic point: c1^2 = 5/9, c0^2 = 175/243 have no rational root
+alg_args="--fix A=1,B=5/4,C=17/10 --ansatz gamma3=c0+c1*gamma1 --branch b8218aa7a6b93415 --digits 20"
+alg_free="K13=-1/3,K22=1/2,K33=-1/4,J13=1/7,J33=1/2,h=1"
+expect_status 0 "certify at an algebraic point (c0 = ~-0.85, c1 = ~0.75)" \
+    "$tool" certify $alg_args --set "$alg_free,c0=~-0.85,c1=~0.75" -o "$tmp/alg.json"
+if [ "$(grep -c ": proven$" "$tmp/out")" = 6 ]; then pass "algebraic point: all six statements proven"
+else fail "algebraic point: all six statements proven"; fi
+expect_text "T = [2.2120136181982186212" "algebraic point: the period"
+expect_status 0 "recheck the algebraic certificate" "$tool" recheck "$tmp/alg.json"
+expect_status 0 "the certificate states the root" grep -F '"c1": "the real root of c1^2 - 5/9 nearest 3/4"' "$tmp/alg.json"
+expect_status 2 "certify refuses ~ on a free unknown" \
+    "$tool" certify $alg_args --set "K13=~-0.3,K22=1/2,K33=-1/4,J13=1/7,J33=1/2,h=1,c0=~-0.85,c1=~0.75" -o "$tmp/algbad.json"
+expect_text "K13 is not the unknown of a triangular relation" "the refusal names the unknown"
+expect_status 2 "certify refuses a value halfway between two roots" \
+    "$tool" certify $alg_args --set "$alg_free,c0=~-0.85,c1=~0" -o "$tmp/algbad.json"
+expect_text "has no real root proven nearest the value given" "the refusal says no root is nearest"
+expect_no_file "$tmp/algbad.json" "a refused algebraic point leaves no file"
 case "$tool" in
 *build-san*) ;;
 *)
@@ -705,6 +722,11 @@ expect_text "| 63cb3ef63b138af0 | generic | genuine | 12 | new | motion proven, 
     "explore d1c: the branch with 2D(U + h) odd in gamma2 certified (6 of 6)"
 expect_text "| 7bccf46000cfd9bf | generic | genuine | 7 | new | motion proven, 6 of 6 statements |" \
     "explore d1c: the branch on a conic in (c0, c1) certified at a rational point of it (6 of 6)"
+expect_text "| b8218aa7a6b93415 | generic | genuine | 6 | new | motion proven, 6 of 6 statements |" \
+    "explore d1c: a branch with irrational c0, c1 certified at an algebraic point (6 of 6)"
+if [ "$(grep -c "| genuine | .* | motion proven, " "$tmp/out")" = 8 ]
+then pass "explore d1c: a motion proven on each of the 8 genuine branches"
+else fail "explore d1c: a motion proven on each of the 8 genuine branches"; fi
 if [ "$(grep -c "| genuine |" "$tmp/out")" = 8 ] \
    && [ "$(grep -c "direct route from (1): every equation vanishes on the whole branch" "$tmp/out")" = 18 ]
 then pass "explore d1c: 8 genuine branches, all 18 on the direct route"

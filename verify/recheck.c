@@ -222,7 +222,7 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
                       " list the unknowns of the system");
     for (i = 0; !bad && i < c->nvars; i++)
     {
-        char * q = fmpq_get_str(NULL, 10, c->point + i);
+        char * q = orb_cert_point_str(c, i);
         v = vfy_json_get(pt, c->names[i]);
         if (v == NULL || v->type != VFY_JSON_STRING || strcmp(v->str, q))
         {
@@ -230,7 +230,7 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
                      " inputs)", c->names[i], q);
             bad = problem(path, v ? v->line : pt->line, msg);
         }
-        flint_free(q);
+        free(q);
     }
     if (!bad)
         bad = check_box(vfy_json_get(j, "box"), c, path, j->line);
