@@ -359,6 +359,16 @@ int orb_cert_ball_roots(acb_ptr r, const arb_poly_t P, slong prec);
    it; a 1 is never returned otherwise.  0 means "not shown zero". */
 int orb_cert_alg_zero(orb_cert_alg_struct * a, const fmpq_mpoly_t p,
                       const fmpq_mpoly_ctx_t ctx);
+/* Returns 1 if p (as orb_cert_alg_zero) is shown to vanish at the point
+   although its reduction r is not 0: with T the last triangular relation
+   whose unknown r involves, g = gcd(r, T) of positive degree in it and
+   h = T/g, a ball of h excluding 0 there proves g, so r and p, zero
+   (T = g h vanishes at the point); or with I^e T = Q r + rem (pseudo-
+   division in that unknown), rem reducing to 0 and a ball of Q excluding
+   0 there (r a factor of T over the values before it).  0 means "not
+   shown". */
+int orb_cert_alg_zero_gcd(orb_cert_alg_struct * a, const fmpq_mpoly_t p,
+                          const fmpq_mpoly_ctx_t ctx);
 /* Sets r to that reduction of p (r = 0 proves p = 0 at the point; r is p
    times a nonzero number there otherwise). */
 void orb_cert_alg_reduce(fmpq_mpoly_t r, orb_cert_alg_struct * a,
@@ -408,6 +418,20 @@ int orb_cert_period_integral(arb_t T, orb_cert_period_fn_struct * p,
 const fmpq_mpoly_struct * orb_cert_condition(char * name, size_t len,
                                               slong i, const orb_branch_t b,
                                               const orb_polysys_t S);
+
+/* The integrand of a period with 2D(U + h) odd in gamma2 on a plane
+   (certify_curve_odd.c): x = m + h sin(pi u/2), sqrt(gamma2^2) = sl h
+   cos(pi u/2), H+- = lr (P0 +- sqrt(gamma2^2) P1)/DD. */
+typedef struct
+{
+    arb_t m, h, lr, sl;          /* x = m + h sin, lr, sqrt(lr) */
+    arb_poly_t P0, P1, DD;
+}
+orb_cert_odd_fn_struct;
+/* Sets T = (pi/2) int_{-1}^{1} (H+^(-1/2) + H-^(-1/2)) du (Arb's
+   rigorous Gauss-Legendre at prec); returns the status of
+   acb_calc_integrate. */
+int orb_cert_odd_integral(arb_t T, orb_cert_odd_fn_struct * p, slong prec);
 
 /* Statements, each setting c->st[k] (certify*.c). */
 void orb_cert_stmt_system(orb_cert_t c, const orb_derived_t d,

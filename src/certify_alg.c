@@ -512,3 +512,75 @@ char * orb_cert_point_str(const orb_cert_t c, slong i)
     flint_free(h);
     return s;
 }
+
+/* Returns 1 if the ball of h (in ctx, the unknowns first, free of the
+   other variables) at the point of a excludes 0. */
+static int nonzero_at(const orb_cert_alg_struct * a, const fmpq_mpoly_t h,
+                      const fmpq_mpoly_ctx_t ctx)
+{
+    slong nv = ctx->zctx->minfo->nvars, i;
+    arb_ptr x = _arb_vec_init(nv);
+    arb_t v;
+    int ok;
+    arb_init(v);
+    for (i = 0; i < a->nu && i < nv; i++)
+        arb_set(x + i, a->x + i);
+    orb_cert_mpoly_arb(v, h, x, ctx, a->prec);
+    ok = !arb_contains_zero(v);
+    arb_clear(v);
+    _arb_vec_clear(x, nv);
+    return ok;
+}
+
+int orb_cert_alg_zero_gcd(orb_cert_alg_struct * a, const fmpq_mpoly_t p,
+                          const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_t r, g, h;
+    slong k;
+    int zero = 0;
+    fmpq_mpoly_init(r, ctx);
+    fmpq_mpoly_init(g, ctx);
+    fmpq_mpoly_init(h, ctx);
+    orb_cert_alg_reduce(r, a, p, ctx);
+    /* the last relation whose unknown r involves */
+    for (k = a->ntri - 1; k >= 0; k--)
+        if (fmpq_mpoly_degree_si(r, a->tri_var[k], ctx) > 0)
+            break;
+    if (k >= 0 && fmpq_mpoly_gcd(g, r, a->mtri + k, ctx)
+        && fmpq_mpoly_degree_si(g, a->tri_var[k], ctx) > 0
+        && fmpq_mpoly_divides(h, a->mtri + k, g, ctx))
+    {
+        /* T = g h with h != 0 at the point: g, so r and p, vanish there */
+        zero = nonzero_at(a, h, ctx);
+    }
+    if (!zero && k >= 0)
+    {
+        /* r a factor of T over the values before it: I^e T = Q r + rem
+           with rem 0 at the point (reduced by the earlier relations) and
+           Q(point) != 0 gives r = 0 there, T vanishing */
+        fmpq_mpoly_t rem;
+        fmpq_mpoly_init(rem, ctx);
+        orb_solve_prem_count(rem, a->mtri + k, r, a->tri_var[k], ctx);
+        if (orb_cert_alg_zero(a, rem, ctx))
+        {
+            slong e = orb_solve_prem_count(rem, a->mtri + k, r,
+                                           a->tri_var[k], ctx);
+            fmpq_mpoly_t I;
+            fmpq_mpoly_init(I, ctx);
+            slong xv = a->tri_var[k];
+            ulong dx = (ulong) fmpq_mpoly_degree_si(r, xv, ctx);
+            fmpq_mpoly_get_coeff_vars_ui(I, r, &xv, &dx, 1, ctx);
+            fmpq_mpoly_pow_ui(I, I, (ulong) e, ctx);
+            fmpq_mpoly_mul(g, I, a->mtri + k, ctx);
+            fmpq_mpoly_sub(g, g, rem, ctx);
+            zero = fmpq_mpoly_divides(h, g, r, ctx)
+                   && nonzero_at(a, h, ctx);
+            fmpq_mpoly_clear(I, ctx);
+        }
+        fmpq_mpoly_clear(rem, ctx);
+    }
+    fmpq_mpoly_clear(r, ctx);
+    fmpq_mpoly_clear(g, ctx);
+    fmpq_mpoly_clear(h, ctx);
+    return zero;
+}

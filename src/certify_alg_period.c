@@ -35,11 +35,11 @@ static void put_free(fmpq_mpoly_t r, const fmpq_mpoly_t p,
 }
 
 /* Sets u, *J with p = (u + gamma2 odd)/M^J on the orbit (gamma2^2 =
-   R/M^2), in the unknowns and gamma1; returns 1 if odd reduces to 0
-   modulo the branch at the point. */
-static int parts(fmpq_mpoly_t u, slong * J, const fmpq_mpoly_t p0,
-                 const fmpq_mpoly_t R, const fmpq_mpoly_t M, orb_cert_t c,
-                 const orb_derived_t d)
+   R/M^2), in the unknowns and gamma1, and odd_out to odd unless it is
+   NULL; returns 1 if odd reduces to 0 modulo the branch at the point. */
+static int parts(fmpq_mpoly_t u, fmpq_mpoly_t odd_out, slong * J,
+                 const fmpq_mpoly_t p0, const fmpq_mpoly_t R,
+                 const fmpq_mpoly_t M, orb_cert_t c, const orb_derived_t d)
 {
     const fmpq_mpoly_ctx_struct * ctx = d->full_ctx;
     slong v2 = orb_derived_nunknowns(d) + 1, e, j;
@@ -66,6 +66,8 @@ static int parts(fmpq_mpoly_t u, slong * J, const fmpq_mpoly_t p0,
     }
     even = fmpq_mpoly_is_zero(odd, ctx)
            || orb_cert_alg_zero(c->alg, odd, ctx);
+    if (odd_out != NULL)
+        fmpq_mpoly_swap(odd_out, odd, ctx);
     fmpq_mpoly_clear(p, ctx);
     fmpq_mpoly_clear(cj, ctx);
     fmpq_mpoly_clear(t, ctx);
@@ -121,9 +123,19 @@ static int ball_poly(arb_poly_t P, const fmpq_mpoly_t p, orb_cert_t c,
 
 /* Builds gamma1dot^2 = num/den at the point (the header); returns NULL,
    or what was not shown. */
+/* The pieces of gamma1dot^2 for 2D(U + h) odd in gamma2: gamma2^2 = R,
+   2D(U + h) = (W0 + gamma2 W1)/Wd, rho = L/(kappa rd) (certify_curve_odd.c),
+   in the unknowns and gamma1. */
+typedef struct
+{
+    fmpq_mpoly_t R, W0, W1, Wd, L, rd;
+    int odd_w;              /* only 2D(U + h) is odd in gamma2 */
+}
+odd_parts_struct;
+
 static const char * speed(arb_poly_t num, arb_poly_t den, fmpq_mpoly_t n,
-                          fmpq_mpoly_t m, orb_cert_t c,
-                          const orb_derived_t d, slong prec)
+                          fmpq_mpoly_t m, odd_parts_struct * op,
+                          orb_cert_t c, const orb_derived_t d, slong prec)
 {
     const fmpq_mpoly_ctx_struct * ctx = d->full_ctx;
     const fmpq_mpoly_struct * part[4] = { d->W, d->W_den, d->lambda1,
@@ -133,6 +145,7 @@ static const char * speed(arb_poly_t num, arb_poly_t den, fmpq_mpoly_t n,
     slong x = orb_derived_nunknowns(d), J[4], k;
     fmpq_mpoly_t N, M, R, t, u[4];
     const char * bad = NULL;
+    int odd[4];
     fmpq_mpoly_init(N, ctx);
     fmpq_mpoly_init(M, ctx);
     fmpq_mpoly_init(R, ctx);
@@ -150,9 +163,17 @@ static const char * speed(arb_poly_t num, arb_poly_t den, fmpq_mpoly_t n,
     for (k = 0; k < 4; k++)
     {
         fmpq_mpoly_init(u[k], ctx);
-        if (!parts(u[k], J + k, part[k], R, M, c, d) && bad == NULL)
+        odd[k] = !parts(u[k], k == 0 ? op->W1 : NULL, J + k, part[k], R,
+                        M, c, d);
+        if (odd[k] && bad == NULL)
             bad = what[k];
     }
+    op->odd_w = odd[0] && !odd[1] && !odd[2] && !odd[3];
+    fmpq_mpoly_set(op->R, R, ctx);
+    fmpq_mpoly_set(op->W0, u[0], ctx);
+    fmpq_mpoly_set(op->Wd, u[1], ctx);
+    fmpq_mpoly_set(op->L, u[2], ctx);
+    fmpq_mpoly_set(op->rd, u[3], ctx);
     fmpq_mpoly_mul(n, u[0], R, ctx);
     fmpq_mpoly_mul(n, n, u[3], ctx);
     fmpq_mpoly_scalar_mul_fmpq(n, n, d->rho_scale, ctx);
@@ -328,12 +349,139 @@ static int den_positive(const arb_poly_t den, const fmpq_mpoly_t dsym,
     return ok;
 }
 
+/* Statement 5 when only 2D(U + h) is odd in gamma2 on a plane, at the
+   algebraic point: the motion round the orbit of certify_curve_odd.c,
+   every exact step there made a ball one (the roots a < q < b of R by
+   orb_cert_ball_roots, DD > 0 and Q = P0^2 - R P1^2 > 0 on [a, b] by the
+   roots of their norms, P0(q) > 0 by a ball).  Sets st; proven only with
+   the ball "T" containing the period. */
+static void odd_round(orb_cert_stmt_struct * st, orb_cert_t c,
+                      const orb_derived_t d, odd_parts_struct * op,
+                      slong prec)
+{
+    const fmpq_mpoly_ctx_struct * ctx = d->full_ctx;
+    fmpq_mpoly_t P0, P1, DD, Q, t;
+    arb_poly_t R, b0, b1, bd, bq;
+    orb_cert_odd_fn_struct p;
+    acb_ptr r = _acb_vec_init(2);
+    arb_t q, v, T;
+    const char * why = NULL;
+    int k;
+    fmpq_mpoly_init(P0, ctx); fmpq_mpoly_init(P1, ctx);
+    fmpq_mpoly_init(DD, ctx); fmpq_mpoly_init(Q, ctx);
+    fmpq_mpoly_init(t, ctx);
+    arb_poly_init(R); arb_poly_init(b0); arb_poly_init(b1);
+    arb_poly_init(bd); arb_poly_init(bq);
+    arb_init(q); arb_init(v); arb_init(T);
+    arb_set_fmpq(q, c->curve_q, prec);
+    fmpq_mpoly_mul(P0, op->W0, op->rd, ctx);
+    fmpq_mpoly_scalar_mul_fmpq(P0, P0, d->rho_scale, ctx);
+    fmpq_mpoly_mul(P1, op->W1, op->rd, ctx);
+    fmpq_mpoly_scalar_mul_fmpq(P1, P1, d->rho_scale, ctx);
+    fmpq_mpoly_mul(DD, op->Wd, op->L, ctx);
+    if (ball_poly(R, op->R, c, d, prec) || arb_poly_degree(R) != 2
+        || ball_poly(bd, DD, c, d, prec))
+        why = "gamma2^2 or the denominator of gamma1dot^2 is not shown of"
+              " its degree";
+    if (why == NULL)
+    {
+        arb_poly_evaluate(v, bd, q, prec);
+        if (arb_is_negative(v))
+        {
+            fmpq_mpoly_neg(P0, P0, ctx);
+            fmpq_mpoly_neg(P1, P1, ctx);
+            fmpq_mpoly_neg(DD, DD, ctx);
+            arb_poly_neg(bd, bd);
+        }
+        fmpq_mpoly_mul(Q, P0, P0, ctx);
+        fmpq_mpoly_mul(t, P1, P1, ctx);
+        fmpq_mpoly_mul(t, t, op->R, ctx);
+        fmpq_mpoly_sub(Q, Q, t, ctx);
+        if (ball_poly(b0, P0, c, d, prec) || ball_poly(b1, P1, c, d, prec)
+            || ball_poly(bq, Q, c, d, prec))
+            why = "a leading coefficient of P0, P1 or Q is not shown"
+                  " nonzero";
+    }
+    if (why == NULL && (orb_cert_ball_roots(r, R, prec)
+                        || !acb_is_real(r) || !acb_is_real(r + 1)))
+        why = "the roots of gamma2^2 were not shown real and simple";
+    if (why == NULL && arb_lt(acb_realref(r + 1), acb_realref(r)))
+        acb_swap(r, r + 1);
+    if (why == NULL && !(arb_lt(acb_realref(r), q)
+                         && arb_gt(acb_realref(r + 1), q)))
+        why = "the roots a < gamma1 < b of gamma2^2 were not isolated";
+    if (why == NULL && !den_positive(bd, DD, acb_realref(r),
+                                     acb_realref(r + 1), q, c, d, prec))
+        why = "the denominator of gamma1dot^2 is not shown nonzero on [a,"
+              " b]";
+    if (why == NULL)
+    {
+        arb_poly_evaluate(v, b0, q, prec);
+        if (!arb_is_positive(v)
+            || !den_positive(bq, Q, acb_realref(r), acb_realref(r + 1), q,
+                             c, d, prec))
+            why = "Q = P0^2 - gamma2^2 P1^2 is not shown > 0 on [a, b]: the"
+                  " motion may turn back where gamma1dot^2 vanishes, which"
+                  " is certified at rational points only";
+    }
+    st->status = ORB_CERT_NOTPROVEN;
+    if (why != NULL)
+    {
+        snprintf(st->reason, sizeof(st->reason), "not proven:"
+                 " gamma1dot^2 depends on the sign of gamma2 (the odd part"
+                 " of 2D(U + h) does not reduce to 0 at the algebraic"
+                 " point), and %s", why);
+        goto done;
+    }
+    orb_cert_add_ball(st, "a, the turning point below statement 4's"
+                      " gamma1", acb_realref(r), NULL);
+    orb_cert_add_ball(st, "b, the turning point above statement 4's"
+                      " gamma1", acb_realref(r + 1), NULL);
+    arb_init(p.m); arb_init(p.h); arb_init(p.lr); arb_init(p.sl);
+    arb_poly_init(p.P0); arb_poly_init(p.P1); arb_poly_init(p.DD);
+    arb_add(p.m, acb_realref(r), acb_realref(r + 1), prec);
+    arb_mul_2exp_si(p.m, p.m, -1);
+    arb_sub(p.h, acb_realref(r + 1), acb_realref(r), prec);
+    arb_mul_2exp_si(p.h, p.h, -1);
+    arb_neg(p.lr, R->coeffs + 2);
+    arb_sqrt(p.sl, p.lr, prec);
+    arb_poly_set(p.P0, b0);
+    arb_poly_set(p.P1, b1);
+    arb_poly_set(p.DD, bd);
+    k = orb_cert_odd_integral(T, &p, prec);
+    if (orb_cert_period_verdict(st, T, k, c, prec))
+        snprintf(st->reason, sizeof(st->reason), "proven: at the algebraic"
+                 " point gamma1dot^2 = G+- = gamma2^2 (P0 +- gamma2 P1)/DD,"
+                 " G+ on gamma2 > 0 and G- on gamma2 < 0 (2D(U + h) is odd"
+                 " in gamma2; each coefficient exactly 0 by reduction"
+                 " modulo the branch or an Arb ball); DD > 0 on [a, b], the"
+                 " roots of gamma2^2 around statement 4's gamma1, and Q ="
+                 " P0^2 - gamma2^2 P1^2 has no real root there (the roots"
+                 " of their norms in Q[gamma1]) with P0 > 0 at that gamma1,"
+                 " so the motion runs from a to b with gamma2 > 0 and back"
+                 " with gamma2 < 0; T = int_a^b (G+^(-1/2) + G-^(-1/2))"
+                 " dgamma1 by Arb's rigorous Gauss-Legendre at %ld bits:"
+                 " the period of gamma1(t), to %ld bits", (long) prec,
+                 (long) arb_rel_accuracy_bits(T));
+    arb_clear(p.m); arb_clear(p.h); arb_clear(p.lr); arb_clear(p.sl);
+    arb_poly_clear(p.P0); arb_poly_clear(p.P1); arb_poly_clear(p.DD);
+done:
+    fmpq_mpoly_clear(P0, ctx); fmpq_mpoly_clear(P1, ctx);
+    fmpq_mpoly_clear(DD, ctx); fmpq_mpoly_clear(Q, ctx);
+    fmpq_mpoly_clear(t, ctx);
+    arb_poly_clear(R); arb_poly_clear(b0); arb_poly_clear(b1);
+    arb_poly_clear(bd); arb_poly_clear(bq);
+    arb_clear(q); arb_clear(v); arb_clear(T);
+    _acb_vec_clear(r, 2);
+}
+
 void orb_cert_alg_period(orb_cert_t c, const orb_derived_t d)
 {
     orb_cert_stmt_struct * st = c->st + 4;
     slong prec = c->prec + 32, n, nr = 0, alloc = 0, ia, ib, k;
     arb_poly_t num, den;
     fmpq_mpoly_t nsym, dsym;
+    odd_parts_struct op;
     orb_cert_period_fn_struct p;
     acb_ptr r = NULL;
     slong * mult = NULL;
@@ -352,11 +500,22 @@ void orb_cert_alg_period(orb_cert_t c, const orb_derived_t d)
     arb_poly_init(den);
     fmpq_mpoly_init(nsym, d->full_ctx);
     fmpq_mpoly_init(dsym, d->full_ctx);
+    fmpq_mpoly_init(op.R, d->full_ctx);
+    fmpq_mpoly_init(op.W0, d->full_ctx);
+    fmpq_mpoly_init(op.W1, d->full_ctx);
+    fmpq_mpoly_init(op.Wd, d->full_ctx);
+    fmpq_mpoly_init(op.L, d->full_ctx);
+    fmpq_mpoly_init(op.rd, d->full_ctx);
     arb_init(q);
     arb_init(v);
     arb_init(T);
     arb_set_fmpq(q, c->curve_q, prec);
-    bad = speed(num, den, nsym, dsym, c, d, prec);
+    bad = speed(num, den, nsym, dsym, &op, c, d, prec);
+    if (bad != NULL && op.odd_w && !orb_derived_rational(d))
+    {
+        odd_round(st, c, d, &op, prec);
+        goto done;
+    }
     if (bad != NULL)
     {
         snprintf(st->reason, sizeof(st->reason), "not proven: %s is not"
@@ -482,6 +641,12 @@ done:
     arb_poly_clear(den);
     fmpq_mpoly_clear(nsym, d->full_ctx);
     fmpq_mpoly_clear(dsym, d->full_ctx);
+    fmpq_mpoly_clear(op.R, d->full_ctx);
+    fmpq_mpoly_clear(op.W0, d->full_ctx);
+    fmpq_mpoly_clear(op.W1, d->full_ctx);
+    fmpq_mpoly_clear(op.Wd, d->full_ctx);
+    fmpq_mpoly_clear(op.L, d->full_ctx);
+    fmpq_mpoly_clear(op.rd, d->full_ctx);
     arb_clear(q);
     arb_clear(v);
     arb_clear(T);

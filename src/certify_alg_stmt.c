@@ -188,7 +188,8 @@ void orb_cert_alg_nonzero(orb_cert_t c, const orb_derived_t d,
         int r = 0;
         add_value(st, name, p, S->ctx, c, 0, v);
         if (arb_contains_zero(v))
-            r = orb_cert_alg_zero(c->alg, p, S->ctx) ? 1 : 2;
+            r = orb_cert_alg_zero(c->alg, p, S->ctx)
+                || orb_cert_alg_zero_gcd(c->alg, p, S->ctx) ? 1 : 2;
         n++;
         if ((r == 1 && worst != 1) || (r == 2 && worst == 0))
         {
@@ -201,8 +202,12 @@ void orb_cert_alg_nonzero(orb_cert_t c, const orb_derived_t d,
                  ? ORB_CERT_NOTPROVEN : ORB_CERT_PROVEN;
     if (worst == 1)
         snprintf(st->reason, sizeof(st->reason), "disproven: the %s"
-                 " vanishes at the algebraic point (exact reduction modulo"
-                 " the branch): the point is degenerate", first);
+                 " vanishes at the algebraic point (exact: its reduction r"
+                 " modulo the branch is 0, or r and the last triangular"
+                 " relation T it involves share a factor whose cofactor in"
+                 " T is nonzero there, or r divides T over the values"
+                 " before it with a quotient nonzero there): the point is"
+                 " degenerate", first);
     else if (worst == 2)
         snprintf(st->reason, sizeof(st->reason), "not proven: the ball of"
                  " %s contains 0 at %ld bits, and it does not reduce to 0"

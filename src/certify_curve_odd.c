@@ -30,12 +30,7 @@
 #include <arb_fmpz_poly.h>
 #include "certify.h"
 
-typedef struct
-{
-    arb_t m, h, lr, sl;          /* x = m + h sin, lr, sqrt(lr) */
-    arb_poly_t P0, P1, DD;
-}
-odd_fn_struct;
+typedef orb_cert_odd_fn_struct odd_fn_struct;
 
 /* out = H+^(-1/2) + H-^(-1/2) at u (analytic where the principal square
    roots are). */
@@ -72,6 +67,27 @@ static int odd_fn(acb_ptr out, const acb_t u, void * param, slong order,
     return 0;
 }
 
+int orb_cert_odd_integral(arb_t T, orb_cert_odd_fn_struct * p, slong prec)
+{
+    acb_t s, lo, hi;
+    mag_t tol;
+    int r;
+    acb_init(s); acb_init(lo); acb_init(hi);
+    mag_init(tol);
+    acb_set_si(lo, -1);
+    acb_one(hi);
+    mag_set_ui_2exp_si(tol, 1, -prec);
+    r = acb_calc_integrate(s, odd_fn, p, lo, hi, prec, tol, NULL, prec);
+    arb_const_pi(T, prec);
+    arb_mul_2exp_si(T, T, -1);
+    arb_mul(T, T, acb_realref(s), prec);
+    if (!arb_contains_zero(acb_imagref(s)))
+        arb_indeterminate(T);   /* a real integrand has a real integral */
+    acb_clear(s); acb_clear(lo); acb_clear(hi);
+    mag_clear(tol);
+    return r;
+}
+
 /* Sets a < q < b to the real roots of the quadratic R (balls); returns 1
    if both are isolated on either side of q. */
 static int gamma2_roots(arb_t a, arb_t b, const fmpq_poly_t R,
@@ -106,8 +122,6 @@ int orb_cert_curve_period_odd(orb_cert_stmt_struct * st, orb_cert_t c,
     fmpq_t v;
     odd_fn_struct p;
     arb_t a, b, T;
-    acb_t s, lo, hi;
-    mag_t tol;
     const char * why = NULL;
     int r, handled = 1;
 
@@ -184,17 +198,7 @@ int orb_cert_curve_period_odd(orb_cert_stmt_struct * st, orb_cert_t c,
     arb_poly_set_fmpq_poly(p.P0, W0, prec);
     arb_poly_set_fmpq_poly(p.P1, W1, prec);
     arb_poly_set_fmpq_poly(p.DD, Wd, prec);
-    acb_init(s); acb_init(lo); acb_init(hi);
-    mag_init(tol);
-    acb_set_si(lo, -1);
-    acb_one(hi);
-    mag_set_ui_2exp_si(tol, 1, -prec);
-    r = acb_calc_integrate(s, odd_fn, &p, lo, hi, prec, tol, NULL, prec);
-    arb_const_pi(T, prec);
-    arb_mul_2exp_si(T, T, -1);
-    arb_mul(T, T, acb_realref(s), prec);
-    if (!arb_contains_zero(acb_imagref(s)))
-        arb_indeterminate(T);
+    r = orb_cert_odd_integral(T, &p, prec);
     if (orb_cert_period_verdict(st, T, r, c, prec))
         snprintf(st->reason, sizeof(st->reason), "proven: on the orbit"
                  " gamma1dot^2 = G+- = gamma2^2 (P0 +- gamma2 P1)/DD, G+ on"
@@ -212,8 +216,6 @@ int orb_cert_curve_period_odd(orb_cert_stmt_struct * st, orb_cert_t c,
                  (long) arb_rel_accuracy_bits(T));
     arb_clear(p.m); arb_clear(p.h); arb_clear(p.lr); arb_clear(p.sl);
     arb_poly_clear(p.P0); arb_poly_clear(p.P1); arb_poly_clear(p.DD);
-    acb_clear(s); acb_clear(lo); acb_clear(hi);
-    mag_clear(tol);
 done:
     fmpq_poly_clear(R); fmpq_poly_clear(M); fmpq_poly_clear(W0);
     fmpq_poly_clear(W1); fmpq_poly_clear(Wd); fmpq_poly_clear(L);

@@ -108,9 +108,14 @@ int orb_emit_load(orb_timesol_t ts, orb_emit_info_t info, const char * path,
     }
     vals = _fmpq_vec_init(d->sys->nvars + 1);
     given = calloc(d->sys->nvars + 1, sizeof(int));
-    if (orb_branch_values(vals, given, c->in.set, d->sys, b, "emit")
+    if (orb_cert_values(c, vals, given, c->in.set, d->sys, b, "emit")
         || orb_cert_point(c, b, d, vals, "emit"))
         bad = 2;
+    else if (c->alg != NULL)
+        bad = problem(path, j.line, "refused: the certificate is at an"
+                      " algebraic point (values ~VALUE); emit writes the"
+                      " closed form at rational points only, its forms being"
+                      " built from the exact gamma1dot^2", 1);
     if (!bad)
     {
         orb_certify(c, m, d, b);

@@ -702,6 +702,10 @@ else fail "algebraic point: all six statements proven"; fi
 expect_text "T = [2.2120136181982186212" "algebraic point: the period"
 expect_status 0 "recheck the algebraic certificate" "$tool" recheck "$tmp/alg.json"
 expect_status 0 "the certificate states the root" grep -F '"c1": "the real root of c1^2 - 5/9 nearest 3/4"' "$tmp/alg.json"
+expect_status 1 "emit refuses a certificate at an algebraic point" \
+    "$tool" emit "$tmp/alg.json" -o "$tmp/alg_sol.c"
+expect_text "refused: the certificate is at an algebraic point" "the emit refusal says why"
+expect_no_file "$tmp/alg_sol.c" "a refused emit leaves no file"
 expect_status 2 "certify refuses ~ on a free unknown" \
     "$tool" certify $alg_args --set "K13=~-0.3,K22=1/2,K33=-1/4,J13=1/7,J33=1/2,h=1,c0=~-0.85,c1=~0.75" -o "$tmp/algbad.json"
 expect_text "K13 is not the unknown of a triangular relation" "the refusal names the unknown"
@@ -712,6 +716,11 @@ expect_no_file "$tmp/algbad.json" "a refused algebraic point leaves no file"
 case "$tool" in
 *build-san*) ;;
 *)
+expect_status 1 "certify: a degenerate algebraic point of 5f8fd444027ac3a6" \
+    "$tool" certify --fix A=1,B=5/4,C=17/10 --ansatz gamma3=c0+c1*gamma1 --branch 5f8fd444027ac3a6 --digits 20 \
+    --set "s3=3/8,K22=3/8,K33=-7/8,J11=5/16,J33=-1/8,c0=~-0.4385196980129,c1=~-0.4458190662284" -o "$tmp/algdeg.json"
+expect_text "vanishes at the algebraic point (exact" "the condition dividing the quartic in c0 over Q(c1) vanishes there (statement 3 disproven)"
+expect_no_file "$tmp/algdeg.json" "a degenerate algebraic point leaves no file"
 expect_status 0 "explore: the degree-1 fluid ansatz, A = 1, B = 5/4, C = 17/10" \
     "$tool" explore --ansatz 'gamma3 = c0 + c1*gamma1' --set A=1,B=5/4,C=17/10 \
     -o "$tmp/d1c.md"
@@ -724,6 +733,8 @@ expect_text "| 7bccf46000cfd9bf | generic | genuine | 7 | new | motion proven, 6
     "explore d1c: the branch on a conic in (c0, c1) certified at a rational point of it (6 of 6)"
 expect_text "| b8218aa7a6b93415 | generic | genuine | 6 | new | motion proven, 6 of 6 statements |" \
     "explore d1c: a branch with irrational c0, c1 certified at an algebraic point (6 of 6)"
+expect_text "| d330383480936b04 | generic | genuine | 8 | new | motion proven, 6 of 6 statements |" \
+    "explore d1c: c1^2 = 50/153 with 2D(U + h) odd in gamma2, at an algebraic point (6 of 6)"
 if [ "$(grep -c "| genuine | .* | motion proven, " "$tmp/out")" = 8 ]
 then pass "explore d1c: a motion proven on each of the 8 genuine branches"
 else fail "explore d1c: a motion proven on each of the 8 genuine branches"; fi

@@ -15,10 +15,14 @@
     - The branch 7bccf46000cfd9bf (c0^2 c1^2 - 289/180 c0^2 + 49/36 c1^2 =
       0), which has the rational point c1 = 17/30, c0 = 7/12: certified
       there exactly and as the algebraic point c0 = ~0.58, the statuses
-      equal and the periods' balls overlapping.
-    - The branch d330383480936b04 (c1^2 = 50/153) with K23 = 0, which its
-      condition K23 != 0 forbids: statement 3 disproven by the exact
-      reduction.
+      equal and the periods' balls overlapping; there the relation in c0
+      splits, and c0 - 7/12 is shown 0 by its common factor with it
+      (orb_cert_alg_zero_gcd), c0 + 7/12 and c0 - 1/2 are not.
+    - The branch d330383480936b04 (c1^2 = 50/153), where K23 != 0 makes
+      2D(U + h) odd in gamma2: at K23 = 1/7 all six statements proven, T
+      (both halves of the orbit, G+ and G-) against the return time in
+      (1); with K23 = 0, which its condition K23 != 0 forbids, statement 3
+      disproven by the exact reduction.
     - Refusals: ~VALUE for a free unknown, a value halfway between two
       roots (no root proven nearest), ~VALUE on a branch without
       triangular relations.
@@ -251,6 +255,26 @@ int main(void)
         flint_free(s2);
     }
     TEST_ASSERT(arb_overlaps(T1, T2), "the two periods differ");
+    {
+        /* at c1 = 17/30 the relation in c0 splits: c0 - 7/12 does not
+           reduce to 0 but shares its factor, whose cofactor c0 + 7/12 is
+           nonzero at c0 = 7/12; c0 + 7/12 shares one too, yet its
+           cofactor vanishes there, and c0 - 1/2 shares none */
+        const char * q[3] = { "c0 - 7/12", "c0 + 7/12", "c0 - 1/2" };
+        fmpq_mpoly_t p;
+        int k;
+        fmpq_mpoly_init(p, f.d->sys->ctx);
+        for (k = 0; k < 3; k++)
+        {
+            fmpq_mpoly_set_str_pretty(p, q[k], (const char **)
+                                      f.d->sys->names, f.d->sys->ctx);
+            TEST_ASSERT(!orb_cert_alg_zero(c->alg, p, f.d->sys->ctx),
+                        "%s reduces to 0", q[k]);
+            TEST_ASSERT(orb_cert_alg_zero_gcd(c->alg, p, f.d->sys->ctx)
+                        == (k == 0), "%s: the gcd test", q[k]);
+        }
+        fmpq_mpoly_clear(p, f.d->sys->ctx);
+    }
     orb_cert_clear(c);
     orb_cert_clear(e);
     {
@@ -284,6 +308,17 @@ int main(void)
     release(&f);
 
     find(&f, "d330383480936b04");
+    TEST_ASSERT(certify(c, &f, "k3=1/3,K11=1/5,K23=1/7,K33=1/4,J13=1/3,"
+                        "J33=-1/2,f=1/2,h=2,c1=~0.57") == 0, "d330");
+    all_proven(c, "c1^2 = 50/153, K23 = 1/7");
+    T1 = orb_cert_find_ball(c, 4, "T");
+    T = arf_get_d(arb_midref(T1), ARF_RND_NEAR);
+    t = return_time(c, &f, T);
+    printf("t-certify-alg: c1^2 = 50/153, 2D(U + h) odd in gamma2: T ="
+           " %.16f, return time of gamma1 in (1) %.16f, difference %.1e\n",
+           T, t, fabs(t - T));
+    TEST_ASSERT(fabs(t - T) <= 1e-9, "the period disagrees with (1)");
+    orb_cert_clear(c);
     TEST_ASSERT(certify(c, &f, "k3=1/3,K11=1/5,K23=0,K33=1/4,J13=1/3,"
                         "J33=-1/2,f=1/2,h=2,c1=~0.57") == 0, "d330");
     printf("t-certify-alg: K23 = 0 on the branch with K23 != 0: statement"
