@@ -97,9 +97,18 @@ static void set_open(orb_xbranch_struct * xb, const orb_branch_t b)
 
 /* Returns 1 if the certificate c is better than the one xb holds: a
    motion where xb has none, or more statements proven with a motion. */
+/* Returns 1 if c proves a motion at a point of the branch: statement 4
+   proven, and statement 3 not disproven (a point where a nonzero
+   condition vanishes lies off the branch, on a part it excludes). */
+static int cert_moves(const orb_cert_t c)
+{
+    return c->st[3].status == ORB_CERT_PROVEN
+           && c->st[2].status != ORB_CERT_DISPROVEN;
+}
+
 static int better(const orb_cert_t c, const orb_xbranch_struct * xb)
 {
-    int k, n = 0, motion = c->st[3].status == ORB_CERT_PROVEN;
+    int k, n = 0, motion = cert_moves(c);
     for (k = 0; k < ORB_CERT_NSTMT; k++)
         n += c->st[k].status == ORB_CERT_PROVEN;
     if (xb->cert[0] == '\0')
@@ -213,7 +222,7 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
         if (orb_cert_point(c, b, d, vals, "explore") == 0
             && (orb_certify(c, m, d, b), better(c, xb)))
         {
-            xb->cert_motion = c->st[3].status == ORB_CERT_PROVEN;
+            xb->cert_motion = cert_moves(c);
             xb->cert_proven = 0;
             for (k = 0; k < ORB_CERT_NSTMT; k++)
                 xb->cert_proven += c->st[k].status == ORB_CERT_PROVEN;

@@ -692,6 +692,14 @@ expect_status 2 "explore refuses a bad model file" \
 expect_text "zero-denominator.model:3:7:" "explore: file, line and column"
 # the degree-1 ansatz on the paper's fluid model with A, B, C fixed: the
 # whole run (about 30 s; not repeated under the sanitizers)
+expect_status 0 "explore: degree-1 ansatz on the heavy gyrostat, A = 1, B = 5/4, C = 17/10" \
+    "$tool" explore --model data/models/heavy-gyrostat.model --ansatz 'gamma3 = c0 + c1*gamma1' \
+    --set A=1,B=5/4,C=17/10 -o "$tmp/hg1.md"
+cp "$tmp/hg1.md" "$tmp/out"
+expect_text "| 2d59c8d1fa68538b | generic | genuine | 2 | new | motion proven, 6 of 6 statements |" \
+    "explore heavy d1: c0 of a quartic, c1 over Q(c0), certified at an algebraic point"
+expect_text "| 0e5002a83fb80479 | generic | genuine | 1 | new | motion proven, 6 of 6 statements |" \
+    "explore heavy d1: c1^2 = 50/153 certified at an algebraic point"
 # an algebraic point: c1^2 = 5/9, c0^2 = 175/243 have no rational root
 alg_args="--fix A=1,B=5/4,C=17/10 --ansatz gamma3=c0+c1*gamma1 --branch b8218aa7a6b93415 --digits 20"
 alg_free="K13=-1/3,K22=1/2,K33=-1/4,J13=1/7,J33=1/2,h=1"
@@ -735,9 +743,12 @@ expect_text "| b8218aa7a6b93415 | generic | genuine | 6 | new | motion proven, 6
     "explore d1c: a branch with irrational c0, c1 certified at an algebraic point (6 of 6)"
 expect_text "| d330383480936b04 | generic | genuine | 8 | new | motion proven, 6 of 6 statements |" \
     "explore d1c: c1^2 = 50/153 with 2D(U + h) odd in gamma2, at an algebraic point (6 of 6)"
-if [ "$(grep -c "| genuine | .* | motion proven, " "$tmp/out")" = 8 ]
-then pass "explore d1c: a motion proven on each of the 8 genuine branches"
-else fail "explore d1c: a motion proven on each of the 8 genuine branches"; fi
+if [ "$(grep -c "| genuine | .* | motion proven, 6 of 6 statements |" "$tmp/out")" = 7 ]
+then pass "explore d1c: all six statements proven on 7 of the 8 genuine branches"
+else fail "explore d1c: all six statements proven on 7 of the 8 genuine branches"; fi
+expect_text "| 5f8fd444027ac3a6 | generic | genuine | 5 | new | no motion proven |" \
+    "explore d1c: 5f8fd444027ac3a6, only degenerate points found, has no motion proven"
+expect_text "3 disproven; 4 proven" "explore d1c: its point lies where a condition of it vanishes (statement 3 disproven)"
 if [ "$(grep -c "| genuine |" "$tmp/out")" = 8 ] \
    && [ "$(grep -c "direct route from (1): every equation vanishes on the whole branch" "$tmp/out")" = 18 ]
 then pass "explore d1c: 8 genuine branches, all 18 on the direct route"

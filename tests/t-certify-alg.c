@@ -23,6 +23,11 @@
       (both halves of the orbit, G+ and G-) against the return time in
       (1); with K23 = 0, which its condition K23 != 0 forbids, statement 3
       disproven by the exact reduction.
+    - The heavy gyrostat with the same A, B, C, branch 2d59c8d1fa68538b
+      (c0 a root of c0^4 - 2540/63 c0^2 + 625/81, c1 of a quadratic over
+      Q(c0)): all six proven at s1 = 1/3, T against the return time in
+      (1), and equal to the T of the mirror image s1 = -1/3, c1 -> -c1
+      (gamma1 -> -gamma1).
     - Refusals: ~VALUE for a free unknown, a value halfway between two
       roots (no root proven nearest), ~VALUE on a branch without
       triangular relations.
@@ -50,9 +55,11 @@ typedef struct
 }
 found_struct;
 
+static const char * model = NULL;
+
 static void find(found_struct * f, const char * id)
 {
-    TEST_ASSERT(orb_branch_find(f->m, f->d, f->res, &f->b, NULL, fix,
+    TEST_ASSERT(orb_branch_find(f->m, f->d, f->res, &f->b, model, fix,
                                 ansatz, id, "t") == 0, "branch %s", id);
 }
 
@@ -69,6 +76,7 @@ static int certify(orb_cert_t c, found_struct * f, const char * set)
 {
     orb_cert_init(c);
     c->in.branch = f->b->id;
+    c->in.model = model;
     c->in.fix = fix;
     c->in.ansatz = ansatz;
     c->in.set = set;
@@ -327,6 +335,30 @@ int main(void)
                 && strstr(c->st[2].reason, "K23") != NULL, "statement 3:"
                 " %s", c->st[2].reason);
     orb_cert_clear(c);
+    release(&f);
+
+    /* the heavy gyrostat: c0 a root of a quartic, c1 of a quadratic over
+       Q(c0); the mirror gamma1 -> -gamma1 takes (s1, c1) to (-s1, -c1) */
+    model = "data/models/heavy-gyrostat.model";
+    find(&f, "2d59c8d1fa68538b");
+    TEST_ASSERT(certify(c, &f, "s1=1/3,k3=1/2,c0=~0.4385,c1=~0.4458") == 0,
+                "2d59");
+    all_proven(c, "heavy gyrostat, s1 = 1/3");
+    TEST_ASSERT(certify(e, &f, "s1=-1/3,k3=1/2,c0=~0.4385,c1=~-0.4458")
+                == 0, "2d59 mirrored");
+    all_proven(e, "heavy gyrostat, s1 = -1/3");
+    T1 = orb_cert_find_ball(c, 4, "T");
+    T2 = orb_cert_find_ball(e, 4, "T");
+    T = arf_get_d(arb_midref(T1), ARF_RND_NEAR);
+    t = return_time(c, &f, T);
+    printf("t-certify-alg: heavy gyrostat, c0^4 - 2540/63 c0^2 + 625/81 ="
+           " 0 and c1 over Q(c0): T = %.16f, its mirror image's T overlaps:"
+           " %d, return time in (1) %.16f, difference %.1e, %.1f ms\n", T,
+           arb_overlaps(T1, T2), t, fabs(t - T), c->ms);
+    TEST_ASSERT(arb_overlaps(T1, T2), "the mirror image has another period");
+    TEST_ASSERT(fabs(t - T) <= 1e-9, "the period disagrees with (1)");
+    orb_cert_clear(c);
+    orb_cert_clear(e);
     release(&f);
     printf("t-certify-alg: all checks pass\n");
     return 0;
