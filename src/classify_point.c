@@ -6,7 +6,10 @@
     in, is solved for its main unknown: a rational root when it has one
     (the point is then exact), else a real root enclosed by Arb and rounded
     to a rational.  Such a point is near the branch, not on it: it serves
-    the numerical confirmation of a motion only, and says so.
+    the numerical confirmation of a motion only, and says so.  For a
+    certificate (orb_branch_point_exact) only rational roots are taken,
+    and where a relation has none at the values drawn, small-height values
+    of one of its free unknowns are searched for one that gives it one.
 */
 #include <stdlib.h>
 #include <flint/fmpz_poly.h>
