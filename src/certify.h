@@ -350,6 +350,10 @@ void orb_cert_alg_alloc(orb_cert_t c, const orb_polysys_t S);
    image meets no other) with imaginary part exactly 0 and the others
    with one excluding 0; 1 otherwise. */
 int orb_cert_ball_roots(acb_ptr r, const arb_poly_t P, slong prec);
+/* Sets r to p (in ctx, whose first unknowns are the system's) with the
+   exact values of the point's rational unknowns put in. */
+void orb_cert_alg_put_free(fmpq_mpoly_t r, const orb_cert_alg_struct * a,
+                           const fmpq_mpoly_t p, const fmpq_mpoly_ctx_t ctx);
 /* Returns 1 if p (in ctx, whose first unknowns are the system's; other
    variables such as gamma1 are kept as they are) vanishes at the point
    of a exactly: the free values put in, the relations x = N/D
@@ -359,8 +363,9 @@ int orb_cert_ball_roots(acb_ptr r, const arb_poly_t P, slong prec);
    it; a 1 is never returned otherwise.  0 means "not shown zero". */
 int orb_cert_alg_zero(orb_cert_alg_struct * a, const fmpq_mpoly_t p,
                       const fmpq_mpoly_ctx_t ctx);
-/* Returns 1 if p (as orb_cert_alg_zero) is shown to vanish at the point
-   although its reduction r is not 0: with T the last triangular relation
+/* Returns 1 if p (as orb_cert_alg_zero) is shown to vanish at the point:
+   its reduction r is 0 (orb_cert_alg_zero), or with T the last triangular
+   relation
    whose unknown r involves, g = gcd(r, T) of positive degree in it and
    h = T/g, a ball of h excluding 0 there proves g, so r and p, zero
    (T = g h vanishes at the point); or with I^e T = Q r + rem (pseudo-
@@ -419,19 +424,16 @@ const fmpq_mpoly_struct * orb_cert_condition(char * name, size_t len,
                                               slong i, const orb_branch_t b,
                                               const orb_polysys_t S);
 
-/* The integrand of a period with 2D(U + h) odd in gamma2 on a plane
-   (certify_curve_odd.c): x = m + h sin(pi u/2), sqrt(gamma2^2) = sl h
-   cos(pi u/2), H+- = lr (P0 +- sqrt(gamma2^2) P1)/DD. */
-typedef struct
-{
-    arb_t m, h, lr, sl;          /* x = m + h sin, lr, sqrt(lr) */
-    arb_poly_t P0, P1, DD;
-}
-orb_cert_odd_fn_struct;
-/* Sets T = (pi/2) int_{-1}^{1} (H+^(-1/2) + H-^(-1/2)) du (Arb's
-   rigorous Gauss-Legendre at prec); returns the status of
+/* Sets T = int_a^b (G+^(-1/2) + G-^(-1/2)) dgamma1 for 2D(U + h) odd in
+   gamma2 on a plane (certify_curve_odd.c): gamma2^2 = lr (x - a)(b - x),
+   G+- = gamma2^2 (P0 +- gamma2 P1)/DD, as (pi/2) int_{-1}^{1} (H+^(-1/2)
+   + H-^(-1/2)) du, x = (a + b)/2 + (b - a)/2 sin(pi u/2), by Arb's
+   rigorous Gauss-Legendre at prec; returns the status of
    acb_calc_integrate. */
-int orb_cert_odd_integral(arb_t T, orb_cert_odd_fn_struct * p, slong prec);
+int orb_cert_odd_integral(arb_t T, const arb_t a, const arb_t b,
+                          const arb_t lr, const arb_poly_t P0,
+                          const arb_poly_t P1, const arb_poly_t DD,
+                          slong prec);
 
 /* Statements, each setting c->st[k] (certify*.c). */
 void orb_cert_stmt_system(orb_cert_t c, const orb_derived_t d,

@@ -187,15 +187,14 @@ static int nearest_real_root(arb_t y, const arb_poly_t P, const fmpq_t h,
     return res;
 }
 
-/* p (in a->ctx) with the free values of c put in. */
-static void put_free(fmpq_mpoly_t r, const fmpq_mpoly_t p,
-                     const orb_cert_alg_struct * a, const fmpq * point)
+void orb_cert_alg_put_free(fmpq_mpoly_t r, const orb_cert_alg_struct * a,
+                           const fmpq_mpoly_t p, const fmpq_mpoly_ctx_t ctx)
 {
     slong i;
-    fmpq_mpoly_set(r, p, a->ctx);
+    fmpq_mpoly_set(r, p, ctx);
     for (i = 0; i < a->nu; i++)
-        if (a->kind[i] == 0 && fmpq_mpoly_degree_si(r, i, a->ctx) > 0)
-            fmpq_mpoly_evaluate_one_fmpq(r, r, i, point + i, a->ctx);
+        if (a->kind[i] == 0 && fmpq_mpoly_degree_si(r, i, ctx) > 0)
+            fmpq_mpoly_evaluate_one_fmpq(r, r, i, a->hint + i, ctx);
 }
 
 /* Solves the triangular relations given (the free values put in) one by
@@ -334,8 +333,10 @@ int orb_cert_alg_point(orb_cert_t c, const orb_branch_t b,
         a->rel_var[k] = b->rel_var[k];
         fmpq_mpoly_init(a->rel_num + k, S->ctx);
         fmpq_mpoly_init(a->rel_den + k, S->ctx);
-        put_free(a->rel_num + k, b->rel_num->p + k, a, c->point);
-        put_free(a->rel_den + k, b->rel_den->p + k, a, c->point);
+        orb_cert_alg_put_free(a->rel_num + k, a, b->rel_num->p + k,
+                              S->ctx);
+        orb_cert_alg_put_free(a->rel_den + k, a, b->rel_den->p + k,
+                              S->ctx);
     }
     /* a dependent whose relation the free values make a number is
        rational: exact, like a free value (its relation is then not
@@ -368,7 +369,7 @@ int orb_cert_alg_point(orb_cert_t c, const orb_branch_t b,
     {
         fmpq_mpoly_init(a->tri + k, S->ctx);
         fmpq_mpoly_init(tmp + k, S->ctx);
-        put_free(tmp + k, b->tri->p + k, a, c->point);
+        orb_cert_alg_put_free(tmp + k, a, b->tri->p + k, S->ctx);
     }
     k = solve_chain(c, b, tmp, S, job);
     for (i = 0; i < a->ntri; i++)
@@ -447,12 +448,9 @@ static void map_to(orb_cert_alg_struct * a, const fmpq_mpoly_ctx_struct * ctx)
 void orb_cert_alg_reduce(fmpq_mpoly_t r, orb_cert_alg_struct * a,
                          const fmpq_mpoly_t p, const fmpq_mpoly_ctx_t ctx)
 {
-    slong i, k;
+    slong k;
     map_to(a, ctx);
-    fmpq_mpoly_set(r, p, ctx);
-    for (i = 0; i < a->nu; i++)
-        if (a->kind[i] == 0 && fmpq_mpoly_degree_si(r, i, ctx) > 0)
-            fmpq_mpoly_evaluate_one_fmpq(r, r, i, a->hint + i, ctx);
+    orb_cert_alg_put_free(r, a, p, ctx);
     for (k = 0; k < a->nrel; k++)
         if (fmpq_mpoly_degree_si(r, a->rel_var[k], ctx) > 0)
             orb_solve_subst(r, r, a->rel_var[k], a->mnum + k, a->mden + k,
@@ -542,11 +540,12 @@ int orb_cert_alg_zero_gcd(orb_cert_alg_struct * a, const fmpq_mpoly_t p,
     fmpq_mpoly_init(g, ctx);
     fmpq_mpoly_init(h, ctx);
     orb_cert_alg_reduce(r, a, p, ctx);
+    zero = fmpq_mpoly_is_zero(r, ctx);
     /* the last relation whose unknown r involves */
     for (k = a->ntri - 1; k >= 0; k--)
         if (fmpq_mpoly_degree_si(r, a->tri_var[k], ctx) > 0)
             break;
-    if (k >= 0 && fmpq_mpoly_gcd(g, r, a->mtri + k, ctx)
+    if (!zero && k >= 0 && fmpq_mpoly_gcd(g, r, a->mtri + k, ctx)
         && fmpq_mpoly_degree_si(g, a->tri_var[k], ctx) > 0
         && fmpq_mpoly_divides(h, a->mtri + k, g, ctx))
     {
@@ -559,16 +558,14 @@ int orb_cert_alg_zero_gcd(orb_cert_alg_struct * a, const fmpq_mpoly_t p,
            with rem 0 at the point (reduced by the earlier relations) and
            Q(point) != 0 gives r = 0 there, T vanishing */
         fmpq_mpoly_t rem;
+        slong xv = a->tri_var[k], e;
         fmpq_mpoly_init(rem, ctx);
-        orb_solve_prem_count(rem, a->mtri + k, r, a->tri_var[k], ctx);
+        e = orb_solve_prem_count(rem, a->mtri + k, r, xv, ctx);
         if (orb_cert_alg_zero(a, rem, ctx))
         {
-            slong e = orb_solve_prem_count(rem, a->mtri + k, r,
-                                           a->tri_var[k], ctx);
+            ulong dx = (ulong) fmpq_mpoly_degree_si(r, xv, ctx);
             fmpq_mpoly_t I;
             fmpq_mpoly_init(I, ctx);
-            slong xv = a->tri_var[k];
-            ulong dx = (ulong) fmpq_mpoly_degree_si(r, xv, ctx);
             fmpq_mpoly_get_coeff_vars_ui(I, r, &xv, &dx, 1, ctx);
             fmpq_mpoly_pow_ui(I, I, (ulong) e, ctx);
             fmpq_mpoly_mul(g, I, a->mtri + k, ctx);

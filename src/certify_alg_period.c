@@ -23,17 +23,6 @@
 #include <flint/fmpz_poly_factor.h>
 #include "certify.h"
 
-/* p (in d->full_ctx) with the free values of the point put in. */
-static void put_free(fmpq_mpoly_t r, const fmpq_mpoly_t p,
-                     const orb_cert_alg_struct * a, const orb_derived_t d)
-{
-    slong i;
-    fmpq_mpoly_set(r, p, d->full_ctx);
-    for (i = 0; i < a->nu; i++)
-        if (a->kind[i] == 0 && fmpq_mpoly_degree_si(r, i, d->full_ctx) > 0)
-            fmpq_mpoly_evaluate_one_fmpq(r, r, i, a->hint + i, d->full_ctx);
-}
-
 /* Sets u, *J with p = (u + gamma2 odd)/M^J on the orbit (gamma2^2 =
    R/M^2), in the unknowns and gamma1, and odd_out to odd unless it is
    NULL; returns 1 if odd reduces to 0 modulo the branch at the point. */
@@ -50,7 +39,7 @@ static int parts(fmpq_mpoly_t u, fmpq_mpoly_t odd_out, slong * J,
     fmpq_mpoly_init(cj, ctx);
     fmpq_mpoly_init(t, ctx);
     fmpq_mpoly_init(odd, ctx);
-    put_free(p, p0, c->alg, d);
+    orb_cert_alg_put_free(p, c->alg, p0, ctx);
     e = fmpq_mpoly_degree_si(p, v2, ctx);
     *J = e < 0 ? 0 : 2 * (e / 2);
     fmpq_mpoly_zero(u, ctx);
@@ -150,8 +139,8 @@ static const char * speed(arb_poly_t num, arb_poly_t den, fmpq_mpoly_t n,
     fmpq_mpoly_init(M, ctx);
     fmpq_mpoly_init(R, ctx);
     fmpq_mpoly_init(t, ctx);
-    put_free(N, d->g, c->alg, d);
-    put_free(M, d->g_den, c->alg, d);
+    orb_cert_alg_put_free(N, c->alg, d->g, ctx);
+    orb_cert_alg_put_free(M, c->alg, d->g_den, ctx);
     fmpq_mpoly_gen(t, x, ctx);
     fmpq_mpoly_mul(t, t, t, ctx);
     fmpq_mpoly_sub_si(t, t, 1, ctx);
@@ -203,7 +192,8 @@ static const char * speed(arb_poly_t num, arb_poly_t den, fmpq_mpoly_t n,
    dropped.  The others hold every root of P, each of multiplicity at most
    its multiplicity in N and at most the order of the first derivative of
    P whose ball excludes 0 there; when these bounds add up to n, each is a
-   root of P of exactly that multiplicity.
+   root of P of exactly that multiplicity.  The norm is computed once;
+   the roots are isolated and picked at prec, 2 prec and 4 prec.
    *alloc entries of *r and *mult are allocated (clear them).  Returns 0,
    or 1 if a step was not shown. */
 static int factored_roots(acb_ptr * r, slong ** mult, slong * nr,
@@ -212,59 +202,69 @@ static int factored_roots(acb_ptr * r, slong ** mult, slong * nr,
                           const orb_derived_t d, slong prec)
 {
     const fmpq_mpoly_ctx_struct * ctx = d->full_ctx;
-    slong x = orb_derived_nunknowns(d), i, k, n = 0, tot = 0, deg;
+    slong x = orb_derived_nunknowns(d), i, j, k, n = 0, tot = -1, deg;
+    slong emax = 1, try;
     fmpq_mpoly_t N;
     fmpq_poly_t q;
     fmpz_poly_t z;
     fmpz_poly_factor_t fac;
+    arb_poly_struct * D = NULL;     /* P and its derivatives */
     acb_t v;
-    int bad = 0;
     fmpq_mpoly_init(N, ctx);
     fmpq_poly_init(q);
     fmpz_poly_init(z);
     fmpz_poly_factor_init(fac);
     acb_init(v);
     *alloc = 1;
-    if (!orb_cert_alg_norm(N, c->alg, p, ctx)
-        || !fmpq_mpoly_is_fmpq_poly(N, x, ctx)
-        || !fmpq_mpoly_get_fmpq_poly(q, N, x, ctx))
-        bad = 1;
-    else
+    /* the norm, exact, once */
+    if (orb_cert_alg_norm(N, c->alg, p, ctx)
+        && fmpq_mpoly_is_fmpq_poly(N, x, ctx)
+        && fmpq_mpoly_get_fmpq_poly(q, N, x, ctx))
     {
         fmpq_poly_get_numerator(z, q);
         fmpz_poly_factor_squarefree(fac, z);
         *alloc = FLINT_MAX(1, fmpz_poly_degree(z));
+        for (i = 0; i < fac->num; i++)
+            emax = FLINT_MAX(emax, fac->exp[i]);
+        D = flint_malloc(sizeof(arb_poly_struct) * emax);
+        for (j = 0; j < emax; j++)
+        {
+            arb_poly_init(D + j);
+            if (j == 0)
+                arb_poly_set(D, P);
+            else
+                arb_poly_derivative(D + j, D + j - 1, prec);
+        }
+        tot = 0;
     }
     *r = _acb_vec_init(*alloc);
     *mult = flint_malloc(sizeof(slong) * *alloc);
-    for (i = 0; i < fac->num && !bad; i++)
+    /* the roots of P among the norm's, at rising precision */
+    for (try = 0; try < 3 && D != NULL && tot != arb_poly_degree(P); try++)
     {
-        deg = fmpz_poly_degree(fac->p + i);
-        if (deg < 1)
-            continue;
+        slong wp = prec << try;
+        n = tot = 0;
+        for (i = 0; i < fac->num; i++)
         {
-            acb_ptr t = _acb_vec_init(deg);
-            arb_fmpz_poly_complex_roots(t, fac->p + i, 0, prec);
+            acb_ptr t;
+            deg = fmpz_poly_degree(fac->p + i);
+            if (deg < 1)
+                continue;
+            t = _acb_vec_init(deg);
+            arb_fmpz_poly_complex_roots(t, fac->p + i, 0, wp);
             for (k = 0; k < deg; k++)
             {
-                slong e = fac->exp[i], j;
-                arb_poly_evaluate_acb(v, P, t + k, prec);
+                slong e = fac->exp[i];
+                arb_poly_evaluate_acb(v, D, t + k, wp);
                 if (!acb_contains_zero(v))
                     continue;
                 /* at most the order of the first derivative not 0 there
                    (a root of P's conjugates may raise N's multiplicity) */
+                for (j = 1; j < e; j++)
                 {
-                    arb_poly_t D;
-                    arb_poly_init(D);
-                    arb_poly_set(D, P);
-                    for (j = 1; j < e; j++)
-                    {
-                        arb_poly_derivative(D, D, prec);
-                        arb_poly_evaluate_acb(v, D, t + k, prec);
-                        if (!acb_contains_zero(v))
-                            e = j;
-                    }
-                    arb_poly_clear(D);
+                    arb_poly_evaluate_acb(v, D + j, t + k, wp);
+                    if (!acb_contains_zero(v))
+                        e = j;
                 }
                 acb_set(*r + n, t + k);
                 (*mult)[n++] = e;
@@ -273,15 +273,16 @@ static int factored_roots(acb_ptr * r, slong ** mult, slong * nr,
             _acb_vec_clear(t, deg);
         }
     }
-    if (tot != arb_poly_degree(P))
-        bad = 1;
     *nr = n;
+    for (j = 0; D != NULL && j < emax; j++)
+        arb_poly_clear(D + j);
+    flint_free(D);
     fmpq_mpoly_clear(N, ctx);
     fmpq_poly_clear(q);
     fmpz_poly_clear(z);
     fmpz_poly_factor_clear(fac);
     acb_clear(v);
-    return bad;
+    return tot != arb_poly_degree(P);
 }
 
 /* Sets *ia, *ib to the real roots of r (n of them) nearest q below and
@@ -362,7 +363,6 @@ static void odd_round(orb_cert_stmt_struct * st, orb_cert_t c,
     const fmpq_mpoly_ctx_struct * ctx = d->full_ctx;
     fmpq_mpoly_t P0, P1, DD, Q, t;
     arb_poly_t R, b0, b1, bd, bq;
-    orb_cert_odd_fn_struct p;
     acb_ptr r = _acb_vec_init(2);
     arb_t q, v, T;
     const char * why = NULL;
@@ -437,18 +437,9 @@ static void odd_round(orb_cert_stmt_struct * st, orb_cert_t c,
                       " gamma1", acb_realref(r), NULL);
     orb_cert_add_ball(st, "b, the turning point above statement 4's"
                       " gamma1", acb_realref(r + 1), NULL);
-    arb_init(p.m); arb_init(p.h); arb_init(p.lr); arb_init(p.sl);
-    arb_poly_init(p.P0); arb_poly_init(p.P1); arb_poly_init(p.DD);
-    arb_add(p.m, acb_realref(r), acb_realref(r + 1), prec);
-    arb_mul_2exp_si(p.m, p.m, -1);
-    arb_sub(p.h, acb_realref(r + 1), acb_realref(r), prec);
-    arb_mul_2exp_si(p.h, p.h, -1);
-    arb_neg(p.lr, R->coeffs + 2);
-    arb_sqrt(p.sl, p.lr, prec);
-    arb_poly_set(p.P0, b0);
-    arb_poly_set(p.P1, b1);
-    arb_poly_set(p.DD, bd);
-    k = orb_cert_odd_integral(T, &p, prec);
+    arb_neg(v, R->coeffs + 2);
+    k = orb_cert_odd_integral(T, acb_realref(r), acb_realref(r + 1), v, b0,
+                              b1, bd, prec);
     if (orb_cert_period_verdict(st, T, k, c, prec))
         snprintf(st->reason, sizeof(st->reason), "proven: at the algebraic"
                  " point gamma1dot^2 = G+- = gamma2^2 (P0 +- gamma2 P1)/DD,"
@@ -463,8 +454,6 @@ static void odd_round(orb_cert_stmt_struct * st, orb_cert_t c,
                  " dgamma1 by Arb's rigorous Gauss-Legendre at %ld bits:"
                  " the period of gamma1(t), to %ld bits", (long) prec,
                  (long) arb_rel_accuracy_bits(T));
-    arb_clear(p.m); arb_clear(p.h); arb_clear(p.lr); arb_clear(p.sl);
-    arb_poly_clear(p.P0); arb_poly_clear(p.P1); arb_poly_clear(p.DD);
 done:
     fmpq_mpoly_clear(P0, ctx); fmpq_mpoly_clear(P1, ctx);
     fmpq_mpoly_clear(DD, ctx); fmpq_mpoly_clear(Q, ctx);
@@ -539,17 +528,7 @@ void orb_cert_alg_period(orb_cert_t c, const orb_derived_t d)
                  " 4's gamma1 with den > 0");
         goto done;
     }
-    res = 1;
-    for (k = 0; k < 3 && res != 0; k++)
-    {
-        if (r != NULL)
-        {
-            _acb_vec_clear(r, alloc);
-            flint_free(mult);
-        }
-        res = factored_roots(&r, &mult, &nr, &alloc, nsym, num, c, d,
-                             prec << k);
-    }
+    res = factored_roots(&r, &mult, &nr, &alloc, nsym, num, c, d, prec);
     if (res != 0)
     {
         snprintf(st->reason, sizeof(st->reason), "not proven: the roots of"

@@ -188,8 +188,7 @@ void orb_cert_alg_nonzero(orb_cert_t c, const orb_derived_t d,
         int r = 0;
         add_value(st, name, p, S->ctx, c, 0, v);
         if (arb_contains_zero(v))
-            r = orb_cert_alg_zero(c->alg, p, S->ctx)
-                || orb_cert_alg_zero_gcd(c->alg, p, S->ctx) ? 1 : 2;
+            r = orb_cert_alg_zero_gcd(c->alg, p, S->ctx) ? 1 : 2;
         n++;
         if ((r == 1 && worst != 1) || (r == 2 && worst == 0))
         {

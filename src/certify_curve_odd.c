@@ -30,7 +30,14 @@
 #include <arb_fmpz_poly.h>
 #include "certify.h"
 
-typedef orb_cert_odd_fn_struct odd_fn_struct;
+/* The integrand's data: x = m + h sin(pi u/2), sqrt(gamma2^2) = sl h
+   cos(pi u/2), H+- = lr (P0 +- sqrt(gamma2^2) P1)/DD. */
+typedef struct
+{
+    arb_t m, h, lr, sl;          /* x = m + h sin, lr, sqrt(lr) */
+    arb_poly_t P0, P1, DD;
+}
+odd_fn_struct;
 
 /* out = H+^(-1/2) + H-^(-1/2) at u (analytic where the principal square
    roots are). */
@@ -67,11 +74,26 @@ static int odd_fn(acb_ptr out, const acb_t u, void * param, slong order,
     return 0;
 }
 
-int orb_cert_odd_integral(arb_t T, orb_cert_odd_fn_struct * p, slong prec)
+int orb_cert_odd_integral(arb_t T, const arb_t a, const arb_t b,
+                          const arb_t lr, const arb_poly_t P0,
+                          const arb_poly_t P1, const arb_poly_t DD,
+                          slong prec)
 {
+    odd_fn_struct q, * p = &q;
     acb_t s, lo, hi;
     mag_t tol;
     int r;
+    arb_init(q.m); arb_init(q.h); arb_init(q.lr); arb_init(q.sl);
+    arb_poly_init(q.P0); arb_poly_init(q.P1); arb_poly_init(q.DD);
+    arb_add(q.m, a, b, prec);
+    arb_mul_2exp_si(q.m, q.m, -1);
+    arb_sub(q.h, b, a, prec);
+    arb_mul_2exp_si(q.h, q.h, -1);
+    arb_set(q.lr, lr);
+    arb_sqrt(q.sl, q.lr, prec);
+    arb_poly_set(q.P0, P0);
+    arb_poly_set(q.P1, P1);
+    arb_poly_set(q.DD, DD);
     acb_init(s); acb_init(lo); acb_init(hi);
     mag_init(tol);
     acb_set_si(lo, -1);
@@ -85,6 +107,8 @@ int orb_cert_odd_integral(arb_t T, orb_cert_odd_fn_struct * p, slong prec)
         arb_indeterminate(T);   /* a real integrand has a real integral */
     acb_clear(s); acb_clear(lo); acb_clear(hi);
     mag_clear(tol);
+    arb_clear(q.m); arb_clear(q.h); arb_clear(q.lr); arb_clear(q.sl);
+    arb_poly_clear(q.P0); arb_poly_clear(q.P1); arb_poly_clear(q.DD);
     return r;
 }
 
@@ -120,7 +144,6 @@ int orb_cert_curve_period_odd(orb_cert_stmt_struct * st, orb_cert_t c,
     slong prec = c->prec + 32, J;
     fmpq_poly_t R, M, W0, W1, Wd, L, rd, t, Q;
     fmpq_t v;
-    odd_fn_struct p;
     arb_t a, b, T;
     const char * why = NULL;
     int r, handled = 1;
@@ -185,20 +208,21 @@ int orb_cert_curve_period_odd(orb_cert_stmt_struct * st, orb_cert_t c,
                       " gamma1", a, NULL);
     orb_cert_add_ball(st, "b, the turning point above statement 4's"
                       " gamma1", b, NULL);
-    arb_init(p.m); arb_init(p.h); arb_init(p.lr); arb_init(p.sl);
-    arb_poly_init(p.P0); arb_poly_init(p.P1); arb_poly_init(p.DD);
-    arb_add(p.m, a, b, prec);
-    arb_mul_2exp_si(p.m, p.m, -1);
-    arb_sub(p.h, b, a, prec);
-    arb_mul_2exp_si(p.h, p.h, -1);
-    fmpq_poly_get_coeff_fmpq(v, R, 2);
-    fmpq_neg(v, v);
-    arb_set_fmpq(p.lr, v, prec);
-    arb_sqrt(p.sl, p.lr, prec);
-    arb_poly_set_fmpq_poly(p.P0, W0, prec);
-    arb_poly_set_fmpq_poly(p.P1, W1, prec);
-    arb_poly_set_fmpq_poly(p.DD, Wd, prec);
-    r = orb_cert_odd_integral(T, &p, prec);
+    {
+        arb_poly_t P0, P1, DD;
+        arb_t lr;
+        arb_poly_init(P0); arb_poly_init(P1); arb_poly_init(DD);
+        arb_init(lr);
+        fmpq_poly_get_coeff_fmpq(v, R, 2);
+        fmpq_neg(v, v);
+        arb_set_fmpq(lr, v, prec);
+        arb_poly_set_fmpq_poly(P0, W0, prec);
+        arb_poly_set_fmpq_poly(P1, W1, prec);
+        arb_poly_set_fmpq_poly(DD, Wd, prec);
+        r = orb_cert_odd_integral(T, a, b, lr, P0, P1, DD, prec);
+        arb_poly_clear(P0); arb_poly_clear(P1); arb_poly_clear(DD);
+        arb_clear(lr);
+    }
     if (orb_cert_period_verdict(st, T, r, c, prec))
         snprintf(st->reason, sizeof(st->reason), "proven: on the orbit"
                  " gamma1dot^2 = G+- = gamma2^2 (P0 +- gamma2 P1)/DD, G+ on"
@@ -214,8 +238,6 @@ int orb_cert_curve_period_odd(orb_cert_stmt_struct * st, orb_cert_t c,
                  " cos(pi u/2), Arb's rigorous Gauss-Legendre at %ld bits:"
                  " the period of gamma1(t), to %ld bits", (long) prec,
                  (long) arb_rel_accuracy_bits(T));
-    arb_clear(p.m); arb_clear(p.h); arb_clear(p.lr); arb_clear(p.sl);
-    arb_poly_clear(p.P0); arb_poly_clear(p.P1); arb_poly_clear(p.DD);
 done:
     fmpq_poly_clear(R); fmpq_poly_clear(M); fmpq_poly_clear(W0);
     fmpq_poly_clear(W1); fmpq_poly_clear(Wd); fmpq_poly_clear(L);

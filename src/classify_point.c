@@ -58,31 +58,37 @@ static int specialise(fmpz_poly_t z, const fmpq_mpoly_t T, slong x,
     return ok;
 }
 
+/* Sets y to a rational root among the factors fac, chosen at random;
+   returns 1 if there is one, else 0 (y unchanged). */
+static int pick_rational(fmpq_t y, const fmpz_poly_factor_t fac,
+                         orb_rand_t r)
+{
+    slong i, nrat = 0, pick;
+    for (i = 0; i < fac->num; i++)
+        nrat += fmpz_poly_degree(fac->p + i) == 1;
+    if (nrat == 0)
+        return 0;
+    pick = (slong) (orb_rand_u64(r) % (ulong) nrat);
+    for (i = 0; i < fac->num; i++)
+        if (fmpz_poly_degree(fac->p + i) == 1 && pick-- == 0)
+        {
+            /* a x + b: x = -b/a */
+            fmpq_set_fmpz_frac(y, fac->p[i].coeffs + 0, fac->p[i].coeffs + 1);
+            fmpq_neg(y, y);
+            break;
+        }
+    return 1;
+}
+
 /* Sets y to a rational root of z, chosen at random among them; returns 1
    if z has one, else 0 (y unchanged). */
 static int rational_root(fmpq_t y, const fmpz_poly_t z, orb_rand_t r)
 {
     fmpz_poly_factor_t fac;
-    slong i, nrat = 0, pick;
-    int res = 0;
+    int res;
     fmpz_poly_factor_init(fac);
     fmpz_poly_factor(fac, z);
-    for (i = 0; i < fac->num; i++)
-        nrat += fmpz_poly_degree(fac->p + i) == 1;
-    if (nrat > 0)
-    {
-        pick = (slong) (orb_rand_u64(r) % (ulong) nrat);
-        for (i = 0; i < fac->num; i++)
-            if (fmpz_poly_degree(fac->p + i) == 1 && pick-- == 0)
-            {
-                /* a x + b: x = -b/a */
-                fmpq_set_fmpz_frac(y, fac->p[i].coeffs + 0,
-                                   fac->p[i].coeffs + 1);
-                fmpq_neg(y, y);
-                res = 1;
-                break;
-            }
-    }
+    res = pick_rational(y, fac, r);
     fmpz_poly_factor_clear(fac);
     return res;
 }
@@ -97,10 +103,13 @@ static int real_root(fmpq_t y, const fmpz_poly_t z, orb_rand_t r)
     slong i, j, nreal = 0, pick;
     fmpq * real;
     int res = -1;
-    if (rational_root(y, z, r))
-        return 0;
     fmpz_poly_factor_init(fac);
     fmpz_poly_factor(fac, z);
+    if (pick_rational(y, fac, r))
+    {
+        fmpz_poly_factor_clear(fac);
+        return 0;
+    }
     /* the real roots of every factor, once, as rounded midpoints */
     real = _fmpq_vec_init(fmpz_poly_degree(z));
     for (i = 0; i < fac->num; i++)
