@@ -336,7 +336,7 @@ void orb_cert_alg_request(orb_cert_t c, const orb_branch_t b,
    the value given taken when it is proven nearest, the dependents as
    balls.  Returns 0 (c->point_ok = 0 with point_why if a denominator is
    not shown nonzero), or 1 after printing why the inputs give no such
-   point (job). */
+   point (job; nothing is printed when job is NULL). */
 int orb_cert_alg_point(orb_cert_t c, const orb_branch_t b,
                        const orb_derived_t d, const char * job);
 void orb_cert_alg_free(orb_cert_alg_struct * a);
@@ -393,6 +393,14 @@ char * orb_cert_point_str(const orb_cert_t c, slong i);
 void orb_cert_alg_equations(orb_cert_t c, const orb_derived_t d);
 void orb_cert_alg_nonzero(orb_cert_t c, const orb_derived_t d,
                           const orb_branch_t b);
+/* Returns 1 if the real algebraic point of b whose free unknowns are
+   vals and whose triangular unknowns are the real roots of their
+   relations nearest vals (as certify --set NAME=~VALUE) is proven,
+   exactly, to lie where a nonzero condition vanishes or where (5) is
+   undefined on the orbit (statement 3 disproven there); 0 when that is
+   not shown or no such point is built (nothing is printed). */
+int orb_cert_alg_degenerate(const fmpq * vals, const orb_branch_t b,
+                            const orb_derived_t d);
 void orb_cert_alg_direct(orb_cert_t c, const orb_polysys_t D);
 /* Statement 5 on gamma3 = g(gamma1) at an algebraic point
    (certify_alg_period.c): gamma1dot^2 = num/den built in the point's

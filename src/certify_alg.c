@@ -227,9 +227,11 @@ static int solve_chain(orb_cert_t c, const orb_branch_t b,
             deg = arb_poly_degree(P);
             if (deg < 1 || arb_contains_zero(P->coeffs + deg))
             {
-                fprintf(stderr, "orbital: %s: the triangular relation in %s"
-                        " of branch %s has an initial not shown nonzero at"
-                        " the values given\n", job, S->names[v], b->id);
+                if (job != NULL)
+                    fprintf(stderr, "orbital: %s: the triangular relation"
+                            " in %s of branch %s has an initial not shown"
+                            " nonzero at the values given\n", job,
+                            S->names[v], b->id);
                 bad = 1;
                 break;
             }
@@ -238,12 +240,14 @@ static int solve_chain(orb_cert_t c, const orb_branch_t b,
                                       a->prec << try);
             if (r != 0)
             {
-                fprintf(stderr, "orbital: %s: the triangular relation in %s"
-                        " of branch %s %s (at the values given)\n", job,
-                        S->names[v], b->id, r == 1 ? "has roots that Arb"
-                        " did not isolate" : r == 2 ? "has no real root"
-                        : "has no real root proven nearest the value"
-                        " given");
+                if (job != NULL)
+                    fprintf(stderr, "orbital: %s: the triangular relation"
+                            " in %s of branch %s %s (at the values"
+                            " given)\n", job, S->names[v], b->id, r == 1
+                            ? "has roots that Arb"
+                            " did not isolate" : r == 2 ? "has no real root"
+                            : "has no real root proven nearest the value"
+                            " given");
                 bad = 1;
                 break;
             }
@@ -257,9 +261,10 @@ static int solve_chain(orb_cert_t c, const orb_branch_t b,
     }
     if (!bad && done < ntri)
     {
-        fprintf(stderr, "orbital: %s: the triangular relations of branch %s"
-                " cannot be solved one by one at the values given\n", job,
-                b->id);
+        if (job != NULL)
+            fprintf(stderr, "orbital: %s: the triangular relations of"
+                    " branch %s cannot be solved one by one at the values"
+                    " given\n", job, b->id);
         bad = 1;
     }
     arb_poly_clear(P);
@@ -279,20 +284,22 @@ int orb_cert_alg_point(orb_cert_t c, const orb_branch_t b,
 
     if (b->tri->len == 0)
     {
-        fprintf(stderr, "orbital: %s: branch %s has no triangular"
-                " relation: give its free unknowns as numbers, not"
-                " ~VALUE\n", job, b->id);
+        if (job != NULL)
+            fprintf(stderr, "orbital: %s: branch %s has no triangular"
+                    " relation: give its free unknowns as numbers, not"
+                    " ~VALUE\n", job, b->id);
         return 1;
     }
     if (orb_derived_is_circle(d) || d->square || c->in.circulating
         || c->in.force != NULL || c->in.perturb != NULL)
     {
-        fprintf(stderr, "orbital: %s: an algebraic point (~VALUE) is"
-                " certified on an orbit gamma3 = g(gamma1) other than the"
-                " circle, not on %s\n", job, orb_derived_is_circle(d)
-                ? "the circle gamma3 = c" : d->square ? "gamma3^2 = g"
-                : c->in.circulating ? "the circulating system"
-                : "a point changed by --force or --perturb");
+        if (job != NULL)
+            fprintf(stderr, "orbital: %s: an algebraic point (~VALUE) is"
+                    " certified on an orbit gamma3 = g(gamma1) other than the"
+                    " circle, not on %s\n", job, orb_derived_is_circle(d)
+                    ? "the circle gamma3 = c" : d->square ? "gamma3^2 = g"
+                    : c->in.circulating ? "the circulating system"
+                    : "a point changed by --force or --perturb");
         return 1;
     }
     for (i = 0; i < S->nvars; i++)
@@ -302,9 +309,11 @@ int orb_cert_alg_point(orb_cert_t c, const orb_branch_t b,
     for (i = 0; i < S->nvars; i++)
         if (a->approx[i] && a->kind[i] != 1)
         {
-            fprintf(stderr, "orbital: %s: %s=~ : %s is not the unknown of a"
-                    " triangular relation of branch %s (give it as a"
-                    " number)\n", job, S->names[i], S->names[i], b->id);
+            if (job != NULL)
+                fprintf(stderr, "orbital: %s: %s=~ : %s is not the"
+                        " unknown of a triangular relation of branch %s"
+                        " (give it as a number)\n", job, S->names[i],
+                        S->names[i], b->id);
             return 1;
         }
     /* the values given are the hints; the triangular ones are replaced */

@@ -289,3 +289,32 @@ void orb_cert_alg_direct(orb_cert_t c, const orb_polysys_t D)
                  (long) D->neqs);
     }
 }
+
+int orb_cert_alg_degenerate(const fmpq * vals, const orb_branch_t b,
+                            const orb_derived_t d)
+{
+    orb_cert_t c;
+    int degenerate = 0;
+    orb_cert_init(c);
+    c->in.digits = 30;
+    c->prec = orb_cert_prec(c->in.digits);
+    orb_cert_alg_request(c, b, d->sys);
+    if (orb_cert_point(c, b, d, vals, NULL) == 0)
+    {
+        if (c->point_ok)
+        {
+            orb_cert_alg_nonzero(c, d, b);
+            degenerate = c->st[2].status == ORB_CERT_DISPROVEN;
+        }
+        else
+        {
+            /* a denominator of the relations not shown nonzero: zero? */
+            slong k;
+            for (k = 0; k < b->nrel && !degenerate; k++)
+                degenerate = orb_cert_alg_zero_gcd(c->alg, b->rel_den->p + k,
+                                                   d->sys->ctx);
+        }
+    }
+    orb_cert_clear(c);
+    return degenerate;
+}

@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "classify.h"
+#include "certify.h"
 
 void orb_class_init(orb_class_t cl, slong nvars)
 {
@@ -260,7 +261,7 @@ static void classify(orb_class_t cl, const orb_branch_t b,
 {
     int sv = 1;
     orb_rand_t rt;
-    slong nu = Sb->nvars, s, positive = 0, moving = 0;
+    slong nu = Sb->nvars, s, positive = 0, moving = 0, degenerate = 0;
     fmpq * vals = _fmpq_vec_init(nu > 0 ? nu : 1);
     fmpq * gq = _fmpq_vec_init(ORB_ORBIT_NCOEFFS(d));
     double * gc = malloc(sizeof(double) * ORB_ORBIT_NCOEFFS(d));
@@ -320,6 +321,14 @@ static void classify(orb_class_t cl, const orb_branch_t b,
             if (st == 1)
                 continue;
             near = (st == 3);
+            /* the real algebraic point the rounded roots stand for may
+               lie where a nonzero condition vanishes exactly: not a
+               point of the branch */
+            if (near && Sb == d->sys && orb_cert_alg_degenerate(vals, b, d))
+            {
+                degenerate++;
+                continue;
+            }
         }
         else if (orb_branch_point(vals, NULL, b,
                                   (const char * const *) Sb->names,
@@ -381,6 +390,14 @@ static void classify(orb_class_t cl, const orb_branch_t b,
                  " sample points with A, B, C > 0 (gamma1dot^2 <= 0 on the"
                  " whole %s): evidence, not proof", (long) positive,
                  d->g_deg == 0 ? "circle" : "orbit");
+    }
+    else if (cl->samples == 0 && degenerate > 0)
+    {
+        cl->kind = ORB_CLASS_UNSAMPLED;
+        snprintf(cl->reason, sizeof(cl->reason), "triangular relations:"
+                 " at each of the %ld real points found a nonzero condition"
+                 " vanishes exactly (the real roots are points the branch"
+                 " excludes), not sampled", (long) degenerate);
     }
     else if (cl->samples == 0 && b->tri->len > 0)
     {

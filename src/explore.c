@@ -122,7 +122,8 @@ static int better(const orb_cert_t c, const orb_xbranch_struct * xb)
    unknowns with fixed[i] keep their values): of up to 16 points exactly on
    b (orb_branch_point_exact) the first where (1) shows a motion
    numerically; when there is none and the orbit allows it, of up to 16
-   points rounded from real roots (orb_branch_point_near_fixed) the first
+   points rounded from real roots (orb_branch_point_near_fixed), skipping
+   those whose algebraic point a nonzero condition vanishes at, the first
    where (1) shows one, to be certified as the algebraic point those
    roots are (*alg = 1).  Returns 0, or 1 if no point was found. */
 static int tri_point(fmpq * vals, int * alg, const int * fixed,
@@ -148,6 +149,8 @@ static int tri_point(fmpq * vals, int * alg, const int * fixed,
                                                    d->sys->ctx, r);
             if (st != 0 && st != 3)
                 continue;
+            if (st == 3 && orb_cert_alg_degenerate(vals, b, d))
+                continue;   /* off the branch: a condition vanishes */
             for (i = 0; i < nv; i++)
                 fmpq_set(keep + i, vals + i);
             k = 0;

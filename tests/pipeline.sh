@@ -744,14 +744,15 @@ expect_text "| b8218aa7a6b93415 | generic | genuine | 6 | new | motion proven, 6
 expect_text "| d330383480936b04 | generic | genuine | 8 | new | motion proven, 6 of 6 statements |" \
     "explore d1c: c1^2 = 50/153 with 2D(U + h) odd in gamma2, at an algebraic point (6 of 6)"
 if [ "$(grep -c "| genuine | .* | motion proven, 6 of 6 statements |" "$tmp/out")" = 7 ]
-then pass "explore d1c: all six statements proven on 7 of the 8 genuine branches"
-else fail "explore d1c: all six statements proven on 7 of the 8 genuine branches"; fi
-expect_text "| 5f8fd444027ac3a6 | generic | genuine | 5 | new | no motion proven |" \
-    "explore d1c: 5f8fd444027ac3a6, only degenerate points found, has no motion proven"
-expect_text "3 disproven; 4 proven" "explore d1c: its point lies where a condition of it vanishes (statement 3 disproven)"
-if [ "$(grep -c "| genuine |" "$tmp/out")" = 8 ] \
+then pass "explore d1c: all six statements proven on each of the 7 genuine branches"
+else fail "explore d1c: all six statements proven on each of the 7 genuine branches"; fi
+expect_text "| 5f8fd444027ac3a6 | generic | not sampled | 5 | new | none |" \
+    "explore d1c: 5f8fd444027ac3a6, whose real points found are all degenerate, is not sampled"
+expect_text "at each of the 40 real points found a nonzero condition vanishes exactly" \
+    "explore d1c: its real points lie where a condition of it vanishes (exact)"
+if [ "$(grep -c "| genuine |" "$tmp/out")" = 7 ] \
    && [ "$(grep -c "direct route from (1): every equation vanishes on the whole branch" "$tmp/out")" = 18 ]
-then pass "explore d1c: 8 genuine branches, all 18 on the direct route"
+then pass "explore d1c: 7 genuine branches, all 18 on the direct route"
 else fail "explore d1c: the genuine branches or the direct route"; fi
 ;;
 esac

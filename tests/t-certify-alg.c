@@ -28,6 +28,9 @@
       Q(c0)): all six proven at s1 = 1/3, T against the return time in
       (1), and equal to the T of the mirror image s1 = -1/3, c1 -> -c1
       (gamma1 -> -gamma1).
+    - orb_cert_alg_degenerate: on d330383480936b04 at K23 = 0 (its
+      condition K23 != 0 fails) and on 5f8fd444027ac3a6 at a root where a
+      condition divides its quartic in c0 over Q(c1), not at K23 = 1/7.
     - Refusals: ~VALUE for a free unknown, a value halfway between two
       roots (no root proven nearest), ~VALUE on a branch without
       triangular relations.
@@ -85,6 +88,24 @@ static int certify(orb_cert_t c, found_struct * f, const char * set)
         return 1;
     orb_certify(c, f->m, f->d, f->b);
     return 0;
+}
+
+/* orb_cert_alg_degenerate at the values of set (as for certify). */
+static int degenerate_at(found_struct * f, const char * set)
+{
+    const orb_derived_struct * d = f->d;
+    orb_cert_t c;
+    slong n = f->d->sys->nvars + 1;
+    fmpq * vals = _fmpq_vec_init(n);
+    int * given = calloc(n, sizeof(int)), r;
+    orb_cert_init(c);
+    TEST_ASSERT(orb_cert_values(c, vals, given, set, f->d->sys, f->b, "t")
+                == 0, "the values %s", set);
+    r = orb_cert_alg_degenerate(vals, f->b, d);
+    orb_cert_clear(c);
+    _fmpq_vec_clear(vals, n);
+    free(given);
+    return r;
 }
 
 static void all_proven(const orb_cert_t c, const char * what)
@@ -335,6 +356,21 @@ int main(void)
                 && strstr(c->st[2].reason, "K23") != NULL, "statement 3:"
                 " %s", c->st[2].reason);
     orb_cert_clear(c);
+    TEST_ASSERT(degenerate_at(&f, "k3=1/3,K11=1/5,K23=0,K33=1/4,J13=1/3,"
+                              "J33=-1/2,f=1/2,h=2,c1=~0.57"), "K23 = 0 not"
+                " found degenerate");
+    TEST_ASSERT(!degenerate_at(&f, "k3=1/3,K11=1/5,K23=1/7,K33=1/4,J13=1/3,"
+                               "J33=-1/2,f=1/2,h=2,c1=~0.57"), "K23 = 1/7"
+                " found degenerate");
+    release(&f);
+
+    /* a point where a condition divides the quartic in c0 over Q(c1): the
+       classification's samples there are not points of the branch */
+    find(&f, "5f8fd444027ac3a6");
+    TEST_ASSERT(degenerate_at(&f, "s3=3/8,K22=3/8,K33=-7/8,J11=5/16,"
+                              "J33=-1/8,c0=~-0.4385196980129,"
+                              "c1=~-0.4458190662284"), "5f8f: the point"
+                " is not found degenerate");
     release(&f);
 
     /* the heavy gyrostat: c0 a root of a quartic, c1 of a quadratic over
