@@ -343,6 +343,12 @@ void orb_cert_alg_free(orb_cert_alg_struct * a);
 /* Allocates c->alg for the unknowns of S (nothing approximate yet),
    unless it is set. */
 void orb_cert_alg_alloc(orb_cert_t c, const orb_polysys_t S);
+/* Sets r to p (in ctx, nu unknowns) with every unknown but v replaced by
+   its ball x[i], as a polynomial in v; unknowns without a ball yet
+   (known[i] = 0) must not occur.  Returns 0 if one does. */
+int orb_cert_specialise_ball(arb_poly_t r, const fmpq_mpoly_t p, slong v,
+                             arb_srcptr x, const int * known, slong nu,
+                             const fmpq_mpoly_ctx_t ctx, slong prec);
 /* Isolates the deg roots of the real polynomial P (ball coefficients,
    every real polynomial in them) into r: returns 0 when the leading
    coefficient excludes 0 and Arb isolated them all, each disc holding
@@ -397,10 +403,15 @@ void orb_cert_alg_nonzero(orb_cert_t c, const orb_derived_t d,
    vals and whose triangular unknowns are the real roots of their
    relations nearest vals (as certify --set NAME=~VALUE) is proven,
    exactly, to lie where a nonzero condition vanishes or where (5) is
-   undefined on the orbit (statement 3 disproven there); 0 when that is
-   not shown or no such point is built (nothing is printed). */
-int orb_cert_alg_degenerate(const fmpq * vals, const orb_branch_t b,
-                            const orb_derived_t d);
+   undefined on the orbit (statement 3 disproven there), with the reason
+   in name (len bytes; NULL for none); 0 when that is not shown or no such
+   point is built (nothing is printed).  With fibre set only the
+   conditions in the triangular unknowns alone are tried, the name of the
+   one shown zero in name: then every point of b with those values of the
+   triangular unknowns is excluded, whatever the free values. */
+int orb_cert_alg_degenerate(char * name, size_t len, const fmpq * vals,
+                            const orb_branch_t b, const orb_derived_t d,
+                            int fibre);
 void orb_cert_alg_direct(orb_cert_t c, const orb_polysys_t D);
 /* Statement 5 on gamma3 = g(gamma1) at an algebraic point
    (certify_alg_period.c): gamma1dot^2 = num/den built in the point's

@@ -77,15 +77,12 @@ void orb_cert_alg_request(orb_cert_t c, const orb_branch_t b,
         c->alg->approx[b->tri_var[k]] = 1;
 }
 
-/* Sets r to p (in a->ctx) with every unknown but the triangular unknown
-   v replaced by its ball, as a polynomial in v; unknowns without a ball
-   yet (known[i] = 0) must not occur.  Returns 0 if one does. */
-static int specialise_ball(arb_poly_t r, const fmpq_mpoly_t p, slong v,
-                           const orb_cert_alg_struct * a, const int * known,
-                           slong prec)
+int orb_cert_specialise_ball(arb_poly_t r, const fmpq_mpoly_t p, slong v,
+                             arb_srcptr x, const int * known, slong nu,
+                             const fmpq_mpoly_ctx_t ctx, slong prec)
 {
-    slong len = fmpq_mpoly_length(p, a->ctx), i, j;
-    ulong * e = malloc(sizeof(ulong) * (a->nu + 1));
+    slong len = fmpq_mpoly_length(p, ctx), i, j;
+    ulong * e = malloc(sizeof(ulong) * (nu + 1));
     fmpq_t q;
     arb_t t, u;
     int ok = 1;
@@ -95,14 +92,14 @@ static int specialise_ball(arb_poly_t r, const fmpq_mpoly_t p, slong v,
     arb_poly_zero(r);
     for (i = 0; i < len && ok; i++)
     {
-        fmpq_mpoly_get_term_coeff_fmpq(q, p, i, a->ctx);
-        fmpq_mpoly_get_term_exp_ui(e, p, i, a->ctx);
+        fmpq_mpoly_get_term_coeff_fmpq(q, p, i, ctx);
+        fmpq_mpoly_get_term_exp_ui(e, p, i, ctx);
         arb_set_fmpq(t, q, prec);
-        for (j = 0; j < a->nu && ok; j++)
+        for (j = 0; j < nu && ok; j++)
             if (e[j] != 0 && j != v)
             {
                 ok = known[j];
-                arb_pow_ui(u, a->x + j, e[j], prec);
+                arb_pow_ui(u, x + j, e[j], prec);
                 arb_mul(t, t, u, prec);
             }
         arb_poly_get_coeff_arb(u, r, (slong) e[v]);
@@ -221,8 +218,9 @@ static int solve_chain(orb_cert_t c, const orb_branch_t b,
         {
             slong v = b->tri_var[k], deg, try;
             int r = 1;
-            if (solved[k] || !specialise_ball(P, given + k, v, a, known,
-                                              a->prec))
+            if (solved[k]
+                || !orb_cert_specialise_ball(P, given + k, v, a->x, known,
+                                             a->nu, a->ctx, a->prec))
                 continue;
             deg = arb_poly_degree(P);
             if (deg < 1 || arb_contains_zero(P->coeffs + deg))

@@ -290,8 +290,36 @@ void orb_cert_alg_direct(orb_cert_t c, const orb_polysys_t D)
     }
 }
 
-int orb_cert_alg_degenerate(const fmpq * vals, const orb_branch_t b,
-                            const orb_derived_t d)
+/* Returns 1 if a condition of b or S whose unknowns are all triangular
+   is shown to vanish at the point of c, its name in name. */
+static int fibre_zero(char * name, size_t len, const orb_cert_t c,
+                      const orb_branch_t b, const orb_polysys_struct * S)
+{
+    slong i, v;
+    int zero = 0;
+    arb_t x;
+    arb_init(x);
+    for (i = 0; i < b->nz->len + S->nnonzero && !zero; i++)
+    {
+        const fmpq_mpoly_struct * p = orb_cert_condition(name, len, i, b, S);
+        int tri = 1;
+        for (v = 0; v < S->nvars && tri; v++)
+            tri = c->alg->kind[v] == 1
+                  || fmpq_mpoly_degree_si(p, v, S->ctx) <= 0;
+        if (!tri)
+            continue;
+        orb_cert_mpoly_arb(x, p, c->alg->x, S->ctx,
+                           c->prec + orb_cert_guard_bits(p, S->ctx));
+        zero = arb_contains_zero(x)
+               && orb_cert_alg_zero_gcd(c->alg, p, S->ctx);
+    }
+    arb_clear(x);
+    return zero;
+}
+
+int orb_cert_alg_degenerate(char * name, size_t len, const fmpq * vals,
+                            const orb_branch_t b, const orb_derived_t d,
+                            int fibre)
 {
     orb_cert_t c;
     int degenerate = 0;
@@ -299,21 +327,28 @@ int orb_cert_alg_degenerate(const fmpq * vals, const orb_branch_t b,
     c->in.digits = 30;
     c->prec = orb_cert_prec(c->in.digits);
     orb_cert_alg_request(c, b, d->sys);
-    if (orb_cert_point(c, b, d, vals, NULL) == 0)
+    if (name != NULL && len > 0)
+        name[0] = '\0';
+    if (orb_cert_point(c, b, d, vals, NULL) != 0)
+        degenerate = 0;
+    else if (fibre)
+        degenerate = fibre_zero(name, len, c, b, d->sys);
+    else if (c->point_ok)
     {
-        if (c->point_ok)
-        {
-            orb_cert_alg_nonzero(c, d, b);
-            degenerate = c->st[2].status == ORB_CERT_DISPROVEN;
-        }
-        else
-        {
-            /* a denominator of the relations not shown nonzero: zero? */
-            slong k;
-            for (k = 0; k < b->nrel && !degenerate; k++)
-                degenerate = orb_cert_alg_zero_gcd(c->alg, b->rel_den->p + k,
-                                                   d->sys->ctx);
-        }
+        orb_cert_alg_nonzero(c, d, b);
+        degenerate = c->st[2].status == ORB_CERT_DISPROVEN;
+        if (degenerate && name != NULL)
+            snprintf(name, len, "%s", c->st[2].reason);
+    }
+    else
+    {
+        /* a denominator of the relations not shown nonzero: zero? */
+        slong k;
+        for (k = 0; k < b->nrel && !degenerate; k++)
+            degenerate = orb_cert_alg_zero_gcd(c->alg, b->rel_den->p + k,
+                                               d->sys->ctx);
+        if (degenerate && name != NULL)
+            snprintf(name, len, "%s", c->point_why);
     }
     orb_cert_clear(c);
     return degenerate;

@@ -324,7 +324,8 @@ static void classify(orb_class_t cl, const orb_branch_t b,
             /* the real algebraic point the rounded roots stand for may
                lie where a nonzero condition vanishes exactly: not a
                point of the branch */
-            if (near && Sb == d->sys && orb_cert_alg_degenerate(vals, b, d))
+            if (near && Sb == d->sys
+                && orb_cert_alg_degenerate(NULL, 0, vals, b, d, 0))
             {
                 degenerate++;
                 continue;

@@ -99,9 +99,22 @@ void orb_class_clear(orb_class_t cl);
    ORB_CLASS_NONPHYSICAL if one of them is univariate with no real root
    (no real member), ORB_CLASS_NOARC if on a circle gamma3 = c one in c
    has all its real roots with |c| > 1 (no orbit), both proven by Sturm
-   sequences, with the reason written; -1 if neither is shown. */
+   sequences, with the reason written; then orb_classify_tri_real; -1 if
+   none is shown. */
 int orb_classify_tri(char * reason, size_t size, const orb_branch_t b,
                      const orb_derived_t d);
+/* For a branch b of d->sys on an orbit other than a circle (not gamma3^2
+   = g) whose triangular relations involve their own unknowns alone (so
+   finitely many values of those): walks all their real solutions, each
+   relation's roots isolated by Arb with its initial nonzero, and returns
+   ORB_CLASS_NONPHYSICAL with the reason written if there is none, or if
+   at each (as an algebraic point, exactly) a nonzero condition in those
+   unknowns alone vanishes: b then has no real point at all off the parts
+   it excludes.  -1 if that is not shown (a root not isolated, an initial
+   not shown nonzero, a real point where no such condition is shown zero,
+   more than 256 points). */
+int orb_classify_tri_real(char * reason, size_t size, const orb_branch_t b,
+                          const orb_derived_t d);
 
 /* For a branch b of d->sys without triangular relations on gamma3 = g,
    g of degree at most 1 and not a number: returns ORB_CLASS_NOARC, with

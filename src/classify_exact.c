@@ -192,6 +192,8 @@ int orb_classify_tri(char * reason, size_t size, const orb_branch_t b,
         flint_free(s);
     }
     fmpz_poly_clear(z);
+    if (kind < 0)
+        kind = orb_classify_tri_real(reason, size, b, d);
     return kind;
 }
 

@@ -149,7 +149,8 @@ static int tri_point(fmpq * vals, int * alg, const int * fixed,
                                                    d->sys->ctx, r);
             if (st != 0 && st != 3)
                 continue;
-            if (st == 3 && orb_cert_alg_degenerate(vals, b, d))
+            if (st == 3
+                && orb_cert_alg_degenerate(NULL, 0, vals, b, d, 0))
                 continue;   /* off the branch: a condition vanishes */
             for (i = 0; i < nv; i++)
                 fmpq_set(keep + i, vals + i);

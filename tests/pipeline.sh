@@ -746,10 +746,10 @@ expect_text "| d330383480936b04 | generic | genuine | 8 | new | motion proven, 6
 if [ "$(grep -c "| genuine | .* | motion proven, 6 of 6 statements |" "$tmp/out")" = 7 ]
 then pass "explore d1c: all six statements proven on each of the 7 genuine branches"
 else fail "explore d1c: all six statements proven on each of the 7 genuine branches"; fi
-expect_text "| 5f8fd444027ac3a6 | generic | not sampled | 5 | new | none |" \
-    "explore d1c: 5f8fd444027ac3a6, whose real points found are all degenerate, is not sampled"
-expect_text "at each of the 40 real points found a nonzero condition vanishes exactly" \
-    "explore d1c: its real points lie where a condition of it vanishes (exact)"
+expect_text "| 5f8fd444027ac3a6 | generic | non-physical | 5 | new | none |" \
+    "explore d1c: 5f8fd444027ac3a6, all of whose real points are degenerate, has no real member"
+expect_text "in c1, c0 alone, have 16 real solutions (every root isolated by Arb), and at each a nonzero condition in them vanishes" \
+    "explore d1c: its 16 real points (c1, c0) lie where a condition of it vanishes (exact)"
 if [ "$(grep -c "| genuine |" "$tmp/out")" = 7 ] \
    && [ "$(grep -c "direct route from (1): every equation vanishes on the whole branch" "$tmp/out")" = 18 ]
 then pass "explore d1c: 7 genuine branches, all 18 on the direct route"

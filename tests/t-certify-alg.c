@@ -30,7 +30,10 @@
       (gamma1 -> -gamma1).
     - orb_cert_alg_degenerate: on d330383480936b04 at K23 = 0 (its
       condition K23 != 0 fails) and on 5f8fd444027ac3a6 at a root where a
-      condition divides its quartic in c0 over Q(c1), not at K23 = 1/7.
+      condition divides its quartic in c0 over Q(c1), not at K23 = 1/7;
+      orb_classify_tri_real: on 5f8fd444027ac3a6 all 16 real solutions
+      of its relations (in c1, c0 alone) excluded, on b8218aa7a6b93415
+      not.
     - Refusals: ~VALUE for a free unknown, a value halfway between two
       roots (no root proven nearest), ~VALUE on a branch without
       triangular relations.
@@ -101,7 +104,7 @@ static int degenerate_at(found_struct * f, const char * set)
     orb_cert_init(c);
     TEST_ASSERT(orb_cert_values(c, vals, given, set, f->d->sys, f->b, "t")
                 == 0, "the values %s", set);
-    r = orb_cert_alg_degenerate(vals, f->b, d);
+    r = orb_cert_alg_degenerate(NULL, 0, vals, f->b, d, 0);
     orb_cert_clear(c);
     _fmpq_vec_clear(vals, n);
     free(given);
@@ -209,6 +212,12 @@ int main(void)
     char buf[256];
 
     find(&f, "b8218aa7a6b93415");
+    {
+        /* its four real points (c0, c1) are not excluded */
+        char why[600];
+        TEST_ASSERT(orb_classify_tri_real(why, sizeof(why), f.b, f.d) < 0,
+                    "b821: %s", why);
+    }
     snprintf(buf, sizeof(buf), "%sc0=~-0.85,c1=~0.75", set);
     TEST_ASSERT(certify(c, &f, buf) == 0, "refused: %s", buf);
     all_proven(c, buf);
@@ -371,6 +380,16 @@ int main(void)
                               "J33=-1/8,c0=~-0.4385196980129,"
                               "c1=~-0.4458190662284"), "5f8f: the point"
                 " is not found degenerate");
+    {
+        /* and so are all 16 real points of its relations in c1, c0 */
+        char why[600];
+        int k = orb_classify_tri_real(why, sizeof(why), f.b, f.d);
+        printf("t-certify-alg: 5f8fd444027ac3a6: %s\n", k < 0 ? "not"
+               " decided" : why);
+        TEST_ASSERT(k == ORB_CLASS_NONPHYSICAL
+                    && strstr(why, "have 16 real solutions") != NULL,
+                    "5f8f: every real point excluded not shown: %s", why);
+    }
     release(&f);
 
     /* the heavy gyrostat: c0 a root of a quartic, c1 of a quadratic over
