@@ -589,7 +589,13 @@ int orb_certify(orb_cert_t c, const orb_model_t m, const orb_derived_t d,
     double t0 = now_ms();
     c->prec = c->in.prec > 0 ? c->in.prec : orb_cert_prec(c->in.digits);
     orb_cert_stmt_system(c, d, b);
-    if (!orb_derived_is_circle(d) || c->in.circulating)
+    /* on the circle at a rational point whose gamma1dot^2 is not the
+       circle's quartic over a constant (A != B, or 2D(U + h) odd in
+       gamma2), the forms of the plane gamma3 = c + 0 gamma1 */
+    c->circle_plane = orb_derived_is_circle(d) && !c->in.circulating
+                      && c->box == NULL && c->alg == NULL && c->point_ok
+                      && !orb_cert_circle_forms(c, d);
+    if (!orb_derived_is_circle(d) || c->in.circulating || c->circle_plane)
     {
         /* another orbit: statements 2 and 3 as on the circle, then those
            of certify_curve.c; boxes are for the circle only */

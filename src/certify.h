@@ -150,6 +150,8 @@ typedef struct
     double ms;
     /* found by statement 4, used by 5 and 6 */
     int motion;             /* 1 if a motion interval was proven */
+    int circle_plane;       /* 1: on the circle, statements 4 to 6 in the
+                               forms of the plane (orb_cert_circle_forms) */
     fmpq_t cval;            /* c at the point */
     fmpq_poly_t Gnum, Gden; /* gamma1dot^2 = Gnum/Gden (in gamma1) */
     slong nroots, nreal, ia;/* roots of Gnum; motion between real roots
@@ -461,6 +463,13 @@ void orb_cert_stmt_equations(orb_cert_t c, const orb_derived_t d);
 void orb_cert_stmt_nonzero(orb_cert_t c, const orb_derived_t d,
                            const orb_branch_t b);
 void orb_cert_stmt_motion(orb_cert_t c, const orb_derived_t d);
+/* Returns 1 if, at the rational point of c on the circle gamma3 = c, the
+   circle's forms of statements 4 to 6 apply: 2D(U + h) and lambda1 even in
+   gamma2 there and gamma1dot^2 = (1 - c^2 - gamma1^2) W0/L0 a quartic
+   over a constant (or c^2 >= 1, or W0 or L0 zero: the circle's
+   disproofs); 0 when the plane gamma3 = c + 0 gamma1's forms are used
+   instead (exact, independent of the precision). */
+int orb_cert_circle_forms(orb_cert_t c, const orb_derived_t d);
 void orb_cert_stmt_period(orb_cert_t c);
 void orb_cert_stmt_orbit(orb_cert_t c, const orb_model_t m,
                          const orb_derived_t d);

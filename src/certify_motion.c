@@ -141,11 +141,58 @@ int orb_cert_poly_positive(const fmpq_poly_t den, const arb_t a,
     return ok;
 }
 
+/* Sets c->cval to c at the point and w0 + gamma2 w1, l0 + gamma2 l1 to
+   W and lambda1 reduced on the circle there, in gamma1 (exact). */
+static void circle_parts(fmpq_poly_t w0, fmpq_poly_t w1, fmpq_poly_t l0,
+                         fmpq_poly_t l1, orb_cert_t c, const orb_derived_t d)
+{
+    slong cvar = d->c_known ? -1 : orb_polysys_var(d->sys, "c");
+    fmpq_mpoly_t p0, p1;
+    fmpq_mpoly_init(p0, d->full_ctx);
+    fmpq_mpoly_init(p1, d->full_ctx);
+    fmpq_set(c->cval, d->c_known ? d->c_value : c->point + cvar);
+    orb_reduce_circle(p0, p1, d->W, cvar, d->c_value, d->full_ctx);
+    orb_cert_univ(w0, p0, c, d);
+    orb_cert_univ(w1, p1, c, d);
+    orb_reduce_circle(p0, p1, d->lambda1, cvar, d->c_value, d->full_ctx);
+    orb_cert_univ(l0, p0, c, d);
+    orb_cert_univ(l1, p1, c, d);
+    fmpq_mpoly_clear(p0, d->full_ctx);
+    fmpq_mpoly_clear(p1, d->full_ctx);
+}
+
+int orb_cert_circle_forms(orb_cert_t c, const orb_derived_t d)
+{
+    fmpq_poly_t w0, w1, l0, l1;
+    fmpq_t s2;
+    int forms;
+    fmpq_poly_init(w0);
+    fmpq_poly_init(w1);
+    fmpq_poly_init(l0);
+    fmpq_poly_init(l1);
+    fmpq_init(s2);
+    circle_parts(w0, w1, l0, l1, c, d);
+    fmpq_mul(s2, c->cval, c->cval);
+    /* the circle's disproofs (c^2 >= 1, W or lambda1 zero on it) stand;
+       otherwise gamma1dot^2 = (1 - c^2 - gamma1^2) W0/L0, even in gamma2,
+       must be a quartic over a constant */
+    forms = fmpq_poly_is_zero(w1) && fmpq_poly_is_zero(l1)
+            && (fmpq_cmp_si(s2, 1) >= 0 || fmpq_poly_is_zero(w0)
+                || fmpq_poly_is_zero(l0)
+                || (fmpq_poly_degree(w0) == 2
+                    && fmpq_poly_degree(l0) == 0));
+    fmpq_poly_clear(w0);
+    fmpq_poly_clear(w1);
+    fmpq_poly_clear(l0);
+    fmpq_poly_clear(l1);
+    fmpq_clear(s2);
+    return forms;
+}
+
 void orb_cert_stmt_motion(orb_cert_t c, const orb_derived_t d)
 {
     orb_cert_stmt_struct * st = c->st + 3;
-    slong cvar, i, n, nmot = 0;
-    fmpq_mpoly_t p0, p1;
+    slong i, n, nmot = 0;
     fmpq_poly_t w0, w1, l0, l1, t;
     fmpz_poly_t z;
     fmpq_t q, v, hi, s2;
@@ -159,10 +206,6 @@ void orb_cert_stmt_motion(orb_cert_t c, const orb_derived_t d)
                  " undefined (%s)", c->point_why);
         return;
     }
-    cvar = d->c_known ? -1 : orb_polysys_var(d->sys, "c");
-    fmpq_set(c->cval, d->c_known ? d->c_value : c->point + cvar);
-    fmpq_mpoly_init(p0, d->full_ctx);
-    fmpq_mpoly_init(p1, d->full_ctx);
     fmpq_poly_init(w0);
     fmpq_poly_init(w1);
     fmpq_poly_init(l0);
@@ -174,12 +217,7 @@ void orb_cert_stmt_motion(orb_cert_t c, const orb_derived_t d)
     fmpq_init(hi);
     fmpq_init(s2);
     arb_init(x);
-    orb_reduce_circle(p0, p1, d->W, cvar, d->c_value, d->full_ctx);
-    orb_cert_univ(w0, p0, c, d);
-    orb_cert_univ(w1, p1, c, d);
-    orb_reduce_circle(p0, p1, d->lambda1, cvar, d->c_value, d->full_ctx);
-    orb_cert_univ(l0, p0, c, d);
-    orb_cert_univ(l1, p1, c, d);
+    circle_parts(w0, w1, l0, l1, c, d);
     /* s2 = 1 - c^2 */
     fmpq_mul(s2, c->cval, c->cval);
     fmpq_sub_si(s2, s2, 1);
@@ -300,8 +338,6 @@ void orb_cert_stmt_motion(orb_cert_t c, const orb_derived_t d)
         snprintf(st->reason, sizeof(st->reason), "not proven: G > 0 only"
                  " where lambda1 > 0 could not be shown");
 done:
-    fmpq_mpoly_clear(p0, d->full_ctx);
-    fmpq_mpoly_clear(p1, d->full_ctx);
     fmpq_poly_clear(w0);
     fmpq_poly_clear(w1);
     fmpq_poly_clear(l0);

@@ -677,6 +677,10 @@ expect_text "1 proven; 2 proven; 3 proven; 4 proven; 5 proven; 6 proven" \
     "explore: the genuine branch certified"
 expect_text "not compared: its ansatz is gamma3 = c0 + c1*gamma1" \
     "explore: the paper file needs its ansatz"
+expect_status 0 "explore: fluid model, A = 1, B = 5/4, C = 17/10, gamma3 = c" \
+    "$tool" explore --ansatz 'gamma3 = c' --set A=1,B=5/4,C=17/10
+expect_text "| 94b59354b5606334 | generic | genuine | 12 | new | motion proven, 6 of 6 statements |" \
+    "explore: the circle with A != B and 2D(U + h) odd in gamma2 certified in the plane's forms (6 of 6)"
 expect_status 0 "explore: the paper's family as gamma3 = c0 + c1*gamma1, c1 = 0" \
     "$tool" explore --ansatz 'gamma3 = c0 + c1*gamma1' \
     --set A=1,B=1,C=17/10,c1=0,c0=1/3 --normalise

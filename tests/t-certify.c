@@ -38,6 +38,11 @@ static void run(char * st, const orb_model_t m, const orb_derived_t d,
                 "values");
     TEST_ASSERT(orb_cert_point(c, b, d, vals, "t") == 0, "point");
     orb_certify(c, m, d, b);
+    /* A = B, 2D(U + h) even: the circle's own forms (off the branch,
+       perturbed, gamma1dot^2 has degree 6: the plane's) */
+    TEST_ASSERT(!c->circle_plane == (perturb == NULL), "the circle"
+                " certified in the %s forms", c->circle_plane ? "plane's"
+                : "circle's");
     for (k = 0; k < ORB_CERT_NSTMT; k++)
         st[k] = '0' + c->st[k].status;
     st[ORB_CERT_NSTMT] = '\0';
