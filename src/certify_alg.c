@@ -288,14 +288,14 @@ int orb_cert_alg_point(orb_cert_t c, const orb_branch_t b,
                     " ~VALUE\n", job, b->id);
         return 1;
     }
-    if (orb_derived_is_circle(d) || d->square || c->in.circulating
+    if (orb_derived_is_circle(d) || c->in.circulating
         || c->in.force != NULL || c->in.perturb != NULL)
     {
         if (job != NULL)
             fprintf(stderr, "orbital: %s: an algebraic point (~VALUE) is"
-                    " certified on an orbit gamma3 = g(gamma1) other than the"
-                    " circle, not on %s\n", job, orb_derived_is_circle(d)
-                    ? "the circle gamma3 = c" : d->square ? "gamma3^2 = g"
+                    " certified on an orbit gamma3 = g(gamma1) or gamma3^2 ="
+                    " g(gamma1) other than the circle, not on %s\n", job,
+                    orb_derived_is_circle(d) ? "the circle gamma3 = c"
                     : c->in.circulating ? "the circulating system"
                     : "a point changed by --force or --perturb");
         return 1;

@@ -122,6 +122,132 @@ typedef struct
 }
 odd_parts_struct;
 
+/* num and den as ball polynomials of n and m (ball_poly): NULL, or the
+   leading coefficient not shown nonzero. */
+static const char * num_den_balls(arb_poly_t num, arb_poly_t den,
+                                  const fmpq_mpoly_t n, const fmpq_mpoly_t m,
+                                  orb_cert_t c, const orb_derived_t d,
+                                  slong prec)
+{
+    if (ball_poly(num, n, c, d, prec))
+        return "the leading coefficient of the numerator of gamma1dot^2";
+    if (ball_poly(den, m, c, d, prec))
+        return "the leading coefficient of the denominator of gamma1dot^2";
+    return NULL;
+}
+
+/* speed on gamma3^2 = g: gamma2^2 = R = 1 - x^2 - g and each part of
+   2D(U + h) and rho reduced on the orbit (orb_reduce_orbit_sq), its parts
+   with gamma2, gamma3 or gamma2 gamma3 reducing to 0 modulo the branch at
+   the point; n = W R rd rho_scale, m = Wd L (rho_den = gamma3^2 becomes
+   g), as speed_sq of certify_curve_period.c. */
+static const char * speed_sq(arb_poly_t num, arb_poly_t den, fmpq_mpoly_t n,
+                             fmpq_mpoly_t m, orb_cert_t c,
+                             const orb_derived_t d, slong prec)
+{
+    const fmpq_mpoly_ctx_struct * ctx = d->full_ctx;
+    const fmpq_mpoly_struct * part[4] = { d->W, d->W_den, d->lambda1,
+                                          d->rho_den };
+    const char * what[4] = { "2D(U + h)", "the denominator of 2D(U + h)",
+                             "rho", "the denominator of rho" };
+    slong x = orb_derived_nunknowns(d), k, j;
+    fmpq_mpoly_struct q[4];
+    fmpq_mpoly_t R, u[4];
+    const char * bad = NULL;
+    fmpq_mpoly_init(R, ctx);
+    for (j = 0; j < 4; j++)
+        fmpq_mpoly_init(q + j, ctx);
+    orb_cert_alg_put_free(R, c->alg, d->g, ctx);
+    fmpq_mpoly_gen(q, x, ctx);
+    fmpq_mpoly_mul(q, q, q, ctx);
+    fmpq_mpoly_add(R, R, q, ctx);
+    fmpq_mpoly_sub_si(R, R, 1, ctx);
+    fmpq_mpoly_neg(R, R, ctx);                  /* 1 - x^2 - g */
+    for (k = 0; k < 4; k++)
+    {
+        fmpq_mpoly_init(u[k], ctx);
+        orb_reduce_orbit_sq(q, part[k], d->g, ctx);
+        orb_cert_alg_put_free(u[k], c->alg, q, ctx);
+        for (j = 1; j < 4; j++)
+            if (!fmpq_mpoly_is_zero(q + j, ctx)
+                && !orb_cert_alg_zero(c->alg, q + j, ctx) && bad == NULL)
+                bad = what[k];
+    }
+    fmpq_mpoly_mul(n, u[0], R, ctx);
+    fmpq_mpoly_mul(n, n, u[3], ctx);
+    fmpq_mpoly_scalar_mul_fmpq(n, n, d->rho_scale, ctx);
+    fmpq_mpoly_mul(m, u[1], u[2], ctx);
+    if (bad == NULL)
+        bad = num_den_balls(num, den, n, m, c, d, prec);
+    for (k = 0; k < 4; k++)
+    {
+        fmpq_mpoly_clear(u[k], ctx);
+        fmpq_mpoly_clear(q + k, ctx);
+    }
+    fmpq_mpoly_clear(R, ctx);
+    return bad;
+}
+
+/* Returns 1 if g (gamma3^2 = g) divides n, both in the unknowns and
+   gamma1, at the point: the leading coefficient of g in gamma1 shown
+   nonzero there (a ball) and the pseudo-remainder of n by g in gamma1
+   reducing to 0 modulo the branch.  The motion then turns in gamma1 only
+   at the roots of n, gamma3 = 0 being among them. */
+static int sheet_divides(const fmpq_mpoly_t n, orb_cert_t c,
+                         const orb_derived_t d, slong prec)
+{
+    const fmpq_mpoly_ctx_struct * ctx = d->full_ctx;
+    slong x = orb_derived_nunknowns(d), dg, dr, nf = fmpq_mpoly_ctx_nvars(ctx);
+    slong i;
+    fmpq_mpoly_t g, r, lg, lr, t;
+    arb_ptr xb = _arb_vec_init(nf);
+    arb_t v;
+    ulong e;
+    int ok;
+    fmpq_mpoly_init(g, ctx);
+    fmpq_mpoly_init(r, ctx);
+    fmpq_mpoly_init(lg, ctx);
+    fmpq_mpoly_init(lr, ctx);
+    fmpq_mpoly_init(t, ctx);
+    arb_init(v);
+    for (i = 0; i < x; i++)
+        arb_set(xb + i, c->alg->x + i);
+    orb_cert_alg_put_free(g, c->alg, d->g, ctx);
+    fmpq_mpoly_set(r, n, ctx);
+    dg = fmpq_mpoly_degree_si(g, x, ctx);
+    e = (ulong) dg;
+    ok = dg >= 1;
+    if (ok)
+    {
+        fmpq_mpoly_get_coeff_vars_ui(lg, g, &x, &e, 1, ctx);
+        orb_cert_mpoly_arb(v, lg, xb, ctx, prec + orb_cert_guard_bits(lg,
+                                                                     ctx));
+        ok = !arb_contains_zero(v);
+    }
+    while (ok && (dr = fmpq_mpoly_degree_si(r, x, ctx)) >= dg)
+    {
+        /* r = lg r - lr x^(dr - dg) g: its term in x^dr cancels */
+        e = (ulong) dr;
+        fmpq_mpoly_get_coeff_vars_ui(lr, r, &x, &e, 1, ctx);
+        fmpq_mpoly_mul(r, r, lg, ctx);
+        fmpq_mpoly_gen(t, x, ctx);
+        fmpq_mpoly_pow_ui(t, t, (ulong) (dr - dg), ctx);
+        fmpq_mpoly_mul(t, t, lr, ctx);
+        fmpq_mpoly_mul(t, t, g, ctx);
+        fmpq_mpoly_sub(r, r, t, ctx);
+    }
+    ok = ok && (fmpq_mpoly_is_zero(r, ctx)
+                || orb_cert_alg_zero(c->alg, r, ctx));
+    fmpq_mpoly_clear(g, ctx);
+    fmpq_mpoly_clear(r, ctx);
+    fmpq_mpoly_clear(lg, ctx);
+    fmpq_mpoly_clear(lr, ctx);
+    fmpq_mpoly_clear(t, ctx);
+    arb_clear(v);
+    _arb_vec_clear(xb, nf);
+    return ok;
+}
+
 static const char * speed(arb_poly_t num, arb_poly_t den, fmpq_mpoly_t n,
                           fmpq_mpoly_t m, odd_parts_struct * op,
                           orb_cert_t c, const orb_derived_t d, slong prec)
@@ -135,6 +261,9 @@ static const char * speed(arb_poly_t num, arb_poly_t den, fmpq_mpoly_t n,
     fmpq_mpoly_t N, M, R, t, u[4];
     const char * bad = NULL;
     int odd[4];
+    op->odd_w = 0;
+    if (d->square)
+        return speed_sq(num, den, n, m, c, d, prec);
     fmpq_mpoly_init(N, ctx);
     fmpq_mpoly_init(M, ctx);
     fmpq_mpoly_init(R, ctx);
@@ -171,10 +300,8 @@ static const char * speed(arb_poly_t num, arb_poly_t den, fmpq_mpoly_t n,
     fmpq_mpoly_mul(m, u[1], u[2], ctx);
     fmpq_mpoly_pow_ui(t, M, (ulong) (J[0] + J[3] + 2), ctx);
     fmpq_mpoly_mul(m, m, t, ctx);
-    if (bad == NULL && ball_poly(num, n, c, d, prec))
-        bad = "the leading coefficient of the numerator of gamma1dot^2";
-    if (bad == NULL && ball_poly(den, m, c, d, prec))
-        bad = "the leading coefficient of the denominator of gamma1dot^2";
+    if (bad == NULL)
+        bad = num_den_balls(num, den, n, m, c, d, prec);
     for (k = 0; k < 4; k++)
         fmpq_mpoly_clear(u[k], ctx);
     fmpq_mpoly_clear(N, ctx);
@@ -526,6 +653,14 @@ void orb_cert_alg_period(orb_cert_t c, const orb_derived_t d)
         snprintf(st->reason, sizeof(st->reason), "not proven: the"
                  " numerator of gamma1dot^2 is not shown > 0 at statement"
                  " 4's gamma1 with den > 0");
+        goto done;
+    }
+    if (d->square && !sheet_divides(nsym, c, d, prec))
+    {
+        snprintf(st->reason, sizeof(st->reason), "not proven: gamma3^2 ="
+                 " P is not shown to divide the numerator of gamma1dot^2 at"
+                 " the algebraic point, so P might vanish between its"
+                 " roots");
         goto done;
     }
     res = factored_roots(&r, &mult, &nr, &alloc, nsym, num, c, d, prec);

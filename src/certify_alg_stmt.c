@@ -138,19 +138,24 @@ static slong orbit_unshown(int * zero, const orb_cert_t c,
                            const orb_derived_t d)
 {
     const fmpq_mpoly_ctx_struct * ctx = d->full_ctx;
-    fmpq_mpoly_struct q[2];
-    slong i, k, found = -1;
-    for (k = 0; k < 2; k++)
+    fmpq_mpoly_struct q[4];
+    slong i, k, found = -1, np = d->square ? 4 : 2;
+    for (k = 0; k < 4; k++)
         fmpq_mpoly_init(q + k, ctx);
     *zero = 0;
     for (i = 0; i < d->norbit && found < 0; i++)
     {
         int shown = 0, z = 1;
-        orb_reduce_orbit_frac(q, q + 1, d->orbit[i].poly, d->g, d->g_den,
-                              ctx);
-        for (k = 0; k < 2 && !shown; k++)
+        /* the parts of 1, gamma2 (and gamma3, gamma2 gamma3 on gamma3^2 =
+           g) on the orbit */
+        if (d->square)
+            orb_reduce_orbit_sq(q, d->orbit[i].poly, d->g, ctx);
+        else
+            orb_reduce_orbit_frac(q, q + 1, d->orbit[i].poly, d->g,
+                                  d->g_den, ctx);
+        for (k = 0; k < np && !shown; k++)
             shown = nonzero_somewhere(q + k, c, d);
-        for (k = 0; k < 2 && !shown && z; k++)
+        for (k = 0; k < np && !shown && z; k++)
             z = orb_cert_alg_zero(c->alg, q + k, ctx);
         if (!shown)
         {
@@ -158,7 +163,7 @@ static slong orbit_unshown(int * zero, const orb_cert_t c,
             *zero = z;
         }
     }
-    for (k = 0; k < 2; k++)
+    for (k = 0; k < 4; k++)
         fmpq_mpoly_clear(q + k, ctx);
     return found;
 }

@@ -82,10 +82,10 @@ static int orbit_at(fmpq_t r2, fmpq_t P, const orb_cert_t c,
     return ok;
 }
 
-/* orbit_at at an algebraic point: r2 = gamma2^2 at gamma1 = q as a ball
-   (x holds the point's balls); returns 1 if it is shown > 0 and M(q) !=
-   0 (gamma3 = N/M). */
-static int orbit_at_alg(arb_t r2, arb_ptr x, const orb_derived_t d,
+/* orbit_at at an algebraic point: r2 = gamma2^2 and P = gamma3^2 at
+   gamma1 = q as balls (x holds the point's balls); returns 1 if r2 is
+   shown > 0, M(q) != 0 (gamma3 = N/M) and on gamma3^2 = g also P > 0. */
+static int orbit_at_alg(arb_t r2, arb_t P, arb_ptr x, const orb_derived_t d,
                         const fmpq_t q, slong prec)
 {
     slong nu = orb_derived_nunknowns(d);
@@ -100,12 +100,15 @@ static int orbit_at_alg(arb_t r2, arb_ptr x, const orb_derived_t d,
     if (ok)
     {
         arb_div(n, n, m, prec);
-        arb_sqr(n, n, prec);
+        if (d->square)
+            arb_set(P, n);
+        else
+            arb_sqr(P, n, prec);
         arb_sqr(r2, x + nu, prec);
-        arb_add(r2, r2, n, prec);
+        arb_add(r2, r2, P, prec);
         arb_sub_si(r2, r2, 1, prec);
         arb_neg(r2, r2);
-        ok = arb_is_positive(r2);
+        ok = arb_is_positive(r2) && (!d->square || arb_is_positive(P));
     }
     arb_clear(n);
     arb_clear(m);
@@ -159,12 +162,12 @@ static void curve_motion(orb_cert_t c, const orb_derived_t d,
     slong nf = fmpq_mpoly_ctx_nvars(d->full_ctx), i, j, k, prec;
     slong nu = orb_derived_nunknowns(d);
     arb_ptr x = _arb_vec_init(nf);
-    arb_t G, rho, r2b;
+    arb_t G, rho, r2b, Pb;
     fmpq_t q, r2, P;
     int found = 0, arc = 0, s2 = 1, s3 = 1, sgn, both;
 
     prec = c->prec + 64;
-    arb_init(G); arb_init(rho); arb_init(r2b);
+    arb_init(G); arb_init(rho); arb_init(r2b); arb_init(Pb);
     fmpq_init(q); fmpq_init(r2); fmpq_init(P);
     for (i = 0; i < nu; i++)
         if (c->alg != NULL)
@@ -177,13 +180,16 @@ static void curve_motion(orb_cert_t c, const orb_derived_t d,
         {
             fmpq_set_si(q, k, 1);
             fmpq_div_2exp(q, q, j);
-            if (c->alg != NULL ? !orbit_at_alg(r2b, x, d, q, prec)
+            if (c->alg != NULL ? !orbit_at_alg(r2b, Pb, x, d, q, prec)
                                : !orbit_at(r2, P, c, d, q))
                 continue;
             arc = 1;
             arb_set_fmpq(x + nu, q, prec);
             if (c->alg == NULL)
+            {
                 arb_set_fmpq(r2b, r2, prec);
+                arb_set_fmpq(Pb, P, prec);
+            }
             for (sgn = 0; sgn < (d->square ? 4 : 2) && !found; sgn++)
             {
                 s2 = (sgn & 1) ? -1 : 1;
@@ -193,8 +199,7 @@ static void curve_motion(orb_cert_t c, const orb_derived_t d,
                     arb_neg(x + nu + 1, x + nu + 1);
                 if (d->square)
                 {
-                    arb_set_fmpq(x + nu + 2, P, prec);
-                    arb_sqrt(x + nu + 2, x + nu + 2, prec);
+                    arb_sqrt(x + nu + 2, Pb, prec);
                     if (s3 < 0)
                         arb_neg(x + nu + 2, x + nu + 2);
                 }
@@ -215,10 +220,7 @@ static void curve_motion(orb_cert_t c, const orb_derived_t d,
         orb_cert_add_ball(st, "gamma1", x + nu, q);
         orb_cert_add_ball(st, "gamma2^2", r2b, c->alg != NULL ? NULL : r2);
         if (d->square)
-        {
-            arb_set_fmpq(r2b, P, prec);
-            orb_cert_add_ball(st, "gamma3^2", r2b, P);
-        }
+            orb_cert_add_ball(st, "gamma3^2", Pb, c->alg != NULL ? NULL : P);
         orb_cert_add_ball(st, "rho", rho, NULL);
         orb_cert_add_ball(st, "gamma1dot^2", G, NULL);
         /* d->circ is the generic system here (orb_derived_use_circulating):
@@ -283,7 +285,7 @@ static void curve_motion(orb_cert_t c, const orb_derived_t d,
                  " gamma1dot^2 > 0 proven" : "no dyadic gamma1 = k/2^j (j"
                  " <= 10) has a point of the orbit with gamma2 != 0");
     }
-    arb_clear(G); arb_clear(rho); arb_clear(r2b);
+    arb_clear(G); arb_clear(rho); arb_clear(r2b); arb_clear(Pb);
     fmpq_clear(q); fmpq_clear(r2); fmpq_clear(P);
     _arb_vec_clear(x, nf);
 }

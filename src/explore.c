@@ -137,8 +137,7 @@ static int tri_point(fmpq * vals, int * alg, const int * fixed,
     *alg = 0;
     for (pass = 0; pass < 2 && k != 0; pass++)
     {
-        if (pass == 1 && (orb_derived_is_circle(d) || d->square
-                          || circulating))
+        if (pass == 1 && (orb_derived_is_circle(d) || circulating))
             break;
         for (j = 0; j < 16; j++)
         {

@@ -681,6 +681,11 @@ expect_status 0 "explore: fluid model, A = 1, B = 5/4, C = 17/10, gamma3 = c" \
     "$tool" explore --ansatz 'gamma3 = c' --set A=1,B=5/4,C=17/10
 expect_text "| 94b59354b5606334 | generic | genuine | 12 | new | motion proven, 6 of 6 statements |" \
     "explore: the circle with A != B and 2D(U + h) odd in gamma2 certified in the plane's forms (6 of 6)"
+expect_status 0 "explore: fluid model, A = 1, B = 5/4, C = 17/10, gamma3^2 = a0 + a1*gamma1" \
+    "$tool" explore --ansatz 'gamma3^2 = a0 + a1*gamma1' --set A=1,B=5/4,C=17/10
+expect_text "| 4826102716aee3e7 | generic | genuine | 4 | new | motion proven, 6 of 6 statements |" \
+    "explore: gamma3^2 = P with a1^2 = 53125/81648 certified at an algebraic point (6 of 6)"
+expect_text "a1=~0.806634319950427" "explore: its point has a1 = ~sqrt(53125/81648)"
 expect_status 0 "explore: the paper's family as gamma3 = c0 + c1*gamma1, c1 = 0" \
     "$tool" explore --ansatz 'gamma3 = c0 + c1*gamma1' \
     --set A=1,B=1,C=17/10,c1=0,c0=1/3 --normalise

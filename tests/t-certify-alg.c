@@ -34,6 +34,10 @@
       orb_classify_tri_real: on 5f8fd444027ac3a6 all 16 real solutions
       of its relations (in c1, c0 alone) excluded, on b8218aa7a6b93415
       not.
+    - gamma3^2 = a0 + a1*gamma1 on the same fluid model, branch
+      4826102716aee3e7 (a1^2 = 53125/81648, a0 = 125/108): all six proven
+      at a1 = ~0.81, the ball of a1 against sqrt(53125/81648), T against
+      the return time in (1) (gamma3 = +-sqrt(a0 + a1 gamma1)), recheck.
     - Refusals: ~VALUE for a free unknown, a value halfway between two
       roots (no root proven nearest), ~VALUE on a branch without
       triangular relations.
@@ -138,9 +142,11 @@ static double return_time(const orb_cert_t c, found_struct * f, double T)
     vfy_system_init(sys);
     TEST_ASSERT(orb_model_get_system(sys, m2, err) == 0, "%s", err->msg);
     TEST_ASSERT(orb_orbit_coeffs_at(gc, gq, &cv, f->d, pt) == 0, "g");
-    t = test_orbit_return_time(sys, &cv, fmpq_get_d(c->curve_q), 0,
-                               fmpq_get_d(m2->value + ORB_P_F),
-                               fmpq_get_d(m2->value + ORB_P_H), T);
+    t = test_orbit_return_time_signs(sys, &cv, fmpq_get_d(c->curve_q),
+                                     f->d->square, c->curve_s2,
+                                     c->curve_s3, 1, 0,
+                                     fmpq_get_d(m2->value + ORB_P_F),
+                                     fmpq_get_d(m2->value + ORB_P_H), T);
     vfy_system_clear(sys);
     orb_model_clear(m2);
     free(gc);
@@ -391,6 +397,31 @@ int main(void)
                     "5f8f: every real point excluded not shown: %s", why);
     }
     release(&f);
+
+    /* gamma3^2 = a0 + a1 gamma1 on the fluid model: a1^2 = 53125/81648 */
+    ansatz = "gamma3^2 = a0 + a1*gamma1";
+    find(&f, "4826102716aee3e7");
+    snprintf(buf, sizeof(buf), "K11=-17/32,K33=3/4,J11=-11/16,J33=1/4,"
+             "a1=~0.81");
+    TEST_ASSERT(certify(c, &f, buf) == 0, "refused: %s", buf);
+    all_proven(c, buf);
+    point_is(c, "a1", 1, "53125/81648");
+    T1 = orb_cert_find_ball(c, 4, "T");
+    T = arf_get_d(arb_midref(T1), ARF_RND_NEAR);
+    t = return_time(c, &f, T);
+    printf("t-certify-alg: gamma3^2 = a0 + a1 gamma1, a1^2 = 53125/81648:"
+           " T = %.16f, return time of gamma1 in (1) %.16f, difference"
+           " %.1e, %.1f ms\n", T, t, fabs(t - T), c->ms);
+    TEST_ASSERT(fabs(t - T) <= 1e-9, "the period disagrees with (1)");
+    TEST_ASSERT(fabs(t - T * (1 + 1e-6)) > 1e-9, "the comparison does not"
+                " discriminate");
+    TEST_ASSERT(orb_cert_write(c, "t-certify-alg-sq.json") == 0, "write");
+    TEST_ASSERT(vfy_recheck_file("t-certify-alg-sq.json", stdout) == 0,
+                "recheck on gamma3^2 = P");
+    remove("t-certify-alg-sq.json");
+    orb_cert_clear(c);
+    release(&f);
+    ansatz = "gamma3 = c0 + c1*gamma1";
 
     /* the heavy gyrostat: c0 a root of a quartic, c1 of a quadratic over
        Q(c0); the mirror gamma1 -> -gamma1 takes (s1, c1) to (-s1, -c1) */
