@@ -165,6 +165,30 @@ static int tri_point(fmpq * vals, int * alg, const int * fixed,
     return k;
 }
 
+/* Returns 1 if no nonzero condition of b vanishes identically once the
+   unknowns with zeroed[i] set are put to 0. */
+static int zeros_allowed(const orb_branch_t b, const int * zeroed,
+                         const orb_polysys_t S)
+{
+    fmpq_mpoly_t q;
+    fmpq_t zero;
+    slong k, v;
+    int ok = 1;
+    fmpq_mpoly_init(q, S->ctx);
+    fmpq_init(zero);
+    for (k = 0; k < b->nz->len && ok; k++)
+    {
+        fmpq_mpoly_set(q, b->nz->p + k, S->ctx);
+        for (v = 0; v < S->nvars; v++)
+            if (zeroed[v])
+                fmpq_mpoly_evaluate_one_fmpq(q, q, v, zero, S->ctx);
+        ok = !fmpq_mpoly_is_zero(q, S->ctx);
+    }
+    fmpq_mpoly_clear(q, S->ctx);
+    fmpq_clear(zero);
+    return ok;
+}
+
 /* Tries points of the genuine branch b of d->sys (of the circulating
    system when circulating = 1: certify --circulating) until all six
    statements are proven, at most o->cert_tries; fills xb->cert with the
@@ -183,19 +207,29 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
     static const char * const odd[] = {"s2", "k2", "K12", "K23", "J12",
                                        "J23"};
     int * fixed = calloc(d->sys->nvars, sizeof(int)), alg = 0;
+    int * zeroed = calloc(d->sys->nvars, sizeof(int));
     for (t = 0; t < o->cert_tries && xb->cert_proven < ORB_CERT_NSTMT; t++)
     {
         orb_cert_t c;
         /* every second try: the free unknowns odd in gamma2 set to 0 (W
-           even in gamma2, as statement 4 needs) */
+           even in gamma2, as statement 4 needs), each unless that makes a
+           nonzero condition of the branch vanish identically */
+        for (i = 0; i < d->sys->nvars; i++)
+            zeroed[i] = 0;
         for (i = 0; i < d->sys->nvars; i++)
         {
             fixed[i] = 0;
             for (k = 0; k < 6 && t % 2 == 1; k++)
                 if (strcmp(d->sys->names[i], odd[k]) == 0)
                 {
-                    fixed[i] = 1;
-                    fmpq_zero(vals + i);
+                    zeroed[i] = 1;
+                    if (!zeros_allowed(b, zeroed, d->sys))
+                        zeroed[i] = 0;
+                    else
+                    {
+                        fixed[i] = 1;
+                        fmpq_zero(vals + i);
+                    }
                 }
             /* from the third try on, a free energy h = 2^t: a motion
                that turns back at low energy goes round the orbit at a
@@ -233,7 +267,7 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
             n += snprintf(cert + n, cap - n, "point %ld of seed %lu%s%s,"
                           " free", (long) t + 1, (unsigned long) o->seed,
                           t % 2 ? " (s2, k2, K12, K23, J12, J23 set to 0"
-                          " where free)" : "", t >= 2 ? " (h = 2^t where"
+                          " where free and no condition forbids it)" : "", t >= 2 ? " (h = 2^t where"
                           " free)" : "");
             for (i = 0; i < d->sys->nvars && n < cap; i++)
                 if (!orb_branch_is_dependent(b, i) && c->alg != NULL
@@ -279,6 +313,7 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
                  xb->cert_tried);
     _fmpq_vec_clear(vals, d->sys->nvars);
     free(fixed);
+    free(zeroed);
 }
 
 /* Sets m, a from the options; returns 0 or 2 (err). */
