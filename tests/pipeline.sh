@@ -681,6 +681,8 @@ expect_status 0 "explore: fluid model, A = 1, B = 5/4, C = 17/10, gamma3 = c" \
     "$tool" explore --ansatz 'gamma3 = c' --set A=1,B=5/4,C=17/10
 expect_text "| 94b59354b5606334 | generic | genuine | 12 | new | motion proven, 6 of 6 statements |" \
     "explore: the circle with A != B and 2D(U + h) odd in gamma2 certified in the plane's forms (6 of 6)"
+expect_text "point 2 of seed 1 (s2, k2, K12, K23, J12, J23 set to 0 where free and no condition forbids it), free s1=1/32 s2=0 k3=-9/16 K13=1/16 K23=-1/32" \
+    "explore: its second try sets s2, J12 to 0 but keeps K23 != 0, which its condition asks"
 expect_status 0 "explore: fluid model, A = 1, B = 5/4, C = 17/10, gamma3^2 = a0 + a1*gamma1" \
     "$tool" explore --ansatz 'gamma3^2 = a0 + a1*gamma1' --set A=1,B=5/4,C=17/10
 expect_text "| 4826102716aee3e7 | generic | genuine | 4 | new | motion proven, 6 of 6 statements |" \
