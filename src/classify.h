@@ -103,8 +103,8 @@ void orb_class_clear(orb_class_t cl);
    none is shown. */
 int orb_classify_tri(char * reason, size_t size, const orb_branch_t b,
                      const orb_derived_t d);
-/* For a branch b of d->sys on an orbit other than a circle (not gamma3^2
-   = g) whose triangular relations involve their own unknowns alone (so
+/* For a branch b of d->sys on an orbit other than a circle whose
+   triangular relations involve their own unknowns alone (so
    finitely many values of those): walks all their real solutions, each
    relation's roots isolated by Arb with its initial nonzero, and returns
    ORB_CLASS_NONPHYSICAL with the reason written if there is none, or if

@@ -104,7 +104,7 @@ int orb_classify_tri_real(char * reason, size_t size, const orb_branch_t b,
     size_t n = 0;
     int kind = -1;
 
-    if (b->tri->len == 0 || orb_derived_is_circle(d) || d->square)
+    if (b->tri->len == 0 || orb_derived_is_circle(d))
         return -1;
     /* the relations must involve triangular unknowns only */
     for (k = 0; k < b->tri->len; k++)
