@@ -6,8 +6,8 @@
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
+#include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 #include "classify.h"
 #include "certify.h"
 
