@@ -122,6 +122,28 @@ typedef struct
 }
 odd_parts_struct;
 
+static void odd_parts_init(odd_parts_struct * op, const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_init(op->R, ctx);
+    fmpq_mpoly_init(op->W0, ctx);
+    fmpq_mpoly_init(op->W1, ctx);
+    fmpq_mpoly_init(op->Wd, ctx);
+    fmpq_mpoly_init(op->L, ctx);
+    fmpq_mpoly_init(op->rd, ctx);
+    op->odd_w = 0;
+}
+
+static void odd_parts_clear(odd_parts_struct * op,
+                            const fmpq_mpoly_ctx_t ctx)
+{
+    fmpq_mpoly_clear(op->R, ctx);
+    fmpq_mpoly_clear(op->W0, ctx);
+    fmpq_mpoly_clear(op->W1, ctx);
+    fmpq_mpoly_clear(op->Wd, ctx);
+    fmpq_mpoly_clear(op->L, ctx);
+    fmpq_mpoly_clear(op->rd, ctx);
+}
+
 /* num and den as ball polynomials of n and m (ball_poly): NULL, or the
    leading coefficient not shown nonzero. */
 static const char * num_den_balls(arb_poly_t num, arb_poly_t den,
@@ -261,7 +283,6 @@ static const char * speed(arb_poly_t num, arb_poly_t den, fmpq_mpoly_t n,
     fmpq_mpoly_t N, M, R, t, u[4];
     const char * bad = NULL;
     int odd[4];
-    op->odd_w = 0;
     if (d->square)
         return speed_sq(num, den, n, m, c, d, prec);
     fmpq_mpoly_init(N, ctx);
@@ -616,12 +637,7 @@ void orb_cert_alg_period(orb_cert_t c, const orb_derived_t d)
     arb_poly_init(den);
     fmpq_mpoly_init(nsym, d->full_ctx);
     fmpq_mpoly_init(dsym, d->full_ctx);
-    fmpq_mpoly_init(op.R, d->full_ctx);
-    fmpq_mpoly_init(op.W0, d->full_ctx);
-    fmpq_mpoly_init(op.W1, d->full_ctx);
-    fmpq_mpoly_init(op.Wd, d->full_ctx);
-    fmpq_mpoly_init(op.L, d->full_ctx);
-    fmpq_mpoly_init(op.rd, d->full_ctx);
+    odd_parts_init(&op, d->full_ctx);
     arb_init(q);
     arb_init(v);
     arb_init(T);
@@ -636,8 +652,10 @@ void orb_cert_alg_period(orb_cert_t c, const orb_derived_t d)
     {
         snprintf(st->reason, sizeof(st->reason), "not proven: %s is not"
                  " shown %s at the algebraic point", bad, strncmp(bad,
-                 "the leading", 11) == 0 ? "nonzero" : "even in gamma2 (its"
-                 " odd part does not reduce to 0 modulo the branch)");
+                 "the leading", 11) == 0 ? "nonzero" : d->square
+                 ? "even in gamma2 and gamma3 (its odd parts do not reduce"
+                 " to 0 modulo the branch)" : "even in gamma2 (its odd part"
+                 " does not reduce to 0 modulo the branch)");
         goto done;
     }
     arb_poly_evaluate(v, den, q, prec);
@@ -755,12 +773,7 @@ done:
     arb_poly_clear(den);
     fmpq_mpoly_clear(nsym, d->full_ctx);
     fmpq_mpoly_clear(dsym, d->full_ctx);
-    fmpq_mpoly_clear(op.R, d->full_ctx);
-    fmpq_mpoly_clear(op.W0, d->full_ctx);
-    fmpq_mpoly_clear(op.W1, d->full_ctx);
-    fmpq_mpoly_clear(op.Wd, d->full_ctx);
-    fmpq_mpoly_clear(op.L, d->full_ctx);
-    fmpq_mpoly_clear(op.rd, d->full_ctx);
+    odd_parts_clear(&op, d->full_ctx);
     arb_clear(q);
     arb_clear(v);
     arb_clear(T);
