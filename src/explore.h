@@ -2,8 +2,8 @@
     explore.h: a full run of one ansatz with a report (doc/explore.md):
     the coefficient system and its size, every branch (relations,
     conditions, classification, free unknowns), the known solutions of
-    data/known/ it matches exactly, and for gamma3 = c a certified sample
-    point of each genuine branch.
+    data/known/ it matches exactly, and a certified sample point of each
+    genuine branch.
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
