@@ -2,6 +2,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include "outfile.h"
 #include "certify.h"
 #include "cli.h"
 
@@ -139,30 +140,11 @@ void orb_cert_fprint_json(FILE * fp, const orb_cert_t c)
 
 int orb_cert_write(const orb_cert_t c, const char * path)
 {
-    size_t n = strlen(path) + 32;
-    char * tmp = malloc(n);
-    FILE * fp;
-    int bad;
-    snprintf(tmp, n, "%s.tmp.%ld", path, (long) getpid());
-    fp = fopen(tmp, "w");
-    if (fp == NULL)
-    {
-        fprintf(stderr, "orbital: certify: cannot write %s\n", tmp);
-        free(tmp);
+    orb_outfile_t f;
+    if (orb_outfile_open(f, path, "certify"))
         return 1;
-    }
-    orb_cert_fprint_json(fp, c);
-    bad = ferror(fp) != 0;
-    bad |= fclose(fp) != 0;
-    if (!bad && rename(tmp, path) != 0)
-        bad = 1;
-    if (bad)
-    {
-        fprintf(stderr, "orbital: certify: writing %s failed\n", path);
-        remove(tmp);
-    }
-    free(tmp);
-    return bad;
+    orb_cert_fprint_json(f->fp, c);
+    return orb_outfile_commit(f, 1, "certify");
 }
 
 void orb_cert_fprint_text(FILE * fp, const orb_cert_t c)

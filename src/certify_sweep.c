@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include "outfile.h"
 #include "certify.h"
 #include "branch_find.h"
 
@@ -218,7 +219,7 @@ int orb_certify_sweep(const orb_cert_input_struct * in, const char * points,
     orb_solve_result_t res;
     const orb_branch_struct * b = NULL;
     FILE * fp = stdout;
-    char tmp[4096];
+    orb_outfile_t of;
     slong j, done = 0, mine = 0, notall = 0;
     int bad, tty = isatty(2);
 
@@ -237,13 +238,11 @@ int orb_certify_sweep(const orb_cert_input_struct * in, const char * points,
     }
     if (out != NULL)
     {
-        snprintf(tmp, sizeof(tmp), "%s.tmp.%ld", out, (long) getpid());
-        fp = fopen(tmp, "w");
-        if (fp == NULL)
-        {
-            fprintf(stderr, "orbital: %s: cannot write\n", tmp);
+        fp = NULL;
+        if (orb_outfile_open(of, out, "certify"))
             bad = 2;
-        }
+        else
+            fp = of->fp;
     }
     for (j = 0; j < L.n; j++)
         mine += (j % shard_n == shard_i - 1);
@@ -292,17 +291,8 @@ int orb_certify_sweep(const orb_cert_input_struct * in, const char * points,
         fprintf(stderr, "\n");
     if (out != NULL && fp != NULL)
     {
-        if (fclose(fp) != 0 || bad)
-        {
-            remove(tmp);
+        if (orb_outfile_commit(of, !bad, "certify"))
             bad = bad ? bad : 1;
-        }
-        else if (rename(tmp, out) != 0)
-        {
-            fprintf(stderr, "orbital: %s: cannot write\n", out);
-            remove(tmp);
-            bad = 1;
-        }
     }
     clear(&L);
     orb_solve_result_clear(res);

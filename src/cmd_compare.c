@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include "outfile.h"
 #include "cli.h"
 #include "compare.h"
 
@@ -22,7 +23,7 @@ int orb_cmd_compare(int argc, char ** argv)
     long points = 3, seed = 1;
     orb_err_t err;
     FILE * out = stdout;
-    char tmp[4096];
+    orb_outfile_t of;
     int i, bad;
 
     for (i = 1; i < argc; i++)
@@ -56,29 +57,14 @@ int orb_cmd_compare(int argc, char ** argv)
     }
     if (outfile != NULL)
     {
-        snprintf(tmp, sizeof(tmp), "%s.tmp.%ld", outfile, (long) getpid());
-        out = fopen(tmp, "w");
-        if (out == NULL)
-        {
-            fprintf(stderr, "orbital: %s: %s\n", tmp, strerror(errno));
+        if (orb_outfile_open(of, outfile, "compare"))
             return 1;
-        }
+        out = of->fp;
     }
     bad = orb_compare_paper(out, paper, points, (ulong) seed, err);
     if (bad)
         fprintf(stderr, "orbital: %s\n", err->msg);
-    if (outfile != NULL)
-    {
-        if (fclose(out) != 0)
-            bad = 1;
-        if (bad)
-            remove(tmp);
-        else if (rename(tmp, outfile) != 0)
-        {
-            fprintf(stderr, "orbital: %s: %s\n", outfile, strerror(errno));
-            remove(tmp);
-            bad = 1;
-        }
-    }
+    if (outfile != NULL && orb_outfile_commit(of, !bad, "compare"))
+        bad = 1;
     return bad ? 1 : 0;
 }

@@ -2,6 +2,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include "outfile.h"
 #include "cli.h"
 #include "explore.h"
 
@@ -35,32 +36,14 @@ static void usage(FILE * fp)
    rename; returns 0, or 1 after printing why. */
 static int write_whole(const orb_explore_t x, const char * path, int tex)
 {
-    size_t n = strlen(path) + 32;
-    char * tmp = malloc(n);
-    FILE * fp;
-    int bad;
-    snprintf(tmp, n, "%s.tmp.%ld", path, (long) getpid());
-    if ((fp = fopen(tmp, "w")) == NULL)
-    {
-        fprintf(stderr, "orbital: explore: cannot write %s\n", path);
-        free(tmp);
+    orb_outfile_t f;
+    if (orb_outfile_open(f, path, "explore"))
         return 1;
-    }
     if (tex)
-        orb_explore_fprint_latex(fp, x);
+        orb_explore_fprint_latex(f->fp, x);
     else
-        orb_explore_fprint_md(fp, x);
-    bad = ferror(fp) != 0;
-    bad |= fclose(fp) != 0;
-    if (!bad && rename(tmp, path) != 0)
-        bad = 1;
-    if (bad)
-    {
-        fprintf(stderr, "orbital: explore: cannot write %s\n", path);
-        remove(tmp);
-    }
-    free(tmp);
-    return bad;
+        orb_explore_fprint_md(f->fp, x);
+    return orb_outfile_commit(f, 1, "explore");
 }
 
 int orb_cmd_explore(int argc, char ** argv)

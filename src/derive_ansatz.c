@@ -191,6 +191,9 @@ static int scan_rhs(orb_ansatz_t a, const char * rhs, size_t col0,
     return 0;
 }
 
+/* The largest total degree of N and M in gamma1 and the constants. */
+#define ORB_ANSATZ_MAX_DEGREE 100
+
 /* Sets a->degree and a->rational and checks that the text is a
    polynomial in gamma1 with coefficients polynomial in the constants, or
    (gamma3 = N/M only) a quotient of two such with M of positive degree in
@@ -238,6 +241,12 @@ static int check_poly(orb_ansatz_t a, orb_err_t err)
         bad = orb_err_set(err, "--ansatz, column %zu: gamma3^2 = P needs a"
                           " polynomial P in gamma1 (a quotient is read for"
                           " gamma3 = N/M only)", col);
+    else if (fmpq_mpoly_total_degree_si(p, ctx) > ORB_ANSATZ_MAX_DEGREE
+             || fmpq_mpoly_total_degree_si(q, ctx) > ORB_ANSATZ_MAX_DEGREE)
+        bad = orb_err_set(err, "--ansatz, column %zu: total degree above"
+                          " %d in gamma1 and the constants (the derived"
+                          " system would not fit in memory)", a->rhs_col,
+                          ORB_ANSATZ_MAX_DEGREE);
     else
     {
         a->rational = !fmpq_mpoly_is_fmpq(q, ctx);

@@ -6,6 +6,7 @@
 #include <string.h>
 #include <unistd.h>
 #include <acb_modular.h>
+#include "outfile.h"
 #include "emit.h"
 
 void orb_emit_info_init(orb_emit_info_t info)
@@ -495,33 +496,18 @@ void orb_emit_header(FILE * fp, const orb_timesol_t ts,
 int orb_emit_write(const char * path, int kind, const orb_timesol_t ts,
                    const orb_emit_info_t info)
 {
-    size_t n = strlen(path) + 32;
-    char * tmp = malloc(n), why[512];
-    FILE * fp;
+    char why[512];
+    orb_outfile_t f;
     int bad;
-    snprintf(tmp, n, "%s.tmp.%ld", path, (long) getpid());
-    fp = fopen(tmp, "w");
-    if (fp == NULL)
-    {
-        fprintf(stderr, "orbital: emit: cannot write %s\n", tmp);
-        free(tmp);
+    if (orb_outfile_open(f, path, "emit"))
         return 1;
-    }
     why[0] = '\0';
     if (kind == ORB_EMIT_MPFR)
-        bad = orb_emit_mpfr(fp, ts, info, why, sizeof(why));
+        bad = orb_emit_mpfr(f->fp, ts, info, why, sizeof(why));
     else
-        bad = orb_emit_double(fp, ts, info, why, sizeof(why));
-    bad |= ferror(fp) != 0;
-    bad |= fclose(fp) != 0;
-    if (!bad && rename(tmp, path) != 0)
-        bad = 1;
+        bad = orb_emit_double(f->fp, ts, info, why, sizeof(why));
     if (bad)
-    {
-        fprintf(stderr, "orbital: emit: writing %s failed%s%s\n", path,
+        fprintf(stderr, "orbital: emit: %s not written%s%s\n", path,
                 why[0] ? ": " : "", why);
-        remove(tmp);
-    }
-    free(tmp);
-    return bad;
+    return orb_outfile_commit(f, !bad, "emit") || bad;
 }

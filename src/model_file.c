@@ -125,6 +125,15 @@ int orb_model_read_file(orb_model_t m, const char * path, orb_err_t err)
         char * hash, * eq, * key, * val, * end;
         size_t len = strlen(buf);
         line++;
+        /* fgets stops at a newline or a full buffer: a shorter string
+           without its newline before the end of the file held a NUL */
+        if (len < sizeof(buf) - 1 && (len == 0 || buf[len - 1] != '\n')
+            && !feof(fp))
+        {
+            bad = orb_err_set(err, "%s:%d:%zu: NUL byte (not a text file)",
+                              path, line, len + 1);
+            break;
+        }
         if (len == sizeof(buf) - 1 && buf[len - 1] != '\n')
         {
             bad = orb_err_set(err, "%s:%d: line too long", path, line);

@@ -70,6 +70,14 @@ expect_status 2 "--set with a zero denominator" "$tool" check-reduced --set A=1/
 expect_text "zero denominator" "--set zero denominator message"
 expect_status 2 "--trials not a number" "$tool" check-reduced --trials x
 expect_text "--trials: 'x' is not an integer" "--trials message"
+printf 'model = nul\nV = s3*gamma3\000 + s1*gamma1\nl1 = 0\nl2 = 0\nl3 = 0\n' \
+    >"$tmp/nul.model"
+expect_status 2 "a model file with a NUL byte" \
+    "$tool" equation --model "$tmp/nul.model"
+expect_text "nul.model:2:14: NUL byte (not a text file)" "the NUL byte is placed"
+expect_status 2 "an ansatz of degree above 100" \
+    "$tool" derive --ansatz 'gamma3 = gamma1^999999999999999'
+expect_text "total degree above 100" "the degree limit is named"
 expect_status 2 "unknown command" "$tool" frobnicate
 expect_status 2 "unknown option" "$tool" equation --frobnicate
 
@@ -469,6 +477,36 @@ sed 's/"precision_bits": 129/"precision_bits": 1x9/' "$tmp/c30.json" \
 expect_status 2 "recheck refuses a malformed certificate" \
     "$tool" recheck "$tmp/t3.json"
 expect_text "t3.json: line" "the malformed certificate names its line"
+# certificates cut or altered where the reader once overran or aborted
+printf '{"schema": "\\u' >"$tmp/t4.json"
+expect_status 2 "recheck refuses a certificate cut inside a \\u escape" \
+    "$tool" recheck "$tmp/t4.json"
+expect_text "t4.json: line 1: unterminated string" "the cut escape is named"
+sed 's/"digits": "30"/"digits": "99999999999999999999999"/' "$tmp/c30.json" \
+    >"$tmp/t5.json"
+expect_status 2 "emit refuses a certificate with digits out of range" \
+    "$tool" emit "$tmp/t5.json" -o "$tmp/t5.c"
+expect_text "t5.json:13: inputs: digits must be an integer from 1 to 100000" \
+    "the digits are named with their line"
+expect_no_file "$tmp/t5.c" "no C file after the digits are refused"
+sed 's/"digits": "30"/"digits": "30abc"/' "$tmp/c30.json" >"$tmp/t6.json"
+expect_status 2 "recheck refuses digits with trailing text" \
+    "$tool" recheck "$tmp/t6.json"
+sed '0,/"arb": "0 0 0 0"/s//"arb": "0 0 0 -3"/' "$tmp/c30.json" >"$tmp/t7.json"
+expect_status 1 "recheck refuses a ball dump arb cannot load" \
+    "$tool" recheck "$tmp/t7.json"
+expect_text "the arb dump does not parse" "the bad dump is named"
+# an output path that is not a regular file is left as it is
+mkfifo "$tmp/fifo"
+expect_status 1 "emit refuses to replace a FIFO" \
+    "$tool" emit "$tmp/c30.json" -o "$tmp/fifo"
+expect_text "fifo: exists and is not a regular file" "the FIFO is named"
+if [ -p "$tmp/fifo" ]; then pass "the FIFO is still a FIFO"; else
+    fail "the FIFO was replaced"; fi
+expect_status 1 "emit names the path it cannot write, and why" \
+    "$tool" emit "$tmp/c30.json" -o "$tmp/none/x.c"
+expect_text "none/x.c: cannot write: No such file or directory" \
+    "the unwritable path and the reason are named"
 
 # a box of free values: every statement for every point of it
 cr="K13=1/3,K23=0,K33=1/5,J11=1/7,J13=0,J23=0,J33=1/3,f=1/2,h=2"

@@ -56,7 +56,7 @@ static int check_ball(const vfy_json_struct * e, const orb_cert_ball_struct
     arb_init(dec);
     txt = malloc(strlen(mid->str) + strlen(rad->str) + 8);
     sprintf(txt, "%s +/- %s", mid->str, rad->str);
-    if (arb_load_str(a, dump->str) != 0)
+    if (!vfy_arb_dump_ok(dump->str) || arb_load_str(a, dump->str) != 0)
         bad = 1, snprintf(msg, sizeof(msg), "statement %ld, '%.200s': the"
                           " arb dump does not parse", (long) k + 1, b->name);
     else if (arb_set_str(dec, txt, 4 * arb_bits(a) + 64) != 0)

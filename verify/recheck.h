@@ -55,6 +55,10 @@ int vfy_cert_parse_file(vfy_json_struct * j, const char * path,
    digits > 0.  Returns 0, or 2 after printing the problem with its line. */
 int vfy_cert_inputs(orb_cert_input_struct * in, const vfy_json_struct * j,
                     const char * path, const char * job);
+/* Returns 1 if s is an arb_dump_str that arb_load_str reads without
+   aborting (four hexadecimal integers; a zero mantissa only with arb's
+   special exponents), else 0. */
+int vfy_arb_dump_ok(const char * s);
 /* Prints "orbital: JOB: PATH:LINE: WHAT" to stderr; returns 1. */
 int vfy_cert_problem(const char * job, const char * path, long line,
                      const char * what);

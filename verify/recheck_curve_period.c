@@ -195,6 +195,7 @@ static long stated_T(arb_t T, arb_t dec, const vfy_json_struct * e)
             || strcmp(nm->str, "T") != 0 || dump == NULL || mid == NULL
             || rad == NULL || dump->type != VFY_JSON_STRING
             || mid->type != VFY_JSON_STRING || rad->type != VFY_JSON_STRING
+            || !vfy_arb_dump_ok(dump->str)
             || arb_load_str(T, dump->str) != 0)
             continue;
         txt = flint_malloc(strlen(mid->str) + strlen(rad->str) + 8);

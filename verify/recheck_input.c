@@ -4,6 +4,7 @@
 
     Copyright (C) 2026 The orbital authors.  GPL-2.0-or-later.
 */
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 #include "recheck.h"
@@ -49,6 +50,57 @@ int vfy_cert_parse_file(vfy_json_struct * j, const char * path,
     return 0;
 }
 
+/* Reads one hexadecimal integer of an arb dump at *p (advanced past it):
+   *zero whether it is 0, *small its value while small (|v| < 16000);
+   returns 0 if there is none. */
+static int hex_token(const char ** p, int * zero, long * small)
+{
+    const char * q = *p;
+    int neg = 0, nd = 0, z = 1;
+    long v = 0;
+    if (*q == '-')
+        neg = 1, q++;
+    while ((*q >= '0' && *q <= '9') || (*q >= 'a' && *q <= 'f')
+           || (*q >= 'A' && *q <= 'F'))
+    {
+        int d = *q <= '9' ? *q - '0' : (*q | 0x20) - 'a' + 10;
+        if (d != 0)
+            z = 0;
+        if (v < 1000)
+            v = 16 * v + d;
+        nd++, q++;
+    }
+    if (nd == 0)
+        return 0;
+    *zero = z;
+    *small = neg ? -v : v;
+    *p = q;
+    return 1;
+}
+
+/* An arb_dump_str is mantissa and exponent of the midpoint, then of the
+   radius; a zero mantissa comes only with the exponents of arb's special
+   values (0 to -3 for the midpoint, 0 and -1 for the radius). */
+int vfy_arb_dump_ok(const char * s)
+{
+    int k, zero[4];
+    long v[4];
+    for (k = 0; k < 4; k++)
+    {
+        if (k > 0 && *s++ != ' ')
+            return 0;
+        if (!hex_token(&s, zero + k, v + k))
+            return 0;
+    }
+    if (*s != '\0')
+        return 0;
+    if (zero[0] && !(v[1] <= 0 && v[1] >= -3))
+        return 0;
+    if (zero[2] && !(v[3] == 0 || v[3] == -1))
+        return 0;
+    return 1;
+}
+
 int vfy_cert_problem(const char * job, const char * path, long line,
                      const char * what)
 {
@@ -72,6 +124,19 @@ static const char * str_of(const vfy_json_struct * j, const char * key,
         return NULL;
     }
     return v->str;
+}
+
+/* *v = the decimal integer s, lo <= *v <= hi; returns 0, else 1. */
+static int read_long(slong * v, const char * s, long lo, long hi)
+{
+    char * end;
+    long x;
+    errno = 0;
+    x = strtol(s, &end, 10);
+    if (errno != 0 || end == s || *end != '\0' || x < lo || x > hi)
+        return 1;
+    *v = x;
+    return 0;
 }
 
 int vfy_cert_inputs(orb_cert_input_struct * in, const vfy_json_struct * j,
@@ -100,9 +165,17 @@ int vfy_cert_inputs(orb_cert_input_struct * in, const vfy_json_struct * j,
     in->force = str_of(o, "force", path, job, &bad);
     in->perturb = str_of(o, "perturb", path, job, &bad);
     s = str_of(o, "digits", path, job, &bad);
-    in->digits = s ? strtol(s, NULL, 10) : 0;
+    in->digits = 0;
+    if (s != NULL && !bad && read_long(&in->digits, s, 1, 100000))
+        return vfy_cert_problem(job, path, vfy_json_get(o, "digits")->line,
+                                "inputs: digits must be an integer from 1"
+                                " to 100000 (as certify --digits)") + 1;
     s = str_of(o, "prec", path, job, &bad);
-    in->prec = s ? strtol(s, NULL, 10) : 0;
+    in->prec = 0;
+    if (s != NULL && !bad && read_long(&in->prec, s, 2, 10000000))
+        return vfy_cert_problem(job, path, vfy_json_get(o, "prec")->line,
+                                "inputs: prec must be an integer from 2 to"
+                                " 10000000 (as certify --prec)") + 1;
     s = str_of(o, "case", path, job, &bad);
     in->circulating = s != NULL && strcmp(s, "circulating") == 0;
     if (s != NULL && !in->circulating)

@@ -48,7 +48,13 @@ static int parse_string(rd_t * r, char ** out)
             break;
         if (ch == '\\')
         {
-            char e = *r->p++;
+            char e = *r->p;
+            if (e == '\0')
+            {
+                free(s);
+                return fail(r, "unterminated string");
+            }
+            r->p++;
             if (e == 'n') ch = '\n';
             else if (e == 't') ch = '\t';
             else if (e == '"' || e == '\\' || e == '/') ch = e;
@@ -58,13 +64,19 @@ static int parse_string(rd_t * r, char ** out)
                 int k;
                 for (k = 0; k < 4; k++)
                 {
-                    char h = *r->p++;
+                    char h = *r->p;
+                    if (h == '\0')
+                    {
+                        free(s);
+                        return fail(r, "unterminated string");
+                    }
+                    r->p++;
                     v = 16 * v + (h >= '0' && h <= '9' ? h - '0'
                                   : h >= 'a' && h <= 'f' ? h - 'a' + 10
                                   : h >= 'A' && h <= 'F' ? h - 'A' + 10
                                   : 1000);
                 }
-                if (v > 127)
+                if (v == 0 || v > 127)
                 {
                     free(s);
                     return fail(r, "unsupported \\u escape");
