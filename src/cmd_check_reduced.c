@@ -85,6 +85,15 @@ int orb_cmd_check_reduced(int argc, char ** argv)
         orb_model_clear(base);
         return 2;
     }
+    for (i = ORB_P_A; i <= ORB_P_C; i++)
+        if (base->known[i] && fmpq_sgn(base->value + i) <= 0)
+        {
+            fprintf(stderr, "orbital: check-reduced: %s = %s: a moment of"
+                    " inertia must be positive\n", orb_param_names[i],
+                    base->text[i]);
+            orb_model_clear(base);
+            return 2;
+        }
     printf("check-reduced: model %s, %s U, %s, seed %lu, t in [0, %g]\n",
            base->name, o->u_kind == ORB_U_ROUTH ? "Routh's (squared)"
            : "the printed (unsquared)",

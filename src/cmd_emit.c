@@ -103,6 +103,10 @@ int orb_emit_load(orb_timesol_t ts, orb_emit_info_t info, const char * path,
                             c->in.ansatz, c->in.branch, c->in.circulating,
                             "emit") != 0)
     {
+        const vfy_json_struct * v = vfy_json_get(&j, "inputs");
+        vfy_cert_problem("emit", path, v ? v->line : j.line, "its inputs"
+                         " (model, fix, ansatz, branch) do not give back its"
+                         " branch, as above");
         bad = 2;
         goto out;
     }

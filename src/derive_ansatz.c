@@ -379,6 +379,9 @@ int orb_ansatz_set_list(orb_ansatz_t a, orb_model_t m, const char * list,
                                (size_t) (p - list) + 1);
         memcpy(kbuf, key, klen);
         kbuf[klen] = '\0';
+        if (orb_set_list_repeats(list, key, klen))
+            return orb_err_set(err, "--set, column %zu: %s is given twice",
+                               (size_t) (key - list) + 1, kbuf);
         vbuf = dup_n(val, vlen);
         i = orb_param_index(kbuf) < 0 ? orb_ansatz_const_index(a, kbuf) : -1;
         if (i >= 0 && orb_parse_rational(a->value + i, vbuf, &col, &why))

@@ -188,6 +188,9 @@ int orb_model_set_list(orb_model_t m, const char * list, orb_err_t err)
                                (size_t) (p - list) + 1);
         memcpy(kbuf, key, klen);
         kbuf[klen] = '\0';
+        if (orb_set_list_repeats(list, key, klen))
+            return orb_err_set(err, "--set, column %zu: %s is given twice",
+                               (size_t) (key - list) + 1, kbuf);
         vbuf = malloc(vlen + 1);
         memcpy(vbuf, val, vlen);
         vbuf[vlen] = '\0';
@@ -247,6 +250,9 @@ static int gamma_degree(long * deg, const sym_expr e)
     return st;
 }
 
+/* The largest degree in gamma of V (as for an ansatz, derive_ansatz.c). */
+#define ORB_MODEL_MAX_DEGREE 100
+
 int orb_model_check_expr(const orb_model_t m, const char * what,
                          const char * text, int affine, size_t * col,
                          orb_err_t err)
@@ -276,6 +282,10 @@ int orb_model_check_expr(const orb_model_t m, const char * what,
     if (affine && deg > 1)
         return orb_err_set(err, "%s must be affine in gamma (degree %ld)",
                            what, deg);
+    if (deg < 0 || deg > ORB_MODEL_MAX_DEGREE)
+        return orb_err_set(err, "%s has a degree in gamma above %d (the"
+                           " orbital equation would not fit in memory)",
+                           what, ORB_MODEL_MAX_DEGREE);
     return 0;
 }
 

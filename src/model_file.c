@@ -109,12 +109,50 @@ static int model_line(orb_model_t m, const char * key, const char * value,
     return 0;
 }
 
+/* The keys a model file has given so far, with their lines. */
+typedef struct
+{
+    char ** key;
+    int * line;
+    size_t n;
+}
+keys_t;
+
+/* Returns 0 and records key if the file has not given it before, else 1
+   with err naming both lines: each key but params is given once. */
+static int repeated_key(keys_t * k, const char * key, const char * path,
+                        int line, size_t kcol, orb_err_t err)
+{
+    size_t i, n = strlen(key) + 1;
+    for (i = 0; i < k->n; i++)
+        if (strcmp(k->key[i], key) == 0)
+            return orb_err_set(err, "%s:%d:%zu: '%s' is given twice (first"
+                               " on line %d)", path, line, kcol, key,
+                               k->line[i]);
+    k->key = realloc(k->key, sizeof(char *) * (k->n + 1));
+    k->line = realloc(k->line, sizeof(int) * (k->n + 1));
+    k->key[k->n] = malloc(n);
+    memcpy(k->key[k->n], key, n);
+    k->line[k->n++] = line;
+    return 0;
+}
+
+static void keys_clear(keys_t * k)
+{
+    size_t i;
+    for (i = 0; i < k->n; i++)
+        free(k->key[i]);
+    free(k->key);
+    free(k->line);
+}
+
 int orb_model_read_file(orb_model_t m, const char * path, orb_err_t err)
 {
     FILE * fp = fopen(path, "r");
     char buf[8192];
     int line = 0, bad = 0;
     orb_model_t tmp;
+    keys_t seen = { NULL, NULL, 0 };
 
     if (fp == NULL)
         return orb_err_set(err, "%s: cannot open: %s", path,
@@ -168,10 +206,15 @@ int orb_model_read_file(orb_model_t m, const char * path, orb_err_t err)
                               path, line, (size_t) (eq - buf) + 1);
             break;
         }
+        if (strcmp(key, "params") != 0   /* declarations accumulate */
+            && (bad = repeated_key(&seen, key, path, line,
+                                    (size_t) (key - buf) + 1, err)) != 0)
+            break;
         bad = model_line(tmp, key, val, path, line,
                          (size_t) (key - buf) + 1, (size_t) (val - buf) + 1,
                          err);
     }
+    keys_clear(&seen);
     if (!bad && ferror(fp))
         bad = orb_err_set(err, "%s: read error", path);
     fclose(fp);

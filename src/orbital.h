@@ -57,6 +57,10 @@ extern const char * const orb_param_names[ORB_NPARAMS];
 
 /* Returns the index of the parameter called name, or -1. */
 int orb_param_index(const char * name);
+/* Returns 1 if the name key[0..klen) is also the name of an item
+   NAME=VALUE of the comma-separated list before key (key points into
+   list), else 0: a --set list names each unknown once. */
+int orb_set_list_repeats(const char * list, const char * key, size_t klen);
 
 /* Sets x to the exact value of text: an integer, a fraction p/q, or a
    decimal string of any length with optional exponent (1.25e-3), read as

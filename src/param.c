@@ -46,6 +46,32 @@ static size_t read_digits(fmpz_t z, const char * s, size_t * pos)
     return n;
 }
 
+int orb_set_list_repeats(const char * list, const char * key, size_t klen)
+{
+    const char * p = list;
+    while (p < key)
+    {
+        const char * end = strchr(p, ',');
+        const char * eq;
+        size_t n = end ? (size_t) (end - p) : strlen(p);
+        if ((eq = memchr(p, '=', n)) != NULL)
+        {
+            const char * a = p, * b = eq;
+            while (a < b && isspace((unsigned char) *a))
+                a++;
+            while (b > a && isspace((unsigned char) b[-1]))
+                b--;
+            if ((size_t) (b - a) == klen && a != key
+                && memcmp(a, key, klen) == 0)
+                return 1;
+        }
+        if (end == NULL)
+            break;
+        p = end + 1;
+    }
+    return 0;
+}
+
 int orb_parse_rational(fmpq_t x, const char * text, size_t * col,
                        const char ** why)
 {

@@ -78,6 +78,23 @@ expect_text "nul.model:2:14: NUL byte (not a text file)" "the NUL byte is placed
 expect_status 2 "an ansatz of degree above 100" \
     "$tool" derive --ansatz 'gamma3 = gamma1^999999999999999'
 expect_text "total degree above 100" "the degree limit is named"
+expect_status 2 "--set naming an unknown twice" \
+    "$tool" derive --ansatz 'gamma3 = c' --set A=1,B=2,A=2
+expect_text "--set, column 9: A is given twice" "the repeated name is placed"
+printf 'model = twice\nA = 1\nV = s1*gamma1\nA = 2\n' >"$tmp/twice.model"
+expect_status 2 "a model file giving a key twice" \
+    "$tool" equation --model "$tmp/twice.model"
+expect_text "twice.model:4:1: 'A' is given twice (first on line 2)" \
+    "both lines of the repeated key are named"
+printf 'model = big\nV = gamma1^99999999999999999999\n' >"$tmp/big.model"
+expect_status 2 "a model whose V has a degree above 100" \
+    "$tool" equation --model "$tmp/big.model"
+expect_text "big.model:2: V has a degree in gamma above 100" \
+    "the degree of V is refused with its line"
+expect_status 2 "check-reduced refuses A = 0" \
+    "$tool" check-reduced --set A=0 --trials 2
+expect_text "A = 0: a moment of inertia must be positive" \
+    "check-reduced: the reason for A = 0"
 expect_status 2 "unknown command" "$tool" frobnicate
 expect_status 2 "unknown option" "$tool" equation --frobnicate
 
@@ -496,6 +513,12 @@ sed '0,/"arb": "0 0 0 0"/s//"arb": "0 0 0 -3"/' "$tmp/c30.json" >"$tmp/t7.json"
 expect_status 1 "recheck refuses a ball dump arb cannot load" \
     "$tool" recheck "$tmp/t7.json"
 expect_text "the arb dump does not parse" "the bad dump is named"
+sed 's/"ansatz": "gamma3=1\/3"/"ansatz": "gamma3=1\/0"/' "$tmp/c30.json" \
+    >"$tmp/t8.json"
+expect_status 2 "recheck: inputs that no longer derive" \
+    "$tool" recheck "$tmp/t8.json"
+expect_text "t8.json:5: its inputs (model, fix, ansatz, branch) do not give back its branch" \
+    "the certificate is named beside the ansatz's own message"
 # an output path that is not a regular file is left as it is
 mkfifo "$tmp/fifo"
 expect_status 1 "emit refuses to replace a FIFO" \

@@ -201,6 +201,9 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
                                    c->in.ansatz, c->in.branch,
                                    c->in.circulating, "recheck")) != 0)
     {
+        v = vfy_json_get(j, "inputs");
+        problem(path, v ? v->line : j->line, "its inputs (model, fix,"
+                " ansatz, branch) do not give back its branch, as above");
         orb_cert_clear(c);
         return 2;
     }
