@@ -519,6 +519,12 @@ expect_status 2 "recheck: inputs that no longer derive" \
     "$tool" recheck "$tmp/t8.json"
 expect_text "t8.json:5: its inputs (model, fix, ansatz, branch) do not give back its branch" \
     "the certificate is named beside the ansatz's own message"
+sed 's/"precision_bits": 129/"precision_bits": 129.5/' "$tmp/c30.json" \
+    >"$tmp/t9.json"
+expect_status 2 "recheck refuses a precision that is not a whole number of bits" \
+    "$tool" recheck "$tmp/t9.json"
+expect_text "t9.json:16: precision_bits is missing or not an integer" \
+    "the precision's line is named"
 # an output path that is not a regular file is left as it is
 mkfifo "$tmp/fifo"
 expect_status 1 "emit refuses to replace a FIFO" \

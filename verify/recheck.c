@@ -183,10 +183,17 @@ static int recheck(const vfy_json_struct * j, const char * path, FILE * out)
     dg = c->in.digits;
     pb = c->in.prec;
     v = vfy_json_get(j, "precision_bits");
-    stated_prec = v && v->type == VFY_JSON_NUMBER ? strtol(v->str, NULL, 10)
-                                                  : 0;
+    stated_prec = 0;
+    if (v && v->type == VFY_JSON_NUMBER)
+    {
+        char * end;
+        stated_prec = strtol(v->str, &end, 10);
+        if (*end != '\0')
+            stated_prec = 0;    /* 129.5, 1e2: not a number of bits */
+    }
     if (stated_prec < 2)
-        bad = problem(path, v ? v->line : j->line, "no precision_bits");
+        bad = problem(path, v ? v->line : j->line, "precision_bits is"
+                      " missing or not an integer from 2");
     if (!bad && stated_prec != (pb > 0 ? pb : orb_cert_prec(dg)))
         bad = problem(path, v->line, "precision_bits does not follow from"
                       " the inputs");
