@@ -2,6 +2,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
+#include "outfile.h"
 #include "branch_find.h"
 #include "certify.h"
 
@@ -96,6 +97,11 @@ int orb_cmd_certify(int argc, char ** argv)
         else if (strcmp(a, "--grid") == 0) grid = x;
         else if (strcmp(a, "--shard") == 0) shard = x;
         else out = x;
+    }
+    if (out != NULL && orb_outfile_check(out, "certify"))
+    {
+        orb_cert_clear(c);
+        return 2;
     }
     if ((points != NULL || grid != NULL) && c->in.branch != NULL
         && digits != NULL)

@@ -57,6 +57,8 @@ int orb_cmd_compare(int argc, char ** argv)
     }
     if (outfile != NULL)
     {
+        if (orb_outfile_check(outfile, "compare"))
+            return 2;
         if (orb_outfile_open(of, outfile, "compare"))
             return 1;
         out = of->fp;

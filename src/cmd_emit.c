@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
+#include "outfile.h"
 #include "branch_find.h"
 #include "emit.h"
 #include "recheck.h"
@@ -243,6 +244,8 @@ int orb_cmd_emit(int argc, char ** argv)
                 " mpfr, not '%s'\n", precision);
         return 2;
     }
+    if (orb_outfile_check(out, "emit"))
+        return 2;
     orb_timesol_init(ts);
     orb_emit_info_init(info);
     bad = orb_emit_load(ts, info, cert, kind);

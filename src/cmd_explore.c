@@ -115,6 +115,9 @@ int orb_cmd_explore(int argc, char ** argv)
         fprintf(stderr, "orbital: explore: --ansatz is required\n");
         return 2;
     }
+    if ((out != NULL && orb_outfile_check(out, "explore"))
+        || (tex != NULL && orb_outfile_check(tex, "explore")))
+        return 2;
     o.normalise = normalise;
     orb_explore_init(x);
     err->msg[0] = '\0';

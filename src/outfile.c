@@ -18,26 +18,61 @@ static char * copy_str(const char * s)
     return t;
 }
 
-int orb_outfile_open(orb_outfile_t f, const char * path, const char * job)
+/* 0 if path is empty or an existing file other than a regular one
+   (after the message), else 1. */
+static int path_kind_ok(const char * path, const char * job)
 {
     struct stat st;
-    size_t n = strlen(path) + 32;
-
-    f->fp = NULL;
-    f->path = NULL;
-    f->tmp = NULL;
     if (path[0] == '\0')
     {
         fprintf(stderr, "orbital: %s: the output path is empty\n", job);
-        return 1;
+        return 0;
     }
     if (stat(path, &st) == 0 && !S_ISREG(st.st_mode))
     {
         fprintf(stderr, "orbital: %s: %s: exists and is not a regular file"
                 " (the output is written to a temporary file and renamed"
                 " over the path)\n", job, path);
-        return 1;
+        return 0;
     }
+    return 1;
+}
+
+int orb_outfile_check(const char * path, const char * job)
+{
+    const char * slash;
+    char * dir;
+    size_t n;
+    int ok;
+    if (!path_kind_ok(path, job))
+        return 1;
+    slash = strrchr(path, '/');
+    n = slash == NULL ? 1 : slash == path ? 1 : (size_t) (slash - path);
+    dir = malloc(n + 1);
+    if (slash == NULL)
+        memcpy(dir, ".", 2);
+    else
+    {
+        memcpy(dir, slash == path ? "/" : path, n);
+        dir[n] = '\0';
+    }
+    ok = access(dir, W_OK | X_OK) == 0;
+    if (!ok)
+        fprintf(stderr, "orbital: %s: %s: cannot write in %s: %s\n", job,
+                path, dir, strerror(errno));
+    free(dir);
+    return !ok;
+}
+
+int orb_outfile_open(orb_outfile_t f, const char * path, const char * job)
+{
+    size_t n = strlen(path) + 32;
+
+    f->fp = NULL;
+    f->path = NULL;
+    f->tmp = NULL;
+    if (!path_kind_ok(path, job))
+        return 1;
     f->tmp = malloc(n);
     snprintf(f->tmp, n, "%s.tmp.%ld", path, (long) getpid());
     f->fp = fopen(f->tmp, "w");

@@ -22,6 +22,13 @@ typedef struct
 orb_outfile_struct;
 typedef orb_outfile_struct orb_outfile_t[1];
 
+/* Returns 0 if path can take an output file: not empty, not an existing
+   file other than a regular one, in a directory that exists and may be
+   written; else 1 after printing "orbital: JOB: PATH: WHY".  A command
+   calls it before its work, so that a bad -o costs no time; the check is
+   repeated when the file is opened. */
+int orb_outfile_check(const char * path, const char * job);
+
 /* Opens the temporary file for path; returns 0, or 1 after printing
    "orbital: JOB: PATH: WHY" (nothing is created then).  Refuses a path
    that exists and is not a regular file (a directory, a device such as

@@ -527,15 +527,20 @@ expect_text "t9.json:16: precision_bits is missing or not an integer" \
     "the precision's line is named"
 # an output path that is not a regular file is left as it is
 mkfifo "$tmp/fifo"
-expect_status 1 "emit refuses to replace a FIFO" \
+expect_status 2 "emit refuses to replace a FIFO" \
     "$tool" emit "$tmp/c30.json" -o "$tmp/fifo"
 expect_text "fifo: exists and is not a regular file" "the FIFO is named"
 if [ -p "$tmp/fifo" ]; then pass "the FIFO is still a FIFO"; else
     fail "the FIFO was replaced"; fi
-expect_status 1 "emit names the path it cannot write, and why" \
+expect_status 2 "emit names the path it cannot write, and why" \
     "$tool" emit "$tmp/c30.json" -o "$tmp/none/x.c"
-expect_text "none/x.c: cannot write: No such file or directory" \
+expect_text "none/x.c: cannot write in $tmp/none: No such file or directory" \
     "the unwritable path and the reason are named"
+expect_status 2 "certify refuses an output path that is a FIFO before its work" \
+    "$tool" certify $cb $cs --digits 30 -o "$tmp/fifo"
+if grep -q "statement" "$tmp/out"; then
+    fail "certify worked before refusing the FIFO"
+else pass "certify refused the FIFO before its work"; fi
 
 # a box of free values: every statement for every point of it
 cr="K13=1/3,K23=0,K33=1/5,J11=1/7,J13=0,J23=0,J33=1/3,f=1/2,h=2"
@@ -950,7 +955,7 @@ expect_status 2 "explore: an unknown option" \
     "$tool" explore --ansatz 'gamma3 = c' --frobnicate
 expect_status 2 "explore: a bad --set" \
     "$tool" explore --ansatz 'gamma3 = c' --set A=1/0 -o "$tmp/never.md"
-expect_status 1 "explore: an unwritable report" \
+expect_status 2 "explore: an unwritable report" \
     "$tool" explore --ansatz 'gamma3 = 1/3' --set A=1,B=1,C=17/10 \
     -o "$tmp/nodir/r.md"
 if [ -e "$tmp/never.md" ] || ls "$tmp"/never.md.tmp.* "$tmp"/nodir > /dev/null 2>&1
