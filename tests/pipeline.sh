@@ -973,10 +973,14 @@ expect_status 1 "solve --time-limit 0.3: incomplete, exit 1" \
 expect_text "INCOMPLETE (time limit)" "solve --time-limit names the limit"
 expect_text "OPEN (the solver stopped before it was solved)" \
     "solve --time-limit lists the unsolved branches"
-if [ "$(grep -c 'drifts' "$tmp/out")" -eq 0 ] \
-   && [ "$(grep -c ': OPEN' "$tmp/out")" -ge 1 ]
-then pass "solve --time-limit: no open branch classified"
-else fail "solve --time-limit: an open branch was classified"; fi
+# (the closed branches are classified; which of them close within the
+# limit depends on the machine, so only the open ones' blocks are read)
+if [ "$(grep -c ': OPEN' "$tmp/out")" -ge 1 ] \
+   && awk '/^branch / { open = /: OPEN/ }
+           open && /sample|motion|back-substitution|direct route/ { bad = 1 }
+           END { exit bad }' "$tmp/out"
+then pass "solve --time-limit: no open branch checked or classified"
+else fail "solve --time-limit: an open branch was checked or classified"; fi
 expect_status 2 "solve --time-limit 0 is refused" \
     "$tool" solve --ansatz 'gamma3 = c' --time-limit 0
 expect_text "--time-limit: '0' is not a number of seconds" \
