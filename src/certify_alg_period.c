@@ -110,8 +110,6 @@ static int ball_poly(arb_poly_t P, const fmpq_mpoly_t p, orb_cert_t c,
     return bad;
 }
 
-/* Builds gamma1dot^2 = num/den at the point (the header); returns NULL,
-   or what was not shown. */
 /* The pieces of gamma1dot^2 for 2D(U + h) odd in gamma2: gamma2^2 = R,
    2D(U + h) = (W0 + gamma2 W1)/Wd, rho = L/(kappa rd) (certify_curve_odd.c),
    in the unknowns and gamma1. */
@@ -270,6 +268,8 @@ static int sheet_divides(const fmpq_mpoly_t n, orb_cert_t c,
     return ok;
 }
 
+/* Builds gamma1dot^2 = num/den at the point (the header); returns NULL,
+   or what was not shown. */
 static const char * speed(arb_poly_t num, arb_poly_t den, fmpq_mpoly_t n,
                           fmpq_mpoly_t m, odd_parts_struct * op,
                           orb_cert_t c, const orb_derived_t d, slong prec)

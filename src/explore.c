@@ -267,8 +267,8 @@ static void certify_branch(orb_xbranch_struct * xb, const orb_branch_t b,
             n += snprintf(cert + n, cap - n, "point %ld of seed %lu%s%s,"
                           " free", (long) t + 1, (unsigned long) o->seed,
                           t % 2 ? " (s2, k2, K12, K23, J12, J23 set to 0"
-                          " where free and no condition forbids it)" : "", t >= 2 ? " (h = 2^t where"
-                          " free)" : "");
+                          " where free and no condition forbids it)" : "",
+                          t >= 2 ? " (h = 2^t where free)" : "");
             for (i = 0; i < d->sys->nvars && n < cap; i++)
                 if (!orb_branch_is_dependent(b, i) && c->alg != NULL
                     && c->alg->kind[i] == 1)

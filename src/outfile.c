@@ -40,22 +40,14 @@ static int path_kind_ok(const char * path, const char * job)
 
 int orb_outfile_check(const char * path, const char * job)
 {
-    const char * slash;
-    char * dir;
-    size_t n;
+    char * dir, * slash;
     int ok;
     if (!path_kind_ok(path, job))
         return 1;
-    slash = strrchr(path, '/');
-    n = slash == NULL ? 1 : slash == path ? 1 : (size_t) (slash - path);
-    dir = malloc(n + 1);
-    if (slash == NULL)
-        memcpy(dir, ".", 2);
-    else
-    {
-        memcpy(dir, slash == path ? "/" : path, n);
-        dir[n] = '\0';
-    }
+    /* the directory: the path up to its last '/' ("/" for "/x"), or "." */
+    dir = copy_str(strchr(path, '/') ? path : "./");
+    slash = strrchr(dir, '/');
+    slash[slash == dir] = '\0';
     ok = access(dir, W_OK | X_OK) == 0;
     if (!ok)
         fprintf(stderr, "orbital: %s: %s: cannot write in %s: %s\n", job,
